@@ -99,13 +99,18 @@ class Reader {
   std::size_t pos_ = 0;
 };
 
+PlanStatus plan_status_from(std::uint8_t v) {
+  if (v > static_cast<std::uint8_t>(PlanStatus::Failed)) throw std::runtime_error("corrupt plan status in recording");
+  return static_cast<PlanStatus>(v);
+}
+
 }  // namespace
 
 bool is_recordable(std::string_view t) {
   return t == RgbImage::kTypeName || t == DepthImage::kTypeName || t == LabelImage::kTypeName ||
          t == CameraInfo::kTypeName || t == Pose::kTypeName || t == VehicleState::kTypeName ||
          t == PointCloud::kTypeName || t == Trajectory::kTypeName || t == Goal::kTypeName ||
-         t == Metrics::kTypeName;
+         t == Metrics::kTypeName || t == Path::kTypeName;
 }
 
 void encode_message(const Message& msg, std::string& out) {
@@ -173,6 +178,16 @@ void encode_message(const Message& msg, std::string& out) {
       for (Eigen::Index c = 0; c < s.coefficients.cols(); ++c)
         for (Eigen::Index r = 0; r < s.coefficients.rows(); ++r) w.pod(s.coefficients(r, c));
     }
+    w.pod(static_cast<std::uint8_t>(m.status));
+    w.str(m.detail);
+    w.pod<std::int32_t>(m.goal_id);
+  } else if (t == Path::kTypeName) {
+    const auto& m = static_cast<const Path&>(msg);
+    w.pod<std::uint64_t>(m.waypoints.size());
+    for (const auto& p : m.waypoints) w.vec3(p);
+    w.pod(static_cast<std::uint8_t>(m.status));
+    w.str(m.detail);
+    w.pod<std::int32_t>(m.goal_id);
   } else if (t == Goal::kTypeName) {
     const auto& m = static_cast<const Goal&>(msg);
     w.vec3(m.position);
@@ -269,6 +284,17 @@ std::shared_ptr<const Message> decode_message(std::string_view t, std::string_vi
       for (int c = 0; c < cols; ++c)
         for (int rr = 0; rr < rows; ++rr) s.coefficients(rr, c) = r.pod<double>();
     }
+    m->status = plan_status_from(r.pod<std::uint8_t>());
+    m->detail = r.str();
+    m->goal_id = r.pod<std::int32_t>();
+    out = m;
+  } else if (t == Path::kTypeName) {
+    auto m = std::make_shared<Path>();
+    m->waypoints.resize(r.count(24));
+    for (auto& p : m->waypoints) p = r.vec3();
+    m->status = plan_status_from(r.pod<std::uint8_t>());
+    m->detail = r.str();
+    m->goal_id = r.pod<std::int32_t>();
     out = m;
   } else if (t == Goal::kTypeName) {
     auto m = std::make_shared<Goal>();

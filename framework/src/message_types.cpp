@@ -56,6 +56,25 @@ std::optional<Eigen::Vector3d> MapQuery::raycast(const Eigen::Vector3d& origin,
   return std::nullopt;
 }
 
+const char* to_string(PlanStatus s) {
+  switch (s) {
+    case PlanStatus::Success: return "success";
+    case PlanStatus::NoPath: return "no_path";
+    case PlanStatus::StartInvalid: return "start_invalid";
+    case PlanStatus::GoalInvalid: return "goal_invalid";
+    case PlanStatus::Timeout: return "timeout";
+    case PlanStatus::InCollision: return "in_collision";
+    case PlanStatus::Failed: return "failed";
+  }
+  return "unknown";
+}
+
+double Path::length() const {
+  double total = 0.0;
+  for (std::size_t i = 1; i < waypoints.size(); ++i) total += (waypoints[i] - waypoints[i - 1]).norm();
+  return total;
+}
+
 double Trajectory::duration() const {
   double total = 0.0;
   for (const auto& s : segments) total += s.duration;

@@ -111,12 +111,41 @@ struct PolynomialSegment {
   Eigen::MatrixXd coefficients;
 };
 
+/// Outcome of a planning request. Expected failures are outcomes, never exceptions.
+enum class PlanStatus : std::uint8_t {
+  Success = 0,
+  NoPath = 1,        // the planner searched and found nothing
+  StartInvalid = 2,  // start in collision, unknown or outside the map
+  GoalInvalid = 3,   // goal in collision, unknown or outside the map
+  Timeout = 4,       // time budget spent before any solution
+  InCollision = 5,   // a trajectory was produced but fails the collision check
+  Failed = 6,        // anything else (e.g. solver failure); see `detail`
+};
+
+const char* to_string(PlanStatus s);
+
+/// A geometric path (piecewise-linear, world frame, metres) from a global planner such as RRT*.
+/// waypoints.front() is the start, waypoints.back() the goal; empty unless status == Success.
+struct Path : Message {
+  AUGPLAN_MESSAGE(Path)
+  std::vector<Eigen::Vector3d> waypoints;
+  PlanStatus status = PlanStatus::Success;
+  std::string detail;  // human-readable reason for a failure
+  int goal_id = 0;     // Goal::id of the request this answers
+  double length() const;
+};
+
 /// Piecewise-polynomial position trajectory in the world frame, starting at absolute
 /// simulated time `t_start`. Evaluation clamps to [0, duration()].
+/// Planners set `status` (and `detail`); a trajectory that is not Success must not be flown
+/// as if it were safe (it may be empty, or present for inspection).
 struct Trajectory : Message {
   AUGPLAN_MESSAGE(Trajectory)
   double t_start = 0.0;
   std::vector<PolynomialSegment> segments;
+  PlanStatus status = PlanStatus::Success;
+  std::string detail;
+  int goal_id = 0;
 
   double duration() const;
   bool empty() const { return segments.empty(); }
