@@ -89,10 +89,18 @@ ConfigNode load_with_includes(const fs::path& file, IncludeContext& ctx, const L
       throw ConfigError(Diagnostic{inc->location(), "", "include",
                                    "expected a file name or a list of file names"});
     }
+    // Include paths of an included file may use that file's own variables; the root file's
+    // (and the command line's) take precedence, as everywhere else.
+    ConfigNode file_vars = ConfigNode::map(node.location());
+    const ConfigNode* own = node.find("vars");
+    if (own && own->is_map()) file_vars = *own;
+    if (ctx.vars) merge_into(file_vars, *ctx.vars);
+    IncludeContext file_ctx = ctx;
+    file_ctx.vars = &file_vars;
     for (const ConfigNode* e : entries) {
       if (!e->is_scalar())
         throw ConfigError(Diagnostic{e->location(), "", "include", "expected a file name"});
-      const fs::path rel = substitute_text(e->text(), e->location(), ctx);
+      const fs::path rel = substitute_text(e->text(), e->location(), file_ctx);
       const fs::path target = rel.is_absolute() ? rel : file.parent_path() / rel;
       merge_into(merged, load_with_includes(target.lexically_normal(), ctx, e->location()));
     }
@@ -362,8 +370,13 @@ ConfigNode load_pipeline(const fs::path& file, const std::vector<std::string>& o
     }
     ConfigNode holder = ConfigNode::map({});
     holder.set("vars", root_vars);
-    for (const auto& o : parsed)
-      if (o.path[0] == "vars" && o.path.size() > 1) apply_override(holder, o);
+    // A variable that only an included file defines is overridden (and checked) after the
+    // includes are merged below; here only the root file's own variables matter.
+    for (const auto& o : parsed) {
+      if (o.path[0] != "vars" || o.path.size() < 2) continue;
+      const bool adds = o.op == Override::Op::Add || o.op == Override::Op::AddOrSet;
+      if (adds || root_vars.find(o.path[1])) apply_override(holder, o);
+    }
     root_vars = *holder.find("vars");
   }
   ctx.vars = &root_vars;

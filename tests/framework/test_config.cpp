@@ -87,6 +87,12 @@ TEST_CASE("variables: ${name}, whole-node lists, env, pipeline_dir, in include p
   // A variable overridden on the command line also picks the include.
   const ConfigNode b = load_pipeline(d / "main.yaml", {"vars.sensor=sparse"});
   CHECK(text_at(b, {"stages", "counter", "params", "step"}) == "3");
+  // A variable that only an included file defines is overridden like the root file's own.
+  test::write_file(d / "wrapper.yaml", "include: main.yaml\nvars: {extra: 1}\n");
+  const ConfigNode w = load_pipeline(d / "wrapper.yaml", {"vars.start=6"});
+  CHECK(text_at(w, {"stages", "counter", "params", "start"}) == "6");
+  CHECK_THROWS_WITH(load_pipeline(d / "wrapper.yaml", {"vars.nope=6"}),
+                    Catch::Contains("no key 'vars.nope' in the config"));
   // The substituted number is a plain number for validation.
   const Graph g = test::build_file(d / "main.yaml");
   CHECK(g.nodes[g.node_index("counter")].params.real("start") == 4.0);
