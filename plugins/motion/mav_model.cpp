@@ -22,6 +22,14 @@ MavSimulator::MavSimulator(MavParams params)
   if (params_.yaw_time_constant < 0) throw std::invalid_argument("yaw_time_constant must be >= 0");
 }
 
+void MavSimulator::reset(const Eigen::Vector3d& position, double yaw) {
+  active_.reset();
+  pending_.reset();
+  hold_ = position;
+  last_position_ = position;
+  yaw_ = wrap(yaw);
+}
+
 void MavSimulator::set_trajectory(std::shared_ptr<const Trajectory> trajectory) {
   if (trajectory) pending_ = std::move(trajectory);
 }

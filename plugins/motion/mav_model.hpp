@@ -29,6 +29,9 @@ class MavSimulator {
  public:
   explicit MavSimulator(MavParams params);
 
+  /// Places the vehicle at rest at `position` with heading `yaw` (rad), dropping any trajectory.
+  /// For setting a trial's start before the first trajectory; not a flight manoeuvre.
+  void reset(const Eigen::Vector3d& position, double yaw);
   /// Queues `trajectory` (t_start = absolute simulated time). Null is ignored.
   void set_trajectory(std::shared_ptr<const Trajectory> trajectory);
   /// Advances to absolute time t (s; non-decreasing across calls) and returns the state there.

@@ -27,6 +27,11 @@ class Mav final : public Stage {
       : sim_(mav_params(ctx.params())), T_body_camera_(camera_mount_from(ctx.params()).T_body_camera()) {}
 
   void process(Io& io) override {
+    // A trial's start (e.g. from plan.mission) places the vehicle until it has flown anything.
+    if (auto start = io.input<VehicleState>("start"); start && start != start_ && !last_) {
+      start_ = start;
+      sim_.reset(start->position, start->yaw);
+    }
     // The input is latched (or a back edge): the same packet stays visible on later ticks,
     // so a new trajectory is recognised by identity.
     auto traj = io.input<Trajectory>("trajectory");
@@ -41,6 +46,7 @@ class Mav final : public Stage {
   MavSimulator sim_;
   Eigen::Isometry3d T_body_camera_;
   std::shared_ptr<const Trajectory> last_;
+  std::shared_ptr<const VehicleState> start_;
 };
 
 }  // namespace
@@ -54,6 +60,7 @@ StageSpec mav_spec() {
       "smoothed and rate limited, unless the vehicle is slow. Runs every tick (never ends the "
       "stream: bound the run with clock.duration or a mission stage).");
   s.latched_input<Trajectory>("trajectory", "trajectories to fly (usually a back edge from the planner)", false)
+      .latched_input<VehicleState>("start", "start of the trial (position, yaw): replaces start_position until the first trajectory", false)
       .output<VehicleState>("state", "position, velocity, acceleration, yaw")
       .output<Pose>("pose", "T_world_body (body x forward, y left, z up)")
       .output<Pose>("camera_pose", "T_world_camera of the camera optical frame")

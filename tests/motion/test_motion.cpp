@@ -153,6 +153,21 @@ TEST_CASE("mav: hover, exact tracking, hold, replacement", "[motion][mav]") {
   CHECK(mav.active() == third.get());
 }
 
+TEST_CASE("mav: reset places the vehicle at rest and drops queued trajectories", "[motion][mav]") {
+  MavParams p;
+  p.start_position = Eigen::Vector3d(0, 0, 1);
+  MavSimulator mav(p);
+  mav.set_trajectory(make_trajectory(0.5, p.start_position));
+  mav.reset(Eigen::Vector3d(3, -1, 1.2), 1.0);
+  for (double t : {0.0, 1.0, 2.0}) {
+    const VehicleState s = mav.step(t);
+    CHECK(s.position == Eigen::Vector3d(3, -1, 1.2));
+    CHECK(s.velocity.norm() == 0.0);
+    CHECK(s.yaw == Approx(1.0));
+  }
+  CHECK(mav.active() == nullptr);
+}
+
 TEST_CASE("mav: yaw follows the velocity, rate limited, kept when slow", "[motion][mav]") {
   MavParams p;
   p.start_position = Eigen::Vector3d::Zero();
