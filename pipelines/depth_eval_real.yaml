@@ -46,4 +46,5 @@ stages:
   panels:
     type: viz.panels
     inputs: {rgb: s7.rgb, depth: s7_sparse.depth, depth2: s7_network.depth, depth3: s7.depth, depth4: s7_nearest.depth}
-    params: {folder: panels_real, every_n: 25, max_depth: 5.0, labels: [RGB, sparse (phi 0.25), network, Kinect depth, nearest]}
+    params: {folder: panels_real, every_n: 25, max_depth: 5.0, labels: [RGB, sparse (phi 0.25), network, Kinect depth, nearest],
+             error: [depth2, depth3], max_error: 0.5}

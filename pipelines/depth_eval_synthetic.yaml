@@ -30,4 +30,5 @@ stages:
   panels:
     type: viz.panels
     inputs: {rgb: camera.rgb, depth: sparse.depth, depth2: network.depth, depth3: camera.depth, depth4: nearest.depth}
-    params: {folder: panels, every_n: 5, max_depth: 8.0, labels: [RGB, sparse (phi 0.25), network, ground truth, nearest]}
+    params: {folder: panels, every_n: 5, max_depth: 8.0, labels: [RGB, sparse (phi 0.25), network, ground truth, nearest],
+             error: [depth2, depth3], max_error: 1.0}

@@ -1,3 +1,5 @@
+#include <cmath>
+#include <limits>
 #include "panels.hpp"
 
 #include <algorithm>
@@ -73,6 +75,20 @@ std::string range_text(double lo, double hi) {
 
 }  // namespace
 
+Image<float> absolute_difference(const Image<float>& a, const Image<float>& b) {
+  if (a.width() != b.width() || a.height() != b.height())
+    throw std::invalid_argument("absolute_difference: images of different sizes");
+  Image<float> out(a.width(), a.height(), 1, 0.0f);
+  for (int y = 0; y < a.height(); ++y)
+    for (int x = 0; x < a.width(); ++x) {
+      const float u = a.at(x, y), v = b.at(x, y);
+      // A valid pixel with no error still has to be visible: the smallest positive float.
+      if (u > 0 && v > 0 && std::isfinite(u) && std::isfinite(v))
+        out.at(x, y) = std::max(std::abs(u - v), std::numeric_limits<float>::min());
+    }
+  return out;
+}
+
 Image<std::uint8_t> compose_panel(const std::vector<PanelTile>& tiles, int tile_w, int tile_h,
                                   const PanelOptions& o) {
   if (tiles.empty() || tile_w <= 0 || tile_h <= 0)
@@ -84,13 +100,17 @@ Image<std::uint8_t> compose_panel(const std::vector<PanelTile>& tiles, int tile_
     cv::Mat dst = out(cv::Rect(static_cast<int>(i) * tile_w, 0, tile_w, tile_h));
     const PanelTile& t = tiles[i];
     bool is_depth = false;
+    double lo = o.min_depth, hi = o.max_depth;
     if (t.rgb && !t.rgb->empty()) {
       cv::Mat src = as_mat(*t.rgb);
       if (t.rgb->channels() == 1) cv::cvtColor(src, src, cv::COLOR_GRAY2BGR);
       if (src.size() == size) src.copyTo(dst);
       else cv::resize(src, dst, size, 0, 0, cv::INTER_LINEAR);
     } else if (t.depth && !t.depth->empty()) {
-      const Image<std::uint8_t> c = colorize_depth(*t.depth, o.min_depth, o.max_depth, o.colormap);
+      const bool own = t.max_value > t.min_value;
+      lo = own ? t.min_value : o.min_depth;
+      hi = own ? t.max_value : o.max_depth;
+      const Image<std::uint8_t> c = colorize_depth(*t.depth, lo, hi, o.colormap);
       const cv::Mat src = as_mat(c);
       if (src.size() == size) src.copyTo(dst);
       else cv::resize(src, dst, size, 0, 0, cv::INTER_NEAREST);
@@ -101,7 +121,7 @@ Image<std::uint8_t> compose_panel(const std::vector<PanelTile>& tiles, int tile_
     }
     if (o.labels) {
       draw_label(dst, t.label, 0);
-      if (is_depth) draw_label(dst, range_text(o.min_depth, o.max_depth), 1);
+      if (is_depth) draw_label(dst, range_text(lo, hi), 1);
     }
   }
   return panel;

@@ -24,7 +24,12 @@ struct PanelTile {
   const Image<std::uint8_t>* rgb = nullptr;
   const Image<float>* depth = nullptr;
   std::string label;
+  /// Colormap range of this depth tile (m); max <= min means the panel's depth range.
+  double min_value = 0.0, max_value = 0.0;
 };
+
+/// Per-pixel |a - b| (m) where both are valid (> 0, finite), else 0 (drawn black). Same size.
+Image<float> absolute_difference(const Image<float>& a, const Image<float>& b);
 
 struct PanelOptions {
   double min_depth = 0.0;  // m

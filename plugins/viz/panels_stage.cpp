@@ -14,6 +14,13 @@
 namespace augplan::viz {
 namespace {
 
+constexpr const char* kPorts[] = {"rgb", "depth", "depth2", "depth3", "depth4"};
+
+std::string label_of(const std::string& port, const std::vector<std::string>& labels) {
+  for (int i = 0; i < 5; ++i)
+    if (port == kPorts[i]) return i < static_cast<int>(labels.size()) ? labels[i] : port;
+  return port;
+}
 
 class Panels final : public Stage {
  public:
@@ -34,6 +41,12 @@ class Panels final : public Stage {
       if (i != 1 && !connected.count(ports[i])) continue;
       ports_.push_back(ports[i]);
       labels_.push_back(i < static_cast<int>(labels.size()) ? labels[i] : ports[i]);
+    }
+    const auto& error = p.get<std::vector<std::string>>("error");
+    if (!error.empty()) {
+      error_ = {error[0], error[1]};
+      error_label_ = "|" + label_of(error[0], labels) + " - " + label_of(error[1], labels) + "|";
+      max_error_ = p.real("max_error");
     }
     std::error_code ec;
     std::filesystem::create_directories(folder_, ec);
@@ -60,6 +73,19 @@ class Panels final : public Stage {
       }
       tiles.push_back(t);
     }
+    Image<float> error;  // outlives `tiles`, which points into it
+    if (!error_.first.empty()) {
+      PanelTile t;
+      t.label = error_label_;
+      t.min_value = 0.0;
+      t.max_value = max_error_;
+      auto a = io.input<DepthImage>(error_.first), b = io.input<DepthImage>(error_.second);
+      if (a && b && a->depth.width() == b->depth.width() && a->depth.height() == b->depth.height()) {
+        error = absolute_difference(a->depth, b->depth);
+        t.depth = &error;
+      }
+      tiles.push_back(t);
+    }
     const Image<std::uint8_t> panel = compose_panel(tiles, depth->depth.width(), depth->depth.height(), options_);
     std::vector<uchar> png;
     if (!cv::imencode(".png", as_mat(panel), png, {cv::IMWRITE_PNG_COMPRESSION, 3}))
@@ -78,6 +104,9 @@ class Panels final : public Stage {
   std::int64_t every_n_;
   PanelOptions options_;
   std::vector<std::string> ports_, labels_;
+  std::pair<std::string, std::string> error_;  // ports of the error tile (empty: none)
+  std::string error_label_;
+  double max_error_ = 1.0;
   std::int64_t calls_ = 0, written_ = 0;
 };
 
@@ -103,7 +132,19 @@ StageSpec panels_spec() {
       .param(ParamSpec::strings("labels", {"rgb", "depth", "depth2", "depth3", "depth4"})
                  .describe("tile labels in port order rgb, depth, depth2, depth3, depth4"))
       .param(ParamSpec::boolean("show_labels", true).describe("draw labels and the depth range on the tiles"))
-      .checked_by([](const Params& p, PortTypes&) {
+      .param(ParamSpec::strings("error", {}).describe(
+          "two depth ports [a, b] (e.g. [depth2, depth3]): append a tile of |a - b| where both are valid"))
+      .param(ParamSpec::real("max_error", 1.0).at_least(1e-6).in("m").describe("top of the error tile's colormap"))
+      .checked_by([](const Params& p, PortTypes& ports) {
+        const auto& error = p.get<std::vector<std::string>>("error");
+        if (!error.empty()) {
+          if (error.size() != 2) throw ParamError("error", "expected two depth ports [a, b]");
+          for (const auto& e : error)
+            if (e != "depth" && e != "depth2" && e != "depth3" && e != "depth4")
+              throw ParamError("error", "'" + e + "' is not a depth port (depth, depth2, depth3, depth4)");
+          for (const auto& e : error)
+            if (!ports.inputs.count(e)) throw ParamError("error", "port '" + e + "' is not connected");
+        }
         if (!(p.real("max_depth") > p.real("min_depth")))
           throw ParamError("max_depth", "must be greater than min_depth");
         if (p.get<std::vector<std::string>>("labels").size() > 5)

@@ -73,7 +73,7 @@ stages:
   viz:
     type: viz.panels
     inputs: {rgb: src.rgb, depth: src.depth, depth2: src.depth}
-    params: {folder: panels, every_n: 2, max_depth: 4.0, labels: [colour, measured, copy]}
+    params: {folder: panels, every_n: 2, max_depth: 4.0, labels: [colour, measured, copy], error: [depth, depth2]}
 )");
   REQUIRE(r.ok);
   std::vector<std::string> files;
@@ -83,7 +83,7 @@ stages:
 
   const cv::Mat png = cv::imread((tmp / "out" / "panels" / "panel_000000.png").string(), cv::IMREAD_UNCHANGED);
   REQUIRE(png.type() == CV_8UC3);
-  CHECK(png.cols == 3 * 640);
+  CHECK(png.cols == 4 * 640);  // colour, measured, copy, |measured - copy|
   CHECK(png.rows == 480);
   // Colour tile: frame 150's B, G, R at (320, 240).
   CHECK(png.at<cv::Vec3b>(240, 320) == cv::Vec3b(49, 40, 149));
@@ -102,6 +102,35 @@ stages:
   CHECK(checked == 20);
   CHECK(png.at<cv::Vec3b>(240, 640 + 320) == png.at<cv::Vec3b>(240, 1280 + 320));
   CHECK(png.at<cv::Vec3b>(240, 640 + 320) != cv::Vec3b(0, 0, 0));  // 1.556 m is in range
+  // The error tile of two identical images: zero error, drawn at the low end of turbo (not black).
+  const cv::Vec3b low = png.at<cv::Vec3b>(240, 1920 + 320);
+  CHECK(low != cv::Vec3b(0, 0, 0));
+  CHECK(low[0] > low[2]);  // turbo's low end is dark blue (B > R)
+}
+
+TEST_CASE("absolute_difference and the error tile's own range", "[viz]") {
+  Image<float> a(4, 1, 1), b(4, 1, 1);
+  a.at(0, 0) = 2.0f, b.at(0, 0) = 2.5f;  // |error| 0.5
+  a.at(1, 0) = 0.0f, b.at(1, 0) = 1.0f;  // a invalid
+  a.at(2, 0) = 1.0f, b.at(2, 0) = 1.0f;  // exact: still a valid (nonzero) pixel
+  a.at(3, 0) = 3.0f, b.at(3, 0) = 1.0f;  // |error| 2
+  const Image<float> e = absolute_difference(a, b);
+  CHECK(e.at(0, 0) == Approx(0.5f));
+  CHECK(e.at(1, 0) == 0.0f);
+  CHECK(e.at(2, 0) > 0.0f);
+  CHECK(e.at(2, 0) < 1e-30f);
+  CHECK(e.at(3, 0) == Approx(2.0f));
+  CHECK_THROWS_AS(absolute_difference(a, Image<float>(3, 1, 1)), std::invalid_argument);
+  // With its own range [0, 1] m, 0.5 m sits mid-scale (gray 127/128) though the panel range is 0-10 m.
+  PanelOptions o;
+  o.labels = false;
+  o.colormap = Colormap::Gray;
+  o.max_depth = 10.0;
+  PanelTile tile{nullptr, &e, "err", 0.0, 1.0};
+  const auto panel = compose_panel({tile}, 4, 1, o);
+  CHECK(std::abs(int(panel.at(0, 0, 0)) - 127) <= 1);
+  CHECK(int(panel.at(3, 0, 0)) == 255);  // 2 m clamps to the top
+  CHECK(int(panel.at(1, 0, 0)) == 0);    // invalid: black
 }
 
 TEST_CASE("viz.panels validation", "[viz]") {
@@ -111,4 +140,10 @@ TEST_CASE("viz.panels validation", "[viz]") {
   REQUIRE(spec);
   auto p = augplan::test::params_for(*spec, {{"min_depth", 3.0}, {"max_depth", 2.0}});
   CHECK_THAT(augplan::test::check_error(*spec, p), Catch::Matchers::Contains("max_depth: must be greater than min_depth"));
+  auto e1 = augplan::test::params_for(*spec, {{"error", std::vector<std::string>{"depth2"}}});
+  CHECK_THAT(augplan::test::check_error(*spec, e1), Catch::Matchers::Contains("error: expected two depth ports"));
+  auto e2 = augplan::test::params_for(*spec, {{"error", std::vector<std::string>{"depth", "rgb"}}});
+  CHECK_THAT(augplan::test::check_error(*spec, e2), Catch::Matchers::Contains("'rgb' is not a depth port"));
+  auto e3 = augplan::test::params_for(*spec, {{"error", std::vector<std::string>{"depth", "depth3"}}});
+  CHECK_THAT(augplan::test::check_error(*spec, e3), Catch::Matchers::Contains("port 'depth' is not connected"));
 }
