@@ -3,6 +3,7 @@
 # like the paper's two MAV flights fused into one map. Pair A spans 18.1 m (the paper's LiDAR path
 # is 18.1-19.4 m), pair B 26.4 m (paper: 29.1-30.7 m). Every leg keeps >= 0.7 m from the columns
 # (checked with: augplan_world_plan --layout industrial_hall --height 1.5 --band 1.2 --waypoints ...).
+# The pairs themselves: configs/missions/hall_pair_{A,B}.yaml.
 vars:
   hall_flight:
     - [2.0, 2.0, 1.5]     # A start
@@ -15,7 +16,3 @@ vars:
     - [13.0, 16.5, 1.5]
     - [21.0, 17.5, 1.5]
     - [28.0, 17.5, 1.5]   # B goal
-  hall_start_A: [2.0, 2.0, 1.5]
-  hall_goal_A: [16.0, 13.5, 1.5]
-  hall_start_B: [3.0, 9.0, 1.5]
-  hall_goal_B: [28.0, 17.5, 1.5]

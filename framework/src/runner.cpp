@@ -81,7 +81,8 @@ struct NodeState {
   std::vector<OutputSlot> outputs;
   std::vector<std::shared_ptr<const Message>> back_values;  // per input, snapshot at tick start
   bool is_source = true;     // no non-latched forward inputs: runs every scheduled tick
-  bool has_inputs = false;   // any input connected; input-less stages decide when the run ends
+  bool drives_run = false;   // input-less (or StageSpec::drives_run): decides when the run ends
+  bool has_inputs = false;   // any input connected
   bool ended = false;
   std::string stop_reason;
   std::string error;
@@ -170,6 +171,7 @@ RunResult run_graph(const Graph& graph, const RunOptions& options) {
       if (b.connected && !b.back_edge && !b.spec->latched) st.is_source = false;
       if (b.connected) st.has_inputs = true;
     }
+    st.drives_run = !st.has_inputs || node.spec->drives_run;
     try {
       st.stage = node.spec->create(*st.ctx);
       if (!st.stage) throw std::runtime_error("create() returned no stage");
@@ -284,10 +286,11 @@ RunResult run_graph(const Graph& graph, const RunOptions& options) {
       break;
     }
     // Stages fed only by latched or back-edge inputs (a vehicle, an evaluator) run every tick
-    // but do not keep the run alive; the input-less sources do.
+    // but do not keep the run alive; the input-less sources and the stages whose spec says
+    // drives_run (a mission waiting for its vehicle) do.
     bool any_source = false, all_sources_ended = true;
     for (const auto& st : states) {
-      if (st.has_inputs) continue;
+      if (!st.drives_run) continue;
       any_source = true;
       if (!st.ended) all_sources_ended = false;
     }

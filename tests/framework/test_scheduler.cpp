@@ -231,3 +231,17 @@ stages:
   CHECK(timing.find("\"key\": \"work_ms\"") != std::string::npos);
   CHECK(timing.find("\"max\": 0.8") != std::string::npos);  // 0.5 + t at t = 0.3 s (dt 0.1)
 }
+
+TEST_CASE("a stage whose spec drives the run keeps it alive though it has inputs", "[scheduler]") {
+  const Graph g = test::build_text(R"(
+stages:
+  counter: {type: test.counter, params: {start: 5, count: 3}}
+  watch: {type: test.watch, inputs: {in: counter.value}}
+  waiter: {type: test.waiter, inputs: {in: counter.value}, params: {end_tick: 6}}
+)");
+  const RunResult r = run_graph(g);
+  REQUIRE(r.ok);
+  CHECK(r.ticks == 7);  // the counter ended in tick 3; the waiter in tick 6
+  CHECK(r.stop_reason == "all sources ended");
+  CHECK(values_of(r, "watch", "seen").size() == 7);
+}

@@ -69,6 +69,9 @@ struct StageSpec {
   std::function<void(const Params&, PortTypes&)> check;
   /// Creates the stage; called once per graph node before the first tick.
   std::function<std::unique_ptr<Stage>(StageContext&)> create;
+  /// Keeps the run alive until this stage ends its stream, like an input-less source, even when
+  /// it has (latched or back-edge) inputs — e.g. a mission that waits for its vehicle.
+  bool drives_run = false;
 
   template <typename S>
   static StageSpec of(std::string type, std::string doc) {
@@ -114,6 +117,10 @@ struct StageSpec {
   }
   StageSpec& checked_by(std::function<void(const Params&, PortTypes&)> fn) {
     check = std::move(fn);
+    return *this;
+  }
+  StageSpec& drives_the_run() {
+    drives_run = true;
     return *this;
   }
 };

@@ -170,6 +170,18 @@ class Watch final : public Stage {
   }
 };
 
+/// Has a latched input but drives the run: ends its stream at tick `end_tick`.
+class Waiter final : public Stage {
+ public:
+  explicit Waiter(StageContext& ctx) : end_tick_(ctx.params().integer("end_tick")) {}
+  void process(Io& io) override {
+    if (io.tick() >= end_tick_) io.end_of_stream();
+  }
+
+ private:
+  std::int64_t end_tick_;
+};
+
 }  // namespace
 }  // namespace augplan::testkit
 
@@ -220,6 +232,10 @@ AUGPLAN_PLUGIN("augplan_testkit", "0.1.0") {
   registry.add(StageSpec::of<Watch>("test.watch", "Reports a latched value every tick")
                    .latched_input<TestNumber>("in", "value")
                    .output<Metrics>("metrics", "{seen, work_ms}"));
+  registry.add(StageSpec::of<Waiter>("test.waiter", "Latched input, drives the run until end_tick")
+                   .latched_input<TestNumber>("in", "ignored", false)
+                   .param(ParamSpec::integer("end_tick", 5))
+                   .drives_the_run());
   registry.add(StageSpec::of<AllParams>("test.params", "One parameter of every type")
                    .optional_input<TestNumber>("in", "unused")
                    .param(ParamSpec::boolean("enabled", true).describe("a flag"))

@@ -1,0 +1,270 @@
+// eval.planning — one Metrics record per planning trial (paper Sec. V-B: success, collisions
+// with the map and the ground truth, path length).
+#include <spdlog/spdlog.h>
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "augplan/eval_planning/path_evaluation.hpp"
+#include "augplan/messages.hpp"
+#include "augplan/runtime/runner.hpp"
+#include "augplan/stage.hpp"
+
+namespace augplan::evalplan {
+namespace {
+
+bool connected(const PortTypes& t, const char* port) { return t.inputs.count(port) > 0; }
+
+class EvalPlanningStage final : public Stage {
+ public:
+  explicit EvalPlanningStage(StageContext& ctx)
+      : ctx_(ctx), online_(connected(ctx.port_types(), "state")),
+        has_trajectory_(connected(ctx.port_types(), "trajectory")) {
+    const Params& p = ctx.params();
+    opts_.collision_radius = p.real("collision_radius");
+    opts_.goal_tolerance = p.real("tolerance");
+    opts_.check_step = p.real("check_step");
+    sample_dt_ = p.real("sample_dt");
+    stop_on_success_ = p.boolean("stop_on_success");
+    if (p.has("max_time")) max_time_ = p.real("max_time");
+    if (p.has("goal")) {
+      const auto& g = p.get<std::vector<double>>("goal");
+      goal_param_ = Eigen::Vector3d(g[0], g[1], g[2]);
+    }
+    if (p.has("trajectory_file")) file_ = p.str("trajectory_file");
+  }
+
+  void process(Io& io) override {
+    if (auto m = io.input<MapHandle>("map")) map_ = m;
+    if (auto w = io.input<WorldHandle>("world")) world_ = w;
+    if (auto s = io.input<VehicleState>("start")) start_ = s->position;
+    if (auto g = io.input<Goal>("goal")) {
+      goals_[g->id] = g->position;
+      newest_goal_ = g->id;
+    }
+    if (auto r = io.input<Metrics>("report"); r && io.fresh("report")) {
+      if (auto ms = r->value("planning_ms")) planning_ms_[static_cast<int>(r->value("goal_id").value_or(0))] = *ms;
+    }
+    auto path = io.fresh("path") ? io.input<Path>("path") : nullptr;
+    if (path) paths_[path->goal_id] = path;
+    if (online_) return process_online(io);
+    if (auto traj = io.fresh("trajectory") ? io.input<Trajectory>("trajectory") : nullptr) {
+      judge_planned(io, traj->goal_id, traj->status, traj->detail, sample_trajectory(*traj, sample_dt_));
+    } else if (path && !has_trajectory_) {
+      judge_planned(io, path->goal_id, path->status, path->detail, from_path(path->waypoints));
+    }
+  }
+
+  void finish() override {
+    // A path whose trajectory never came (a smoother that emits nothing on failure) is a failed trial.
+    for (const auto& [id, path] : paths_)
+      if (has_trajectory_ && !online_ && !judged_.count(id))
+        ctx_.report(*judge(id, path->status == PlanStatus::Success ? PlanStatus::Failed : path->status,
+                           "no trajectory for this path", {}));
+    if (online_ && !done_ && !flown_.p.empty()) finish_online(nullptr, "not_reached");
+    if (file_ && !csv_.str().empty()) {
+      write_file_atomically(*file_, "goal_id,t,x,y,z\n" + csv_.str());
+      ctx_.log().info("wrote {}", *file_);
+    }
+  }
+
+ private:
+  // --- global planning: judge a planned curve ---
+  void judge_planned(Io& io, int goal_id, PlanStatus status, const std::string& detail, const TimedPoints& curve) {
+    auto rec = judge(goal_id, status, detail, curve);
+    rec->stamp = io.time();
+    io.emit<Metrics>("metrics", std::move(rec));
+  }
+
+  std::shared_ptr<Metrics> judge(int goal_id, PlanStatus status, const std::string& detail, const TimedPoints& curve) {
+    judged_.insert(goal_id);
+    auto rec = std::make_shared<Metrics>();
+    rec->set("goal_id", goal_id);
+    const auto goal = goal_of(goal_id);
+    std::string failure = "none";
+    if (status != PlanStatus::Success) failure = to_string(status);
+    if (!curve.p.empty() && goal) {
+      const Eigen::Vector3d start = start_.value_or(curve.p.front());
+      const PlanningEvalResult r = evaluate_curve(curve, start, *goal, map(), world(), opts_);
+      fill(*rec, r, failure, status == PlanStatus::Success);
+      if (has_trajectory_) rec->set("time_s", r.duration);  // a bare path has no time
+      append_csv(goal_id, curve);
+    } else {
+      rec->set("success", 0.0);
+      if (goal && start_) rec->set("straight_line", (*goal - *start_).norm());
+      if (failure == "none") failure = goal ? "empty" : "no_goal";
+    }
+    add_plan_info(*rec, goal_id);
+    rec->label("mode", has_trajectory_ ? "trajectory" : "path").label("status", to_string(status)).label("failure", failure);
+    if (!detail.empty()) rec->label("detail", detail);
+    log(*rec);
+    return rec;
+  }
+
+  // --- online: accumulate the flown states ---
+  void process_online(Io& io) {
+    if (done_) return;
+    auto s = io.input<VehicleState>("state");
+    if (!s || s == last_state_) return;  // a back edge holds the same packet over several ticks
+    last_state_ = s;
+    if (flown_.p.empty()) t0_ = s->stamp;
+    flown_.t.push_back(s->stamp - t0_);
+    flown_.p.push_back(s->position);
+    const auto goal = goal_of(newest_goal_);
+    if (goal && (s->position - *goal).norm() <= opts_.goal_tolerance) {
+      finish_online(&io, "none");
+      if (stop_on_success_) io.request_stop("goal reached");
+    } else if (max_time_ && flown_.t.back() >= *max_time_) {
+      finish_online(&io, "timeout");
+      io.request_stop("planning trial timed out");
+    }
+  }
+
+  void finish_online(Io* io, const std::string& failure) {
+    done_ = true;
+    auto rec = std::make_shared<Metrics>();
+    rec->set("goal_id", newest_goal_);
+    const auto goal = goal_of(newest_goal_);
+    if (!goal) {
+      rec->set("success", 0.0).label("mode", "online").label("failure", "no_goal");
+    } else {
+      const PlanningEvalResult r =
+          evaluate_curve(flown_, start_.value_or(flown_.p.front()), *goal, map(), world(), opts_);
+      fill(*rec, r, failure, failure == "none");
+      rec->set("time_s", r.duration);
+      rec->label("mode", "online");
+      append_csv(newest_goal_, flown_);
+    }
+    add_plan_info(*rec, newest_goal_);
+    log(*rec);
+    if (io) {
+      rec->stamp = io->time();
+      io->emit<Metrics>("metrics", std::move(rec));
+    } else {
+      ctx_.report(*rec);
+    }
+  }
+
+  // --- shared ---
+  void fill(Metrics& rec, const PlanningEvalResult& r, std::string failure, bool plan_ok) const {
+    if (failure == "none") {
+      if (!r.reached) failure = "not_reached";
+      else if (r.collision_world.value_or(false)) failure = "collision_world";
+      else if (r.collision_map.value_or(false)) failure = "collision_map";
+    }
+    rec.set("success", plan_ok && r.success() ? 1.0 : 0.0)
+        .set("reached", r.reached ? 1.0 : 0.0)
+        .set("final_distance", r.final_distance);
+    if (r.collision_map) rec.set("collision_map", *r.collision_map ? 1.0 : 0.0);
+    if (r.min_clearance_map && std::isfinite(*r.min_clearance_map)) rec.set("min_clearance_map", *r.min_clearance_map);
+    if (r.collision_world) rec.set("collision_world", *r.collision_world ? 1.0 : 0.0);
+    if (r.min_clearance_world) rec.set("min_clearance_world", *r.min_clearance_world);
+    rec.set("path_length", r.path_length).set("straight_line", r.straight_line).set("relative_length", r.relative_length);
+    rec.label("failure", failure);
+  }
+
+  void add_plan_info(Metrics& rec, int goal_id) const {
+    if (auto it = paths_.find(goal_id); it != paths_.end()) {
+      rec.set("rrt_path_length", it->second->length()).label("rrt_status", to_string(it->second->status));
+    }
+    if (auto it = planning_ms_.find(goal_id); it != planning_ms_.end()) rec.set("planning_ms", it->second);
+  }
+
+  std::optional<Eigen::Vector3d> goal_of(int id) const {
+    if (goal_param_) return goal_param_;
+    if (auto it = goals_.find(id); it != goals_.end()) return it->second;
+    return std::nullopt;
+  }
+  const MapQuery* map() const { return map_ && map_->map ? map_->map.get() : nullptr; }
+  const WorldModel* world() const { return world_ && world_->world ? world_->world.get() : nullptr; }
+
+  void append_csv(int goal_id, const TimedPoints& c) {
+    if (!file_) return;
+    char buf[160];
+    for (std::size_t i = 0; i < c.p.size(); ++i) {
+      std::snprintf(buf, sizeof buf, "%d,%.6f,%.6f,%.6f,%.6f\n", goal_id, c.t[i], c.p[i].x(), c.p[i].y(), c.p[i].z());
+      csv_ << buf;
+    }
+  }
+
+  void log(const Metrics& rec) const {
+    std::string failure;
+    for (const auto& [k, v] : rec.labels)
+      if (k == "failure") failure = v;
+    ctx_.log().info("goal {}: success {}, failure {}, length {:.2f} m (x{:.2f} the straight line)",
+                    rec.value("goal_id").value_or(0), rec.value("success").value_or(0), failure,
+                    rec.value("path_length").value_or(0), rec.value("relative_length").value_or(0));
+  }
+
+  StageContext& ctx_;
+  bool online_, has_trajectory_;
+  PlanningEvalOptions opts_;
+  double sample_dt_ = 0.05;
+  bool stop_on_success_ = true;
+  std::optional<double> max_time_;
+  std::optional<Eigen::Vector3d> goal_param_, start_;
+  std::optional<std::string> file_;
+  std::shared_ptr<const MapHandle> map_;
+  std::shared_ptr<const WorldHandle> world_;
+  std::map<int, Eigen::Vector3d> goals_;
+  int newest_goal_ = 0;
+  std::map<int, std::shared_ptr<const Path>> paths_;
+  std::map<int, double> planning_ms_;
+  std::set<int> judged_;
+  // online
+  std::shared_ptr<const VehicleState> last_state_;
+  TimedPoints flown_;
+  double t0_ = 0.0;
+  bool done_ = false;
+  std::ostringstream csv_;
+};
+
+}  // namespace
+
+StageSpec eval_planning_spec() {
+  return StageSpec::of<EvalPlanningStage>(
+             "eval.planning",
+             "Judges planning trials (Fehr, Taubner et al., Sec. V-B): success = goal reached (within "
+             "'tolerance') without collision against the map (unknown counts as collision) or the "
+             "ground-truth world at collision_radius; path length absolute and relative to the straight "
+             "start-goal line; time. Global mode (no 'state'): each Trajectory (sampled every sample_dt) or, "
+             "without a trajectory input, each Path is one trial. Online mode ('state' connected): the flown "
+             "states are accumulated until the goal is reached (then, with stop_on_success, the run stops) or "
+             "max_time passes (failure 'timeout', the run stops); the flight is judged against the newest map. "
+             "One Metrics record per trial; the judged curves go to trajectory_file (CSV goal_id,t,x,y,z).")
+      .latched_input<Goal>("goal", "the trial's goal (by goal_id); overridden by the 'goal' parameter", false)
+      .latched_input<VehicleState>("start", "start of the straight-line reference (else the first point)", false)
+      .optional_input<Trajectory>("trajectory", "global mode: a planned trajectory per trial")
+      .optional_input<Path>("path", "the planner's path: judged when no trajectory input; else its length is reported")
+      .optional_input<Metrics>("report", "the planner's report (planning_ms per goal_id)")
+      .optional_input<VehicleState>("state", "online mode: the flown vehicle state")
+      .latched_input<MapHandle>("map", "the current map (collision_map)", false)
+      .latched_input<WorldHandle>("world", "ground truth (collision_world, min_clearance_world)", false)
+      .output<Metrics>("metrics", "success, reached, collisions, clearances, path_length, relative_length, time_s")
+      .param(ParamSpec::real("collision_radius", 0.4).range(0.0, 100.0).in("m").describe(
+          "in collision when the distance to an obstacle is <= this"))
+      .param(ParamSpec::real("tolerance", 1.0).range(0.0, 1e3).in("m").describe("goal reached within this distance"))
+      .param(ParamSpec::real("sample_dt", 0.05).range(1e-4, 100.0).in("s").describe("trajectory sampling period"))
+      .param(ParamSpec::real("check_step", 0.0).range(0.0, 10.0).in("m").describe(
+          "collision checks along the curve every this; 0 = half the map resolution (0.05 m without a map)"))
+      .param(ParamSpec::reals("goal", {}).make_optional().with_length(3).in("m").describe(
+          "the final goal (online mode with a goal sequence); default: the goal input"))
+      .param(ParamSpec::real("max_time", 0.0).make_optional().range(1e-6, 1e9).in("s").describe(
+          "online mode: failure 'timeout' and stop after this much flown (simulated) time"))
+      .param(ParamSpec::boolean("stop_on_success", true).describe("online mode: stop the run when the goal is reached"))
+      .param(ParamSpec::required("trajectory_file", ParamType::OutputPath).make_optional().describe(
+          "CSV of the judged curves (goal_id,t,x,y,z; t = distance along a bare path), written at the end"))
+      .checked_by([](const Params& p, PortTypes& t) {
+        const bool online = connected(t, "state");
+        if (!online && !connected(t, "trajectory") && !connected(t, "path"))
+          throw std::invalid_argument("eval.planning needs 'trajectory', 'path' or 'state' connected");
+        if (!connected(t, "goal") && !p.has("goal"))
+          throw ParamError("goal", "eval.planning needs the goal: connect input 'goal' or set parameter 'goal'");
+        if (p.has("max_time") && !online) throw ParamError("max_time", "'max_time' needs input 'state' (online mode)");
+      });
+}
+
+}  // namespace augplan::evalplan

@@ -1,0 +1,84 @@
+// augplan explore — intermediate goal selection for the online planner (plan.local_explorer).
+//
+// Next-best-view style with the goal in the reward (cf. Oleynikova et al., "Safe local
+// exploration for replanning in cluttered unknown environments for micro-aerial vehicles",
+// RA-L 2018, intermediate goal selection; Bircher et al., "Receding horizon next-best-view
+// planner", ICRA 2016): candidates are sampled in known free space around the vehicle and scored
+// by progress toward the goal, expected information gain and clearance. World frame, metres,
+// radians. Deterministic for a given Rng state.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "augplan/map_query.hpp"
+#include "augplan/rng.hpp"
+
+namespace augplan::explore {
+
+struct GoalSelectionOptions {
+  double horizon = 2.0;            // m, farthest candidate from the vehicle
+  double min_step = 0.5;           // m, nearest random/direction candidate
+  int n_random = 24;               // random candidates per selection (from the Rng)
+  int n_directions = 8;            // evenly spaced horizontal directions at the horizon
+  double max_climb = 0.5;          // m, largest |dz| of a random candidate
+  double collision_radius = 0.5;   // m; a candidate needs map distance above this
+  double w_progress = 1.0;         // score per metre of progress toward the goal
+  double w_gain = 1.0;             // score per unit of gain (fraction of unobserved view samples)
+  double w_clearance = 0.5;        // score penalty at zero clearance, linear up to clearance_target
+  double clearance_target = 1.0;   // m; from this distance to obstacles on, no penalty
+  double sensor_range = 3.0;       // m, length of the gain rays
+  double hfov = 1.2112585;         // rad, horizontal field of view of the gain frustum (69.4 deg)
+  double vfov = 0.7504915;         // rad, vertical field of view (43 deg)
+  double camera_pitch = 0.0;       // rad, positive = looking down
+  int rays_h = 7;                  // gain rays across the horizontal field of view
+  int rays_v = 3;                  // gain rays across the vertical field of view
+  double ray_step = 0.0;           // m between samples along a gain ray; 0 = 2 map voxels
+};
+
+enum class CandidateKind { Goal, Direct, Direction, Random };
+const char* to_string(CandidateKind k);
+
+/// One scored intermediate goal. `yaw` is the heading the vehicle will have on arrival (yaw
+/// follows the velocity: the direction from the vehicle to the candidate).
+struct Candidate {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  CandidateKind kind = CandidateKind::Random;
+  double yaw = 0.0;        // rad
+  double progress = 0.0;   // m, |vehicle - goal| - |candidate - goal|
+  double gain = 0.0;       // [0, 1], fraction of view samples that are unobserved
+  double clearance = 0.0;  // m, map distance at the candidate
+  double score = 0.0;
+};
+
+struct Selection {
+  /// Valid candidates, best first. When the goal is known free, within the horizon and
+  /// reachable in a straight line, it comes first whatever its score.
+  std::vector<Candidate> ranked;
+  int n_sampled = 0;  // candidates generated (valid or not)
+};
+
+/// What a ray sample sees. Maps built by map.tsdf mark unobserved space near the robot as
+/// (hallucinated) occupied; for those the TSDF weight tells unobserved from a real surface.
+enum class Observation { Free, Obstacle, Unobserved };
+Observation observe(const MapQuery& map, const Eigen::Vector3d& p_world);
+
+/// Fraction of samples along rays of the view frustum at `position` with heading `yaw` that are
+/// unobserved, up to the first real obstacle or `sensor_range`. In [0, 1].
+double information_gain(const MapQuery& map, const Eigen::Vector3d& position, double yaw,
+                        const GoalSelectionOptions& options);
+
+/// True when every point of the segment a-b, sampled at half the map resolution, is known free
+/// with map distance above `radius`.
+bool segment_free(const MapQuery& map, const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius);
+
+/// Samples candidates around `position` (the goal, the direct step toward it, `n_directions`
+/// directions, `n_random` random points from `rng`), keeps those in known free space with
+/// clearance above the collision radius and a straight free line from the vehicle, scores them:
+///   score = w_progress * progress + w_gain * gain
+///           - w_clearance * max(0, 1 - clearance / clearance_target)
+/// and returns them best first (ties broken by sampling order, so results are deterministic).
+Selection select_goals(const MapQuery& map, const Eigen::Vector3d& position, const Eigen::Vector3d& goal,
+                       const GoalSelectionOptions& options, Rng& rng);
+
+}  // namespace augplan::explore

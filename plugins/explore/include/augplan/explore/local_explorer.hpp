@@ -1,0 +1,84 @@
+// augplan explore — the receding-horizon re-planning loop of plan.local_explorer, without the
+// stage plumbing: goal selection, loco trajectories, collision checks and the fallback.
+//
+// World frame, metres, seconds (absolute simulated time for t_start). Deterministic for a given
+// seed; one instance per vehicle, not thread-safe.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "augplan/explore/goal_selection.hpp"
+#include "augplan/map_query.hpp"
+#include "augplan/messages.hpp"
+#include "augplan/rng.hpp"
+#include "augplan/trajectory/local_planning.hpp"
+
+namespace augplan::explore {
+
+struct ExplorerOptions {
+  GoalSelectionOptions selection;
+  /// Loco weights and limits (v_max, a_max, collision_radius). Its collision_radius is the one
+  /// radius of the whole planner: it replaces selection.collision_radius.
+  trajectory::LocoOptions loco;
+  int max_attempts = 4;          // loco plans tried per re-plan, best candidates first
+  double goal_tolerance = 0.3;   // m; within this distance of the goal nothing is planned
+  double check_dt = 0.05;        // s, sampling step of the collision checks
+};
+
+/// Throws std::invalid_argument "<name>: why", <name> being the plan.local_explorer parameter
+/// of the offending field (e.g. "horizon", "n_candidates" for selection.n_random).
+void validate(const ExplorerOptions& options);
+
+enum class ReplanOutcome {
+  Planned,  // a new collision-free trajectory toward the chosen candidate
+  Kept,     // nothing new was safe; the previous trajectory is still collision free
+  Stopped,  // nothing safe at all: a stop trajectory (status NoPath) brings the vehicle to rest
+  Reached,  // within goal_tolerance of the goal: nothing to do
+};
+const char* to_string(ReplanOutcome o);
+
+struct ReplanResult {
+  ReplanOutcome outcome = ReplanOutcome::Stopped;
+  /// The trajectory to send (Planned, Stopped); null when the vehicle should go on as it is.
+  std::shared_ptr<const Trajectory> trajectory;
+  std::optional<Candidate> chosen;  // the accepted candidate (Planned)
+  int n_candidates = 0;             // valid candidates scored
+  int attempts = 0;                 // loco plans tried
+};
+
+class LocalExplorer {
+ public:
+  /// Throws std::invalid_argument for bad options (see validate()).
+  LocalExplorer(ExplorerOptions options, std::uint64_t seed);
+
+  /// One re-plan at absolute time `time` from the vehicle state at that time. Trajectories
+  /// returned start at `time` and carry `goal_id`.
+  ReplanResult replan(const MapQuery& map, double time, const VehicleState& state,
+                      const Eigen::Vector3d& goal, int goal_id);
+
+  /// The trajectory the vehicle is flying (the last one returned), or null.
+  const std::shared_ptr<const Trajectory>& current() const { return current_; }
+  const ExplorerOptions& options() const { return options_; }
+
+ private:
+  ExplorerOptions options_;
+  Rng rng_;
+  std::shared_ptr<const Trajectory> current_;
+};
+
+/// True when the part of `trajectory` from `from_time` (s since its t_start) to its end keeps a
+/// map distance above `radius` at every `dt`; unknown space (no distance) is a collision.
+bool remaining_collision_free(const MapQuery& map, const Trajectory& trajectory, double from_time,
+                              double radius, double dt);
+
+/// A trajectory that brings the vehicle from `state` to rest along its current direction of
+/// travel with deceleration about `a_max` (one quintic segment matching position, velocity and
+/// acceleration; duration 1.5 |v| / a_max, at least 0.25 s, so that the peak deceleration is
+/// a_max when the vehicle is not accelerating). Status NoPath, `detail` says why.
+Trajectory stop_trajectory(const VehicleState& state, double a_max, double t_start);
+
+}  // namespace augplan::explore

@@ -1,0 +1,153 @@
+// The re-planning loop of plan.local_explorer; see local_explorer.hpp.
+#include "augplan/explore/local_explorer.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace augplan::explore {
+namespace {
+
+void require(bool ok, const char* field, const std::string& why) {
+  if (!ok) throw std::invalid_argument(std::string(field) + ": " + why);
+}
+
+}  // namespace
+
+const char* to_string(ReplanOutcome o) {
+  switch (o) {
+    case ReplanOutcome::Planned: return "planned";
+    case ReplanOutcome::Kept: return "kept";
+    case ReplanOutcome::Stopped: return "stopped";
+    case ReplanOutcome::Reached: return "reached";
+  }
+  return "?";
+}
+
+void validate(const ExplorerOptions& o) {
+  const GoalSelectionOptions& s = o.selection;
+  require(s.min_step > 0, "min_step", "must be > 0 m");
+  require(s.horizon > s.min_step, "horizon", "must exceed min_step (" + std::to_string(s.min_step) + " m)");
+  require(s.n_random >= 0, "n_candidates", "must be >= 0");
+  require(s.n_directions >= 0, "n_directions", "must be >= 0");
+  require(s.max_climb >= 0, "max_climb", "must be >= 0 m");
+  require(s.sensor_range > 0, "sensor_range", "must be > 0 m");
+  require(s.hfov > 0 && s.hfov < 2 * 3.14159265358979323846, "hfov_deg", "must be in (0, 360) deg");
+  require(s.vfov > 0 && s.vfov < 3.14159265358979323846, "vfov_deg", "must be in (0, 180) deg");
+  require(s.rays_h >= 1, "gain_rays_h", "must be >= 1");
+  require(s.rays_v >= 1, "gain_rays_v", "must be >= 1");
+  require(s.ray_step >= 0, "ray_step", "must be >= 0 m");
+  require(s.clearance_target >= 0, "clearance_target", "must be >= 0 m");
+  require(o.loco.collision_radius > 0, "collision_radius", "must be > 0 m");
+  require(o.loco.v_max > 0, "v_max", "must be > 0 m/s");
+  require(o.loco.a_max > 0, "a_max", "must be > 0 m/s^2");
+  require(o.max_attempts >= 1, "max_attempts", "must be >= 1");
+  require(o.goal_tolerance >= 0, "goal_tolerance", "must be >= 0 m");
+  require(o.check_dt > 0, "check_dt", "must be > 0 s");
+}
+
+LocalExplorer::LocalExplorer(ExplorerOptions options, std::uint64_t seed) : options_(std::move(options)), rng_(seed) {
+  options_.selection.collision_radius = options_.loco.collision_radius;
+  validate(options_);
+}
+
+ReplanResult LocalExplorer::replan(const MapQuery& map, double time, const VehicleState& state,
+                                   const Eigen::Vector3d& goal, int goal_id) {
+  ReplanResult out;
+  if ((goal - state.position).norm() <= options_.goal_tolerance) {
+    out.outcome = ReplanOutcome::Reached;
+    return out;
+  }
+  const double radius = options_.loco.collision_radius;
+  const Selection sel = select_goals(map, state.position, goal, options_.selection, rng_);
+  out.n_candidates = static_cast<int>(sel.ranked.size());
+
+  for (const Candidate& c : sel.ranked) {
+    if (out.attempts >= options_.max_attempts) break;
+    ++out.attempts;
+    trajectory::LocalPlanRequest req;
+    req.start_position = state.position;
+    req.start_velocity = state.velocity;
+    req.start_acceleration = state.acceleration;
+    req.goal_position = c.position;
+    req.num_segments = 3;
+    trajectory::LocalPlanResult plan = trajectory::plan_local_trajectory(map, req, options_.loco);
+    if (plan.status != PlanStatus::Success || plan.segments.empty()) continue;
+    // Loco only softens collisions; the hard check (unknown = occupied) decides.
+    if (!trajectory::check_trajectory(map, plan.segments, radius, true, options_.check_dt).collision_free) continue;
+    auto traj = std::make_shared<Trajectory>();
+    traj->stamp = time;
+    traj->t_start = time;
+    traj->segments = std::move(plan.segments);
+    traj->status = PlanStatus::Success;
+    traj->goal_id = goal_id;
+    traj->detail = std::string("toward ") + to_string(c.kind) + " candidate";
+    current_ = traj;
+    out.outcome = ReplanOutcome::Planned;
+    out.trajectory = std::move(traj);
+    out.chosen = c;
+    return out;
+  }
+
+  // Fallback 1: the trajectory being flown, if what is left of it is still safe in this map.
+  if (current_ && current_->status == PlanStatus::Success &&
+      remaining_collision_free(map, *current_, time - current_->t_start, radius, options_.check_dt)) {
+    out.outcome = ReplanOutcome::Kept;
+    return out;
+  }
+  // Fallback 2: brake to rest. A stop already being flown is not sent again.
+  out.outcome = ReplanOutcome::Stopped;
+  if (current_ && current_->status == PlanStatus::NoPath) return out;
+  auto stop = std::make_shared<Trajectory>(stop_trajectory(state, options_.loco.a_max, time));
+  stop->goal_id = goal_id;
+  current_ = stop;
+  out.trajectory = std::move(stop);
+  return out;
+}
+
+bool remaining_collision_free(const MapQuery& map, const Trajectory& trajectory, double from_time,
+                              double radius, double dt) {
+  if (trajectory.empty()) return false;
+  const double T = trajectory.duration();
+  for (double t = std::max(0.0, from_time);; t += dt) {
+    const double tc = std::min(t, T);
+    const auto d = map.distance(trajectory.evaluate(tc, 0));
+    if (!d || !(d->distance > radius)) return false;
+    if (tc >= T) return true;
+  }
+}
+
+Trajectory stop_trajectory(const VehicleState& s, double a_max, double t_start) {
+  const double T = std::max(0.25, 1.5 * s.velocity.norm() / a_max);
+  // Quintic with p, v, a at both ends and rest at p0 + v0 T / 2. For a0 = 0 this is
+  // v(t) = v0 (1 - 3 u^2 + 2 u^3), u = t / T, whose peak deceleration is 1.5 |v0| / T = a_max.
+  Eigen::Matrix<double, 6, 6> A = Eigen::Matrix<double, 6, 6>::Zero();
+  A(0, 0) = 1;
+  A(1, 1) = 1;
+  A(2, 2) = 2;
+  for (int k = 0; k < 6; ++k) {
+    A(3, k) = std::pow(T, k);
+    if (k >= 1) A(4, k) = k * std::pow(T, k - 1);
+    if (k >= 2) A(5, k) = k * (k - 1) * std::pow(T, k - 2);
+  }
+  Eigen::Matrix<double, 6, 3> b = Eigen::Matrix<double, 6, 3>::Zero();
+  b.row(0) = s.position.transpose();
+  b.row(1) = s.velocity.transpose();
+  b.row(2) = s.acceleration.transpose();
+  b.row(3) = (s.position + 0.5 * T * s.velocity).transpose();
+  const Eigen::Matrix<double, 6, 3> c = A.partialPivLu().solve(b);
+
+  Trajectory traj;
+  traj.stamp = t_start;
+  traj.t_start = t_start;
+  PolynomialSegment seg;
+  seg.duration = T;
+  seg.coefficients = c.transpose();
+  traj.segments = {seg};
+  traj.status = PlanStatus::NoPath;
+  traj.detail = "no safe trajectory: stopping";
+  return traj;
+}
+
+}  // namespace augplan::explore

@@ -1,0 +1,16 @@
+augplan_add_test(test_eval_planning LABEL eval_planning
+  SOURCES test_path_evaluation.cpp
+  LIBS augplan_eval_planning_lib)
+# The pipeline tests run mission -> RRT* -> eval.planning through the built plugins.
+if(TARGET augplan_rrt)
+  augplan_add_test(test_eval_planning_stages LABEL eval_planning
+    SOURCES test_stages.cpp)
+  add_dependencies(test_eval_planning_stages augplan_eval_planning augplan_rrt)
+endif()
+# End to end through the draft pipelines: needs the simulator, vehicles and maps families.
+if(TARGET augplan_rrt AND TARGET augplan_sim AND TARGET augplan_motion AND TARGET augplan_maps)
+  augplan_add_test(test_eval_planning_global LABEL eval_planning
+    SOURCES test_global_pipeline.cpp)
+  add_dependencies(test_eval_planning_global augplan_eval_planning augplan_rrt augplan_sim augplan_motion
+                   augplan_maps)
+endif()
