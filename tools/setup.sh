@@ -24,6 +24,7 @@ PACKAGES=(
   libnlopt-cxx-dev libceres-dev libtbb-dev
   catch2 libbenchmark-dev clang libclang-rt-14-dev
   python3-numpy python3-torch python3-onnx
+  slurm-wlm munge
 )
 
 missing=()

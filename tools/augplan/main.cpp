@@ -1,4 +1,5 @@
-// augplan — command-line front end: run, validate, plugins, inspect, graph, config.
+// augplan — command-line front end: run, validate, plugins, inspect, graph, config, and the
+// sweep tools (sweep, run-cell, collect; tools/sweep).
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
@@ -6,6 +7,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "sweep_cli.hpp"
 
 int main(int argc, char** argv) {
   using namespace augplan::cli;
@@ -65,6 +67,8 @@ int main(int argc, char** argv) {
   add_common(config);
   add_pipeline(config);
 
+  auto sweeps = augplan::sweep::add_sweep_commands(app, common.plugin_paths, common.log_level);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -78,5 +82,8 @@ int main(int argc, char** argv) {
   if (inspect->parsed()) return cmd_inspect(common, type);
   if (graph->parsed()) return cmd_graph(common, pipe);
   if (config->parsed()) return cmd_config(common, pipe);
+  bool handled = false;
+  const int code = augplan::sweep::run_sweep_commands(*sweeps, argc, argv, handled);
+  if (handled) return code;
   return 1;
 }

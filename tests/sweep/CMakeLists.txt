@@ -1,0 +1,10 @@
+# augplan sweep: grammar and expansion in-process; the CLI (local backend, resume, crashes,
+# timeouts, collect) as separate processes; the Slurm path end to end (skipped without Slurm
+# outside CI).
+augplan_add_test(test_sweep_grid LABEL sweep SOURCES test_sweep_grid.cpp LIBS augplan_sweep)
+if(TARGET augplan_collect)
+  augplan_add_test(test_sweep_cli LABEL sweep SOURCES test_sweep_cli.cpp)
+  add_dependencies(test_sweep_cli augplan_cli augplan_collect augplan_testkit augplan_core)
+  add_test(NAME sweep_slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh ${CMAKE_BINARY_DIR})
+  set_tests_properties(sweep_slurm PROPERTIES LABELS sweep SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()

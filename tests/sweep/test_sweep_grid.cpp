@@ -1,0 +1,152 @@
+// Sweep grammar, sweep files, expansion order, indices and seeds (in-process).
+#include <catch2/catch.hpp>
+
+#include "augplan_test_support.hpp"
+#include "grid.hpp"
+#include "sweep_dir.hpp"
+
+using namespace augplan;
+using namespace augplan::sweep;
+namespace fs = std::filesystem;
+
+namespace {
+const fs::path kTiny = AUGPLAN_SOURCE_DIR "/tests/sweep/pipelines/tiny.yaml";
+
+std::string grid_error(const std::vector<std::string>& args, bool multirun = true) {
+  Grid g;
+  try {
+    add_cli_arguments(g, args, multirun, 2);
+  } catch (const GridError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST_CASE("values split at top-level commas only", "[sweep][grid]") {
+  CHECK(split_top_level("a,b,c") == std::vector<std::string>{"a", "b", "c"});
+  CHECK(split_top_level("[1,2,1],[0,0,0]") == std::vector<std::string>{"[1,2,1]", "[0,0,0]"});
+  CHECK(split_top_level("{a: 1, b: [2,3]},{a: 2}") == std::vector<std::string>{"{a: 1, b: [2,3]}", "{a: 2}"});
+  CHECK(split_top_level("'a,b',\"c,\\\"d\",e") == std::vector<std::string>{"'a,b'", "\"c,\\\"d\"", "e"});
+  CHECK(split_top_level("0.25") == std::vector<std::string>{"0.25"});
+  CHECK(split_top_level("") == std::vector<std::string>{""});
+  CHECK_THROWS_WITH(split_top_level("[1,2"), "missing ']'");
+  CHECK_THROWS_WITH(split_top_level("1,2]"), "unbalanced ']' at position 4");
+  CHECK_THROWS_WITH(split_top_level("[1,2)"), "unbalanced ')' at position 5");
+  CHECK_THROWS_WITH(split_top_level("a,,b"), "empty value at position 3");
+  CHECK_THROWS_WITH(split_top_level("a,"), "empty value at the end");
+  CHECK_THROWS_WITH(split_top_level("'a,b"), "unterminated ' quote");
+}
+
+TEST_CASE("command-line sweep arguments: axes, fixed values and errors naming the argument", "[sweep][grid]") {
+  Grid g;
+  add_cli_arguments(g, {"noise.params.sigma=0,0.5", "counter.params.count=3", "+clock.duration=2", "x.start=[1,2,1],[3,4,5]"},
+                    true, 2);
+  REQUIRE(g.axes.size() == 2);
+  CHECK(g.axes[0].key == "noise.params.sigma");
+  CHECK(g.axes[0].values == std::vector<std::string>{"0", "0.5"});
+  CHECK(g.axes[1].values == std::vector<std::string>{"[1,2,1]", "[3,4,5]"});
+  CHECK(g.fixed == std::vector<std::string>{"counter.params.count=3", "+clock.duration=2"});
+
+  CHECK(grid_error({"a=1", "b=[1,2"}) == "argument 3 'b=[1,2': missing ']'");
+  CHECK(grid_error({"a=1,,2"}) == "argument 2 'a=1,,2': empty value at position 3");
+  CHECK(grid_error({"novalue"}) == "argument 2 'novalue': expected key=value or key=v1,v2,...");
+  CHECK(grid_error({"a=1,1"}) == "argument 2 'a=1,1': a value is listed twice");
+  CHECK(grid_error({"a=1,2", "a=3"}) == "sweep arguments: key 'a' is given twice");
+  CHECK_THAT(grid_error({"a=1,2"}, false), Catch::StartsWith("argument 2 'a=1,2': several values need -m (multirun)"));
+  CHECK_THAT(grid_error({"a=1,2"}, false), Catch::Contains("a=[1,2]"));
+  // A list value without -m is one value, not a sweep.
+  CHECK(grid_error({"a=[1,2]"}, false).empty());
+}
+
+TEST_CASE("expansion: cartesian product, last key fastest, trials innermost - seeds by trial", "[sweep][grid]") {
+  Grid g;
+  g.axes = {{"a", {"a0", "a1"}}, {"b", {"b0", "b1", "b2"}}};
+  g.trials = 2;
+  g.seed = 100;
+  const std::vector<Cell> cells = expand(g);
+  REQUIRE(cells.size() == 12);
+  for (int i = 0; i < 12; ++i) {
+    CHECK(cells[i].index == i);
+    CHECK(cells[i].trial == i % 2);
+    CHECK(cells[i].seed == 100 + i % 2);  // same trial -> same seed in every grid point
+  }
+  CHECK(cells[0].values == std::vector<std::string>{"a0", "b0"});
+  CHECK(cells[1].values == std::vector<std::string>{"a0", "b0"});
+  CHECK(cells[2].values == std::vector<std::string>{"a0", "b1"});
+  CHECK(cells[7].values == std::vector<std::string>{"a1", "b0"});
+  CHECK(cells[11].values == std::vector<std::string>{"a1", "b2"});
+  g.fixed = {"c=1"};
+  CHECK(cells[7].overrides(g) == std::vector<std::string>{"c=1", "a=a1", "b=b0", "++seed=101"});
+  // No axes: one cell per trial.
+  Grid single;
+  single.trials = 3;
+  CHECK(expand(single).size() == 3);
+}
+
+TEST_CASE("the base seed defaults to the pipeline's - seed cannot be swept", "[sweep][grid]") {
+  Grid g;
+  g.pipeline = kTiny;
+  resolve_seed(g);
+  CHECK(g.seed == 5);
+  Grid h;
+  h.pipeline = kTiny;
+  add_cli_arguments(h, {"seed=1,2"}, true);
+  CHECK_THROWS_WITH(resolve_seed(h), Catch::Contains("'seed' cannot be swept: use --trials"));
+}
+
+TEST_CASE("sweep files: grid, trials, seed, overrides - unknown keys name file and line", "[sweep][grid]") {
+  const fs::path d = test::temp_dir("sweep_file");
+  fs::copy_file(kTiny, d / "tiny.yaml");
+  const fs::path ok = test::write_file(d / "ok.yaml", R"(pipeline: tiny.yaml
+grid:
+  noise.params.sigma: [0, 0.5]
+  counter.params.start: [[1, 2], "x,y"]
+  counter.params.step: 2
+trials: 3
+seed: 40
+overrides: [counter.params.count=2]
+)");
+  const Grid g = load_sweep_file(ok);
+  CHECK(g.pipeline == d / "tiny.yaml");
+  REQUIRE(g.axes.size() == 2);
+  CHECK(g.axes[1].values == std::vector<std::string>{"[1, 2]", "\"x,y\""});
+  CHECK(g.fixed == std::vector<std::string>{"counter.params.count=2", "counter.params.step=2"});
+  CHECK(g.trials == 3);
+  CHECK(g.seed == 40);
+  CHECK(expand(g).size() == 12);
+
+  const fs::path bad = test::write_file(d / "bad.yaml", "pipeline: tiny.yaml\ngrid: {a: [1, 2]}\ntrails: 3\n");
+  CHECK_THROWS_WITH(load_sweep_file(bad), (d / "bad.yaml").string() + ":3:1: unknown key 'trails' (did you mean "
+                                                                      "'trials'?); a sweep file has pipeline, grid, "
+                                                                      "trials, seed, overrides, description");
+  const fs::path bad_trials = test::write_file(d / "bad2.yaml", "pipeline: tiny.yaml\ntrials: 0\n");
+  CHECK_THROWS_WITH(load_sweep_file(bad_trials), Catch::EndsWith("bad2.yaml:2:9: 'trials' must be at least 1"));
+  const fs::path bad_grid = test::write_file(d / "bad3.yaml", "pipeline: tiny.yaml\ngrid:\n  a: []\n");
+  CHECK_THROWS_WITH(load_sweep_file(bad_grid), Catch::EndsWith("bad3.yaml:3:3: grid key 'a': no values"));
+  const fs::path missing = test::write_file(d / "bad4.yaml", "pipeline: nope.yaml\n");
+  CHECK_THROWS_WITH(load_sweep_file(missing), Catch::Contains("bad4.yaml:1:11: pipeline '"));
+}
+
+TEST_CASE("sweep.json round trip - same_cells ignores the run settings but not the grid", "[sweep][grid]") {
+  SweepSpec a;
+  a.grid.pipeline = kTiny;
+  a.grid.axes = {{"noise.params.sigma", {"0", "1"}}};
+  a.grid.trials = 2;
+  a.grid.seed = 3;
+  a.cells = 4;
+  a.run.timeout_s = 5;
+  a.run.max_ticks = 10;
+  const SweepSpec b = sweep_from_json(to_json(a));
+  CHECK(to_json(b) == to_json(a));
+  SweepSpec c = b;
+  c.run.timeout_s = 9;
+  c.run.threads = 2;
+  c.command = "other";
+  CHECK(same_cells(a, c));
+  c.grid.trials = 3;
+  CHECK_FALSE(same_cells(a, c));
+  SweepSpec d = b;
+  d.run.max_ticks = 11;  // changes the results
+  CHECK_FALSE(same_cells(a, d));
+}

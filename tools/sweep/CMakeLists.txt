@@ -1,0 +1,18 @@
+# augplan sweep: grids of runs on a local process pool or Slurm (linked into the augplan CLI),
+# and augplan-collect (tables and OpenCV plots; a separate program so that the CLI stays free of
+# OpenCV and starts fast).
+add_library(augplan_sweep STATIC grid.cpp sweep_dir.cpp run_cell.cpp local_backend.cpp slurm_backend.cpp sweep_cli.cpp)
+target_include_directories(augplan_sweep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(augplan_sweep PUBLIC augplan nlohmann_json::nlohmann_json CLI11::CLI11 PRIVATE spdlog::spdlog)
+
+find_package(OpenCV QUIET COMPONENTS core imgproc imgcodecs)
+if(OpenCV_FOUND)
+  add_executable(augplan_collect collect_main.cpp collect.cpp plots.cpp)
+  set_target_properties(augplan_collect PROPERTIES OUTPUT_NAME augplan-collect
+    INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+  target_link_libraries(augplan_collect PRIVATE augplan_sweep ${OpenCV_LIBS})
+  target_include_directories(augplan_collect PRIVATE ${OpenCV_INCLUDE_DIRS})
+  install(TARGETS augplan_collect RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+else()
+  message(STATUS "OpenCV not found: augplan-collect (augplan collect) is not built")
+endif()

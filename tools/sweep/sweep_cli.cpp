@@ -1,0 +1,281 @@
+#include "sweep_cli.hpp"
+
+#include <unistd.h>
+
+#include <cstring>
+#include <iostream>
+#include <set>
+
+#include "augplan/runtime/graph.hpp"
+#include "augplan/runtime/pipeline_loader.hpp"
+#include "augplan/runtime/plugin_registry.hpp"
+#include "grid.hpp"
+#include "local_backend.hpp"
+#include "run_cell.hpp"
+#include "slurm_backend.hpp"
+#include "sweep_dir.hpp"
+
+namespace augplan::sweep {
+namespace fs = std::filesystem;
+
+struct SweepCommands {
+  CLI::App* sweep = nullptr;
+  CLI::App* run_cell = nullptr;
+  CLI::App* collect = nullptr;
+  std::vector<fs::path>* plugin_paths = nullptr;
+  std::string* log_level = nullptr;
+  // sweep
+  std::vector<std::string> args;
+  bool multirun = false;
+  std::optional<fs::path> sweep_file;
+  std::optional<int> trials;
+  std::optional<long long> seed;
+  fs::path out;
+  std::string backend = "local";
+  int jobs = 0;
+  double timeout_s = 0;
+  std::optional<long long> ticks;
+  int threads = 1;
+  bool no_retry_failed = false;
+  int cells_per_task = 1;
+  std::vector<std::string> slurm_args;
+  bool dry_run = false;
+  std::optional<fs::path> status_dir;
+  double wait_s = 0;
+  double progress_interval_s = 10;
+  // run-cell
+  fs::path cell_dir_arg;
+  int cell = -1;
+  RunCellOptions cell_opts;
+};
+
+namespace {
+
+fs::path self_exe() { return fs::read_symlink("/proc/self/exe"); }
+
+std::string joined_command(int argc, char** argv) {
+  std::string s;
+  for (int i = 0; i < argc; ++i) s += (i ? " " : "") + std::string(argv[i]);
+  return s;
+}
+
+// Every distinct parameter combination must resolve and validate before anything runs.
+bool validate_cells(const SweepSpec& spec, const std::vector<Cell>& cells, const fs::path& dir) {
+  PluginRegistry registry;
+  try {
+    registry.load_search_path(PluginRegistry::search_path(spec.run.plugin_paths));
+  } catch (const PluginError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return false;
+  }
+  int errors = 0;
+  for (const auto& c : cells) {
+    if (c.trial != 0) continue;  // trials differ only in the seed
+    try {
+      BuildOptions opts;
+      opts.output_dir = cell_dir(dir, c.index);
+      (void)build_graph(load_pipeline(spec.grid.pipeline, c.overrides(spec.grid)), spec.grid.pipeline, registry, opts);
+    } catch (const ConfigError& e) {
+      std::string what;
+      for (std::size_t a = 0; a < spec.grid.axes.size(); ++a)
+        what += (a ? " " : "") + spec.grid.axes[a].key + "=" + c.values[a];
+      for (const auto& d : e.diagnostics()) std::cerr << "cell " << c.index << " (" << what << "): " << d.str() << "\n";
+      if (++errors >= 5) break;
+    } catch (const PluginError& e) {
+      std::cerr << "error: " << e.what() << "\n";
+      return false;
+    }
+  }
+  if (errors) std::cerr << "the sweep is invalid; nothing was run\n";
+  return errors == 0;
+}
+
+int cmd_sweep(const SweepCommands& o, int argc, char** argv) {
+  if (o.status_dir) return sweep_status(*o.status_dir, o.wait_s);
+  if (o.backend != "local" && o.backend != "slurm") {
+    std::cerr << "error: --backend must be local or slurm\n";
+    return 2;
+  }
+  Grid grid;
+  std::vector<std::string> overrides = o.args;
+  int offset = 1;
+  try {
+    if (o.sweep_file) {
+      grid = load_sweep_file(*o.sweep_file);
+    } else {
+      if (overrides.empty()) {
+        std::cerr << "error: give a pipeline (augplan sweep P.yaml -m key=a,b ...), --sweep FILE or --status DIR\n";
+        return 2;
+      }
+      grid.pipeline = fs::absolute(overrides.front()).lexically_normal();
+      if (!fs::exists(grid.pipeline)) {
+        std::cerr << "error: pipeline " << overrides.front() << " not found\n";
+        return 2;
+      }
+      overrides.erase(overrides.begin());
+      offset = 2;
+    }
+    add_cli_arguments(grid, overrides, o.multirun || o.sweep_file.has_value(), offset);
+    if (o.trials) grid.trials = *o.trials;
+    if (o.seed) {
+      grid.seed = *o.seed;
+      grid.seed_given = true;
+    }
+    resolve_seed(grid);
+  } catch (const GridError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  }
+  if (o.out.empty()) {
+    std::cerr << "error: --out DIR is required\n";
+    return 2;
+  }
+  std::vector<Cell> cells;
+  try {
+    cells = expand(grid);
+  } catch (const GridError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  }
+  const fs::path dir = fs::absolute(o.out).lexically_normal();
+  SweepSpec spec;
+  spec.grid = grid;
+  spec.cells = static_cast<int>(cells.size());
+  spec.command = joined_command(argc, argv);
+  spec.run.max_ticks = o.ticks;
+  spec.run.threads = o.threads;
+  spec.run.timeout_s = o.timeout_s;
+  for (const auto& p : *o.plugin_paths) spec.run.plugin_paths.push_back(fs::absolute(p));
+
+  if (fs::exists(dir / "sweep.json")) {
+    SweepSpec old;
+    try {
+      old = read_sweep(dir);
+    } catch (const std::exception& e) {
+      std::cerr << "error: " << e.what() << "\n";
+      return 2;
+    }
+    if (!same_cells(old, spec)) {
+      std::cerr << "error: " << dir.string() << " holds a different sweep (" << old.command
+                << "); resume it with the same pipeline, overrides, trials, seed and --ticks, or use another --out\n";
+      return 2;
+    }
+  }
+  if (!validate_cells(spec, cells, dir)) return 2;
+  try {
+    fs::create_directories(dir);
+    write_sweep(dir, spec, cells);  // same cells: rewriting keeps them, updates timeout/threads
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  }
+  if (o.backend == "slurm") {
+    SlurmOptions so;
+    so.array_limit = o.jobs;
+    so.cells_per_task = o.cells_per_task;
+    so.sbatch_args = o.slurm_args;
+    so.dry_run = o.dry_run;
+    so.retry_failed = !o.no_retry_failed;
+    so.self_exe = self_exe();
+    return submit_slurm(dir, spec, cells, so);
+  }
+  if (o.dry_run) {
+    std::cout << "wrote " << (dir / "cells.jsonl").string() << " (" << cells.size() << " cells)\n";
+    return 0;
+  }
+  LocalOptions lo;
+  lo.jobs = o.jobs;
+  lo.retry_failed = !o.no_retry_failed;
+  lo.progress_interval_s = o.progress_interval_s;
+  lo.self_exe = self_exe();
+  return run_local(dir, spec, cells, lo);
+}
+
+int cmd_collect(const SweepCommands& o) {
+  const fs::path exe = self_exe().parent_path() / "augplan-collect";
+  std::vector<std::string> args = o.collect->remaining();
+  std::vector<char*> argv;
+  std::string name = "augplan-collect";
+  argv.push_back(name.data());
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  ::execv(exe.c_str(), argv.data());
+  std::cerr << "error: cannot run " << exe.string() << " (" << std::strerror(errno)
+            << "); it is built with the sweep tools (tools/sweep)\n";
+  return 3;
+}
+
+}  // namespace
+
+std::shared_ptr<SweepCommands> add_sweep_commands(CLI::App& app, std::vector<fs::path>& plugin_paths,
+                                                  std::string& log_level) {
+  auto c = std::make_shared<SweepCommands>();
+  c->plugin_paths = &plugin_paths;
+  c->log_level = &log_level;
+  auto add_common = [&](CLI::App* sub) {
+    sub->add_option("--plugin-path", plugin_paths, "folder or .so to search for plugins first (repeatable)");
+    sub->add_option("--log-level", log_level, "trace, debug, info, warn, error, off")
+        ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
+  };
+
+  auto* s = app.add_subcommand("sweep", "run a pipeline over a parameter grid x trials (local pool or Slurm)");
+  c->sweep = s;
+  add_common(s);
+  s->add_option("args", c->args,
+                "pipeline YAML, then overrides; with -m, key=v1,v2,... sweeps key (commas inside [..], "
+                "{..} or quotes do not split)");
+  s->add_flag("-m,--multirun", c->multirun, "expand comma-separated values into a grid (Hydra's -m)");
+  s->add_option("--sweep", c->sweep_file, "sweep YAML {pipeline, grid, trials, seed, overrides}")->check(CLI::ExistingFile);
+  s->add_option("--trials", c->trials, "random trials per grid point (seeds base+0 .. base+N-1)")->check(CLI::PositiveNumber);
+  s->add_option("--seed", c->seed, "base seed (default: the pipeline's seed)")->check(CLI::NonNegativeNumber);
+  s->add_option("--out", c->out, "sweep folder (cells.jsonl, sweep.json, one folder per cell)");
+  s->add_option("--backend", c->backend, "local (process pool) or slurm (one job array)")
+      ->check(CLI::IsMember({"local", "slurm"}));
+  s->add_option("--jobs", c->jobs, "cells at once (local: default = cores; slurm: the array's %K limit)")
+      ->check(CLI::PositiveNumber);
+  s->add_option("--timeout", c->timeout_s, "per-cell wall-clock limit in s (the cell is killed and FAILED)")
+      ->check(CLI::NonNegativeNumber);
+  s->add_option("--ticks", c->ticks, "stop each run after this many ticks")->check(CLI::PositiveNumber);
+  s->add_option("--threads", c->threads, "worker threads per cell (augplan run --threads)")->check(CLI::Range(1, 256));
+  s->add_flag("--no-retry-failed", c->no_retry_failed, "on resume, leave FAILED cells as they are");
+  s->add_option("--cells-per-task", c->cells_per_task, "slurm: cells run one after another by each array task")
+      ->check(CLI::PositiveNumber);
+  s->add_option("--slurm-arg", c->slurm_args,
+                "slurm: extra #SBATCH line, e.g. --slurm-arg=--partition=gpu --slurm-arg=--time=00:30:00")
+      ->allow_extra_args(false);
+  s->add_flag("--dry-run", c->dry_run, "write cells.jsonl (and the sbatch script) without running anything");
+  s->add_option("--status", c->status_dir, "report the progress of the sweep in this folder");
+  s->add_option("--wait", c->wait_s, "with --status: poll until no cell is left to run, at most this many s");
+  s->add_option("--progress-interval", c->progress_interval_s, "s between progress lines when stderr is not a terminal")
+      ->check(CLI::PositiveNumber);
+
+  auto* r = app.add_subcommand("run-cell", "run one cell of a sweep folder (used by the sweep backends)");
+  c->run_cell = r;
+  add_common(r);
+  r->add_option("dir", c->cell_dir_arg, "sweep folder")->required();
+  r->add_option("--cell", c->cell, "cell index (cells.jsonl)")->required()->check(CLI::NonNegativeNumber);
+  r->add_flag("--force", c->cell_opts.force, "run even when the cell is DONE");
+  r->add_flag("--skip-failed", c->cell_opts.skip_failed, "leave a FAILED cell as it is");
+  r->add_flag("--quiet", c->cell_opts.quiet, "print nothing on success");
+
+  auto* col = app.add_subcommand("collect", "tables and plots of a sweep folder (runs augplan-collect; --help there)");
+  col->prefix_command();
+  col->set_help_flag();
+  c->collect = col;
+  return c;
+}
+
+int run_sweep_commands(const SweepCommands& c, int argc, char** argv, bool& handled) {
+  handled = true;
+  if (c.sweep->parsed()) return cmd_sweep(c, argc, argv);
+  if (c.run_cell->parsed()) {
+    RunCellOptions opts = c.cell_opts;
+    opts.log_level = *c.log_level;
+    return run_cell(c.cell_dir_arg, c.cell, opts);
+  }
+  if (c.collect->parsed()) return cmd_collect(c);
+  handled = false;
+  return 0;
+}
+
+}  // namespace augplan::sweep
