@@ -1,0 +1,37 @@
+# Map quality (the paper's Table III): fly the four_rooms tour at 4 Hz, integrate the selected
+# sensor variant into a 10 cm TSDF/ESDF and, side by side from the same frames, the ideal depth
+# into a reference map (the paper's "map obtained from ground truth"). eval.map labels voxels
+# with the reference map (free / occupied / unobserved) and measures distances against the
+# world's exact geometry: false positives, false negatives, coverage, RMSE.
+#   augplan run pipelines/paper/map_quality.yaml vars.sensor=augmented
+description: Table III — map from one sensor variant vs the map from ground-truth depth
+vars: {sensor: sparse, layout: four_rooms, voxel: 0.1}
+include:
+  - ../../configs/flights/four_rooms_tour.yaml
+  - ../../configs/sensors/${sensor}.yaml
+clock: {dt: 0.25}
+seed: 11
+stages:
+  world:
+    type: sim.indoor_world
+    params: {layout: "${layout}", seed: 0}
+  vehicle:
+    type: sim.path_follower
+    params: {waypoints: "${four_rooms_tour}", speed: 0.6, yaw: travel, camera_pitch: 10}
+  camera:
+    type: sim.rgbd_camera
+    inputs: {world: world.world, pose: vehicle.camera_pose}
+    params: {width: 320, height: 240, hfov_deg: 69.4, max_depth: 40.0}
+  map:
+    type: map.tsdf
+    params: {voxel_size: "${voxel}", max_ray_length: 6.0, occupied_sphere_radius: 0.0,
+             update_esdf_every: 4, save: "map_${sensor}.augmap", slice_png: "slice_${sensor}.png"}
+  reference_map:
+    type: map.tsdf
+    inputs: {depth: camera.depth, info: camera.info, pose: camera.pose}
+    params: {voxel_size: "${voxel}", max_ray_length: 6.0, occupied_sphere_radius: 0.0,
+             update_esdf_every: 4}
+  quality:
+    type: eval.map
+    inputs: {map: map.map, world: world.world, reference: reference_map.map}
+    params: {resolution: "${voxel}"}

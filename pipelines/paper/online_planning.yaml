@@ -1,0 +1,50 @@
+# Online planning in unknown space (the paper's simulation study, Table II top): the closed loop
+#   world -> camera -> sensor variant (sparsify -> complete) -> TSDF/ESDF -> plan.local_explorer -> sim.mav
+# at 4 Hz on the embedded four_rooms world, with back edges from the planner into the MAV and from
+# the MAV into the mission. Nothing is known at the start. eval.planning judges the flight against the map and the world's
+# exact geometry and stops the run on success or after max_time. One run is one trial: ordered
+# pair `pair` (0..41) of the 7 waypoints of configs/missions/four_rooms_waypoints.yaml.
+#   augplan run pipelines/paper/online_planning.yaml vars.sensor=sparse vars.pair=17
+# sensor: ground_truth, raw, raw_10m, sparse, augmented, augmented_nearest, augmented_ip_basic.
+# Algorithm and parameters: docs/online-planning.md; sensor variants: configs/sensors/README.md.
+description: Table II (top) — one online trial in four_rooms, one sensor variant, one waypoint pair
+vars:
+  sensor: augmented
+  pair: 2              # waypoint 0 (room A) -> waypoint 3 (room D)
+  voxel: 0.10
+  radius: 0.3          # m; the four_rooms doorways are 1 m wide
+  max_time: 90.0       # s of simulated flight before the trial counts as failed
+include:
+  - ../../configs/missions/four_rooms_waypoints.yaml
+  - ../../configs/sensors/${sensor}.yaml
+clock: {dt: 0.25}
+seed: 1
+stages:
+  world: {type: sim.indoor_world, params: {layout: four_rooms, seed: 0}}
+  mission:
+    type: plan.mission
+    inputs: {state: vehicle.state~}
+    params: {waypoints: "${four_rooms_waypoints}", pair: "${pair}", tolerance: 1.0, mode: sequence}
+  vehicle:
+    type: sim.mav
+    inputs: {trajectory: planner.trajectory~, start: mission.start}
+  camera:
+    type: sim.rgbd_camera
+    inputs: {world: world.world, pose: vehicle.camera_pose}
+    params: {width: 320, height: 240, hfov_deg: 69.4, max_depth: 40.0}
+  map:
+    type: map.tsdf
+    # voxblox's planning spheres: unknown space within 3 m is an obstacle, within 1 m of the
+    # camera free (the frustum is too narrow near the camera to fly otherwise); returns beyond
+    # max_ray_length still carve free space.
+    params: {voxel_size: "${voxel}", max_ray_length: 5.0, clearing_distance: 5.0,
+             occupied_sphere_radius: 3.0, clear_sphere_radius: 1.0}
+  planner:
+    type: plan.local_explorer
+    inputs: {state: vehicle.state, map: map.map, goal: mission.goal}
+    params: {collision_radius: "${radius}", v_max: 1.0, a_max: 1.0, horizon: 2.0, goal_tolerance: 0.3}
+  judge:
+    type: eval.planning
+    inputs: {state: vehicle.state, goal: mission.goal, start: mission.start, map: map.map, world: world.world,
+             report: planner.report}
+    params: {collision_radius: "${radius}", tolerance: 1.0, max_time: "${max_time}", trajectory_file: flight.csv}
