@@ -6,6 +6,7 @@
 # The pairs themselves: configs/missions/hall_pair_{A,B}.yaml.
 vars:
   hall_flight:
+    - [0.6, 1.9, 1.5]     # lead-in: the forward camera sees pair A's start before passing it
     - [2.0, 2.0, 1.5]     # A start
     - [10.0, 2.5, 1.5]
     - [13.0, 8.0, 1.5]

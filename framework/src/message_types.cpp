@@ -56,6 +56,12 @@ std::optional<Eigen::Vector3d> MapQuery::raycast(const Eigen::Vector3d& origin,
   return std::nullopt;
 }
 
+std::optional<double> MapQuery::surface_distance(const Eigen::Vector3d& p_world) const {
+  const auto d = distance(p_world);
+  if (!d) return std::nullopt;
+  return d->distance;
+}
+
 const char* to_string(PlanStatus s) {
   switch (s) {
     case PlanStatus::Success: return "success";

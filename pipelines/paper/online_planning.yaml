@@ -42,7 +42,10 @@ stages:
   planner:
     type: plan.local_explorer
     inputs: {state: vehicle.state, map: map.map, goal: mission.goal}
-    params: {collision_radius: "${radius}", v_max: 1.0, a_max: 1.0, horizon: 2.0, goal_tolerance: 0.3}
+    # safety_margin: half a voxel on top of the radius in the hard checks (the ESDF's
+    # discretisation error); the judge still uses the radius itself.
+    params: {collision_radius: "${radius}", safety_margin: 0.05, v_max: 1.0, a_max: 1.0, horizon: 2.0,
+             goal_tolerance: 0.3}
   judge:
     type: eval.planning
     inputs: {state: vehicle.state, goal: mission.goal, start: mission.start, map: map.map, world: world.world,

@@ -282,6 +282,13 @@ stages:
   const std::string csv = augplan::test::read_file(g_dir / "out" / "traj.csv");
   CHECK(std::count(csv.begin(), csv.end(), '\n') == 1 + 21);  // header + 0, 0.1, ..., 2.0 s
   CHECK(csv.find("0,2.000000,4.000000,2.000000,1.000000\n") != std::string::npos);
+  // A radius above the 0.5 m clearance: the same trajectory fails, labelled with the reason.
+  const RunResult tight = run_graph(build(yaml, {"eval.params.collision_radius=0.6"}));
+  REQUIRE(tight.ok);
+  const Metrics& t = *tight.records[0].metrics;
+  CHECK(*t.value("success") == 0.0);
+  CHECK(*t.value("collision_world") == 1.0);
+  CHECK(label(t, "failure") == "collision_world");
 }
 
 TEST_CASE("plan.mission sequence: the next goal when the current one is reached", "[eval_planning][pipeline]") {

@@ -3,6 +3,13 @@
 # outside CI).
 augplan_add_test(test_sweep_grid LABEL sweep SOURCES test_sweep_grid.cpp LIBS augplan_sweep)
 if(TARGET augplan_collect)
+  find_package(OpenCV QUIET COMPONENTS core imgproc imgcodecs)
+  augplan_add_test(test_sweep_layouts LABEL sweep SOURCES test_sweep_layouts.cpp LIBS augplan_collect_lib ${OpenCV_LIBS})
+  target_include_directories(test_sweep_layouts PRIVATE ${OpenCV_INCLUDE_DIRS})
+  if(TARGET augplan_maps_lib)
+    target_link_libraries(test_sweep_layouts PRIVATE augplan_maps_lib)
+    target_compile_definitions(test_sweep_layouts PRIVATE AUGPLAN_COLLECT_HAS_MAPS)
+  endif()
   augplan_add_test(test_sweep_cli LABEL sweep SOURCES test_sweep_cli.cpp)
   add_dependencies(test_sweep_cli augplan_cli augplan_collect augplan_testkit augplan_core)
   add_test(NAME sweep_slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh ${CMAKE_BINARY_DIR})

@@ -7,11 +7,18 @@ target_link_libraries(augplan_sweep PUBLIC augplan nlohmann_json::nlohmann_json 
 
 find_package(OpenCV QUIET COMPONENTS core imgproc imgcodecs)
 if(OpenCV_FOUND)
-  add_executable(augplan_collect collect_main.cpp collect.cpp plots.cpp)
+  add_library(augplan_collect_lib STATIC collect.cpp plots.cpp layouts.cpp trajectory_plot.cpp)
+  target_link_libraries(augplan_collect_lib PUBLIC augplan_sweep PRIVATE ${OpenCV_LIBS})
+  target_include_directories(augplan_collect_lib PRIVATE ${OpenCV_INCLUDE_DIRS})
+  # --trajectories --map draws the ESDF slice of a map file: needs the maps family.
+  if(TARGET augplan_maps_lib)
+    target_link_libraries(augplan_collect_lib PRIVATE augplan_maps_lib)
+    target_compile_definitions(augplan_collect_lib PRIVATE AUGPLAN_COLLECT_HAS_MAPS)
+  endif()
+  add_executable(augplan_collect collect_main.cpp)
   set_target_properties(augplan_collect PROPERTIES OUTPUT_NAME augplan-collect
     INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
-  target_link_libraries(augplan_collect PRIVATE augplan_sweep ${OpenCV_LIBS})
-  target_include_directories(augplan_collect PRIVATE ${OpenCV_INCLUDE_DIRS})
+  target_link_libraries(augplan_collect PRIVATE augplan_collect_lib)
   install(TARGETS augplan_collect RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 else()
   message(STATUS "OpenCV not found: augplan-collect (augplan collect) is not built")

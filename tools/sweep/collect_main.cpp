@@ -5,7 +5,9 @@
 
 #include "augplan/runtime/runner.hpp"
 #include "collect.hpp"
+#include "layouts.hpp"
 #include "plots.hpp"
+#include "trajectory_plot.hpp"
 
 int main(int argc, char** argv) {
   namespace fs = std::filesystem;
@@ -20,7 +22,29 @@ int main(int argc, char** argv) {
   app.add_option("--dist", dists, "box plot of this metric per group (repeatable), e.g. --dist path_length");
   app.add_option("--metrics", metrics, "metrics in the Markdown table (default: all)")->delimiter(',');
   app.add_flag("--summary-only", summary_only, "use only end-of-run summary records");
+  // Paper layouts (tools/sweep/layouts.hpp) and the Fig. 1-style trajectory plot.
+  std::vector<std::string> layouts;
+  LayoutOptions lo;
+  TrajectoryPlotOptions to;
+  bool trajectories = false;
+  fs::path map_file;
+  double slice_height = 0;
+  app.add_option("--layout", layouts, "paper table: online (Table II top), global (Table II bottom), map_quality "
+                                      "(Table III) -> table_<layout>.md (repeatable)")
+      ->check(CLI::IsMember(layout_names()));
+  app.add_option("--row-key", lo.row_keys, "layout rows: swept key(s), comma-separated (default: vars.sensor; "
+                                          "global: vars.sensor,vars.planner)")->delimiter(',');
+  app.add_option("--col-key", lo.col_key, "global layout: columns (default vars.radius)");
+  app.add_option("--table-key", lo.table_key, "global layout: one table per value (default vars.pair)");
+  app.add_option("--stage", lo.stage, "layouts: the stage whose records to use (default: the only eval.planning / "
+                                     "eval.map stage)");
+  app.add_flag("--trajectories", trajectories, "draw every cell's trajectory CSV (goal_id,t,x,y,z) -> trajectories.png");
+  app.add_option("--map", map_file, "--trajectories over the ESDF slice of this .augmap")->check(CLI::ExistingFile);
+  auto* zh = app.add_option("--slice-height", slice_height, "slice height z in m (default: median z of the trajectories)");
+  app.add_option("--group-key", to.group_key, "--trajectories: colour per value of this key (default vars.sensor)");
   CLI11_PARSE(app, argc, argv);
+  if (!map_file.empty()) to.map_file = map_file;
+  if (zh->count()) to.slice_height = slice_height;
   if (out.empty()) out = dir / "collect";
   Collected c;
   try {
@@ -60,6 +84,18 @@ int main(int argc, char** argv) {
         std::cerr << "error: --dist " << m << ": no record has this metric\n";
         code = 2;
       }
+    }
+    for (const auto& l : layouts) {
+      const fs::path md = out / ("table_" + l + ".md");
+      augplan::write_file_atomically(md, layout_table(c, l, lo));
+      std::cout << "wrote " << md.string() << "\n";
+    }
+    if (trajectories) {
+      const fs::path png = out / "trajectories.png";
+      const TrajectoryPlot p = plot_trajectories(c, to, png);
+      int n = 0;
+      for (int k : p.counts) n += k;
+      std::cout << "wrote " << png.string() << " (" << n << " trajectories, " << p.groups.size() << " groups)\n";
     }
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";

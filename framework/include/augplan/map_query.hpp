@@ -39,6 +39,11 @@ class MapQuery {
   virtual VoxelState state(const Eigen::Vector3d& p_world) const = 0;
   /// Distance (and gradient when available; trilinear where the backend supports it).
   virtual std::optional<DistanceSample> distance(const Eigen::Vector3d& p_world) const = 0;
+  /// The backend's most accurate signed distance to the nearest observed surface at the voxel of
+  /// `p_world` (m), for map-quality evaluation: a TSDF backend answers with its (projective,
+  /// truncated) TSDF value where it observed the voxel, which near surfaces is more accurate
+  /// than the propagated ESDF. Default: distance()->distance. nullopt where unobserved.
+  virtual std::optional<double> surface_distance(const Eigen::Vector3d& p_world) const;
   /// First non-free point along the ray (occupied or, when `unknown_blocks`, unknown),
   /// within `max_range` metres. Default: voxel-size steps through state().
   virtual std::optional<Eigen::Vector3d> raycast(const Eigen::Vector3d& origin,

@@ -73,9 +73,10 @@ MapEvalResult evaluate_map(const MapQuery& map, const Truth& truth, const MapEva
         if (s == VoxelState::Unknown) continue;
         const auto td = truth.distance(p);
         if (!td || std::abs(*td) > opts.rmse_band) continue;
-        const auto md = map.distance(p);
+        // The paper's RMSE is over the TSDF: the backend's surface distance, not the ESDF.
+        const auto md = map.surface_distance(p);
         if (!md) continue;
-        const double e = md->distance - *td;
+        const double e = *md - *td;
         c.squared_error_sum += e * e;
         ++c.rmse_samples;
       }

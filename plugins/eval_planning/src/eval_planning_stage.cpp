@@ -96,9 +96,11 @@ class EvalPlanningStage final : public Stage {
       rec->set("success", 0.0);
       if (goal && start_) rec->set("straight_line", (*goal - *start_).norm());
       if (failure == "none") failure = goal ? "empty" : "no_goal";
+      rec->label("failure", failure);
     }
     add_plan_info(*rec, goal_id);
-    rec->label("mode", has_trajectory_ ? "trajectory" : "path").label("status", to_string(status)).label("failure", failure);
+    // fill() above already labelled the judged curve's failure (collision_world, not_reached, ...).
+    rec->label("mode", has_trajectory_ ? "trajectory" : "path").label("status", to_string(status));
     if (!detail.empty()) rec->label("detail", detail);
     log(*rec);
     return rec;

@@ -59,6 +59,16 @@ VoxelState MapSnapshot::state(const Eigen::Vector3d& p) const {
   return voxel_state(grid_floor(p.x(), inv), grid_floor(p.y(), inv), grid_floor(p.z(), inv));
 }
 
+std::optional<double> MapSnapshot::surface_distance(const Eigen::Vector3d& p) const {
+  const double inv = 1.0 / info_.voxel_size;
+  const int x = grid_floor(p.x(), inv), y = grid_floor(p.y(), inv), z = grid_floor(p.z(), inv);
+  if (const TsdfVoxel* v = tsdf_voxel(x, y, z);
+      v && v->weight >= info_.min_weight && std::abs(v->distance) < info_.truncation)
+    return v->distance;
+  if (const auto e = esdf_value(x, y, z)) return *e;
+  return std::nullopt;
+}
+
 std::optional<DistanceSample> MapSnapshot::distance(const Eigen::Vector3d& p) const {
   const double inv = 1.0 / info_.voxel_size;
   const Eigen::Vector3d g = p * inv - Eigen::Vector3d::Constant(0.5);  // voxel-centre grid

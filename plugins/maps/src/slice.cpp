@@ -7,9 +7,11 @@
 
 namespace augplan::maps {
 
-void write_slice_png(const MapSnapshot& map, const SliceOptions& opt, const std::filesystem::path& file) {
+namespace {
+
+cv::Mat render(const MapSnapshot& map, const SliceOptions& opt, SliceImage& geometry) {
   const Eigen::AlignedBox3d box = map.bounds();
-  if (box.isEmpty()) throw std::runtime_error(file.string() + ": cannot draw a slice of an empty map");
+  if (box.isEmpty()) throw std::runtime_error("cannot draw a slice of an empty map");
   const double vs = map.info().voxel_size, inv = 1.0 / vs;
   const int x0 = grid_floor(box.min().x() + 0.5 * vs, inv), x1 = grid_floor(box.max().x() - 0.5 * vs, inv);
   const int y0 = grid_floor(box.min().y() + 0.5 * vs, inv), y1 = grid_floor(box.max().y() - 0.5 * vs, inv);
@@ -46,6 +48,31 @@ void write_slice_png(const MapSnapshot& map, const SliceOptions& opt, const std:
     for (const auto& p : traj)
       pts.emplace_back(static_cast<int>((p.x() * inv - x0) * ppv), static_cast<int>((y1 + 1 - p.y() * inv) * ppv));
     if (pts.size() >= 2) cv::polylines(big, pts, false, cv::Scalar(255, 255, 255), std::max(1, ppv / 2), cv::LINE_AA);
+  }
+  geometry.width = big.cols;
+  geometry.height = big.rows;
+  geometry.x_min = x0 * vs;
+  geometry.y_max = (y1 + 1) * vs;
+  geometry.metres_per_pixel = vs / ppv;
+  return big;
+}
+
+}  // namespace
+
+SliceImage render_slice(const MapSnapshot& map, const SliceOptions& opt) {
+  SliceImage out;
+  const cv::Mat img = render(map, opt, out);
+  out.bgr.assign(img.data, img.data + img.total() * img.elemSize());  // resize output is continuous
+  return out;
+}
+
+void write_slice_png(const MapSnapshot& map, const SliceOptions& opt, const std::filesystem::path& file) {
+  SliceImage geometry;
+  cv::Mat big;
+  try {
+    big = render(map, opt, geometry);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(file.string() + ": " + e.what());
   }
   std::vector<unsigned char> png;
   if (!cv::imencode(".png", big, png)) throw std::runtime_error(file.string() + ": PNG encoding failed");

@@ -59,9 +59,19 @@ struct SliceOptions {
   int pixels_per_voxel = 4;
   std::vector<std::vector<Eigen::Vector3d>> trajectories;  // drawn as polylines (x, y used)
 };
+/// A rendered slice: BGR bytes, row-major (3 per pixel, row 0 = largest y). Pixel (c, r) covers
+/// world x in [x_min + c * metres_per_pixel, + metres_per_pixel), y in (y_max - (r + 1) * mpp, y_max - r * mpp].
+struct SliceImage {
+  int width = 0, height = 0;  // pixels
+  std::vector<std::uint8_t> bgr;
+  double x_min = 0, y_max = 0;  // m, world frame: the image's top-left corner
+  double metres_per_pixel = 0;
+};
 /// ESDF slice as a BGR image: distance colour map (0 .. max_distance), unknown grey, occupied
 /// (distance <= 0 or hallucinated obstacle) black. Image rows go from +y (top) to -y.
-/// Writes a PNG (atomically). Throws std::runtime_error when the map is empty.
+/// Throws std::runtime_error when the map is empty.
+SliceImage render_slice(const MapSnapshot& map, const SliceOptions& options);
+/// render_slice written as a PNG (atomically).
 void write_slice_png(const MapSnapshot& map, const SliceOptions& options, const std::filesystem::path& file);
 
 }  // namespace augplan::maps
