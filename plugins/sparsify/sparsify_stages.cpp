@@ -21,6 +21,12 @@ std::shared_ptr<DepthImage> like(Io& io, const DepthImage& in, Image<float> dept
   out->stamp = in.stamp;
   out->frame_id = in.frame_id;
   out->depth = std::move(depth);
+  // Kept pixels keep their confidence (e.g. a completion's Laplace scale after a range cut);
+  // dropped ones are invalid depth, so their confidence means nothing.
+  if (in.confidence && in.confidence->width() == out->depth.width() && in.confidence->height() == out->depth.height()) {
+    out->confidence = in.confidence;
+    out->confidence_kind = in.confidence_kind;
+  }
   return out;
 }
 

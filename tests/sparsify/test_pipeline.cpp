@@ -9,6 +9,7 @@
 #include "augplan/runtime/pipeline_loader.hpp"
 #include "augplan/runtime/plugin_registry.hpp"
 #include "augplan/runtime/runner.hpp"
+#include "collecting_sink.hpp"
 #include "depth_test_data.hpp"
 
 using namespace augplan;
@@ -24,11 +25,30 @@ fs::path write_pipeline(const std::string& name, const std::string& yaml) {
   return file;
 }
 
+/// Emits one 3x1 depth image [1, 5, 12] m with a Laplace-scale confidence [0.1, 0.5, 2.0] m.
+class ConfidentDepth final : public Stage {
+ public:
+  explicit ConfidentDepth(StageContext&) {}
+  void process(Io& io) override {
+    if (io.tick() > 0) return io.end_of_stream();
+    auto d = io.make<DepthImage>();
+    d->depth = Image<float>(3, 1, 1);
+    d->confidence = Image<float>(3, 1, 1);
+    const float z[] = {1.0f, 5.0f, 12.0f}, b[] = {0.1f, 0.5f, 2.0f};
+    for (int u = 0; u < 3; ++u) d->depth.at(u, 0) = z[u], d->confidence->at(u, 0) = b[u];
+    d->confidence_kind = "laplace_scale";
+    io.emit<DepthImage>("depth", std::move(d));
+  }
+};
+
 const PluginRegistry& registry() {
   static PluginRegistry* reg = [] {
     auto* r = new PluginRegistry();
     for (const char* n : {"datasets", "sparsify"})
       r->load_library(fs::path(AUGPLAN_BINARY_DIR) / "lib/augplan/plugins" / (std::string("libaugplan_") + n + ".so"));
+    r->add_builtin("sparsify_test", {StageSpec::of<ConfidentDepth>("test.confident_depth", "depth + confidence")
+                                         .output<DepthImage>("depth", ""),
+                                     test::collecting_sink_spec()});
     return r;
   }();
   return *reg;
@@ -96,4 +116,29 @@ TEST_CASE("pipeline: bad sparsify parameters fail at validation", "[sparsify][pi
     CHECK_THAT(msg, Catch::Matchers::Contains("blur_kernel"));
     CHECK_THAT(msg, Catch::Matchers::Contains("must be 0 (from sigma) or an odd size, got 4"));
   }
+}
+
+TEST_CASE("pipeline: sparsify.range keeps the confidence of the pixels it keeps", "[sparsify][pipeline]") {
+  const fs::path f = write_pipeline("confidence.yaml", R"(
+stages:
+  src: {type: test.confident_depth}
+  cut: {type: sparsify.range, inputs: {depth: src.depth}, params: {z_max: 10.0}}
+  out: {type: test.sink, inputs: {in: cut.depth}, params: {key: range_confidence}}
+)");
+  auto& c = test::collected();
+  c.packets.clear();
+  BuildOptions opts;
+  opts.output_dir = f.parent_path() / "out";
+  const RunResult r = run_graph(build_graph(load_pipeline(f), f, registry(), opts));
+  REQUIRE(r.ok);
+  REQUIRE(c.packets["range_confidence"].size() == 1);
+  const auto d = message_cast<DepthImage>(c.packets["range_confidence"][0]);
+  CHECK(d->depth.at(0, 0) == 1.0f);
+  CHECK(d->depth.at(1, 0) == 5.0f);
+  CHECK(d->depth.at(2, 0) == 0.0f);  // beyond z_max
+  REQUIRE(d->confidence);
+  CHECK(d->confidence_kind == "laplace_scale");
+  CHECK(d->confidence->at(0, 0) == 0.1f);
+  CHECK(d->confidence->at(1, 0) == 0.5f);
+  c.packets.clear();
 }
