@@ -42,9 +42,9 @@ stages:
   planner:
     type: plan.local_explorer
     inputs: {state: vehicle.state, map: map.map, goal: mission.goal}
-    # safety_margin: half a voxel on top of the radius in the hard checks (the ESDF's
-    # discretisation error); the judge still uses the radius itself.
-    params: {collision_radius: "${radius}", safety_margin: 0.05, v_max: 1.0, a_max: 1.0, horizon: 2.0,
+    # safety_margin 0: a half-voxel margin (0.05) avoids the 1-5 cm radius violations against the
+    # true geometry but blocks doorways more often (docs/online-planning.md, "The study").
+    params: {collision_radius: "${radius}", safety_margin: 0.0, v_max: 1.0, a_max: 1.0, horizon: 2.0,
              goal_tolerance: 0.3}
   judge:
     type: eval.planning

@@ -5,7 +5,8 @@
 # target names at generate time, so linking it by name works.
 add_library(augplan_explore_lib STATIC
   src/goal_selection.cpp
-  src/local_explorer.cpp)
+  src/local_explorer.cpp
+  src/cost_to_go.cpp)
 target_include_directories(augplan_explore_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(augplan_explore_lib PUBLIC augplan::sdk augplan_trajectory_lib PRIVATE augplan_maps_lib)
 # Goal selection casts thousands of map rays per re-plan: optimise it in RelWithDebInfo too.

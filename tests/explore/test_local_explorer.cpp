@@ -184,3 +184,26 @@ TEST_CASE("bad explorer options are rejected naming the parameter", "[explore]")
   CHECK_THAT(message(d), Catch::StartsWith("max_attempts:"));
   CHECK(message(ExplorerOptions{}).empty());
 }
+
+TEST_CASE("safety_margin widens the hard checks but not loco's radius", "[explore]") {
+  const AnalyticMap map = open_side_room();  // wall at x = 3
+  const Eigen::Vector3d start(1, 0, 1.5), goal(2.4, 0, 1.5);  // the goal is 0.6 m from the wall
+  ExplorerOptions o = greedy();
+  o.loco.collision_radius = 0.4;
+  LocalExplorer plain(o, 1);
+  const ReplanResult a = plain.replan(map, 0.0, at_rest(start), goal, 1);
+  REQUIRE(a.outcome == ReplanOutcome::Planned);
+  CHECK(a.chosen->kind == CandidateKind::Goal);
+
+  o.safety_margin = 0.3;  // 0.7 m needed: the goal is no longer a valid candidate
+  LocalExplorer careful(o, 1);
+  const ReplanResult b = careful.replan(map, 0.0, at_rest(start), goal, 1);
+  REQUIRE(b.outcome == ReplanOutcome::Planned);
+  CHECK(b.chosen->kind != CandidateKind::Goal);
+  CHECK(b.chosen->clearance > 0.7);
+  CHECK(remaining_collision_free(map, *b.trajectory, 0.0, 0.7, 0.05));
+  CHECK(b.chosen->progress > 0.0);  // still toward the goal
+
+  o.safety_margin = -0.1;
+  CHECK_THROWS_WITH(LocalExplorer(o, 1), Catch::Contains("safety_margin"));
+}

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 
 #include "augplan/maps/map_snapshot.hpp"
@@ -78,6 +79,7 @@ const char* to_string(CandidateKind k) {
   switch (k) {
     case CandidateKind::Goal: return "goal";
     case CandidateKind::Direct: return "direct";
+    case CandidateKind::Path: return "path";
     case CandidateKind::Direction: return "direction";
     case CandidateKind::Random: return "random";
   }
@@ -105,7 +107,7 @@ bool segment_free(const MapQuery& map, const Eigen::Vector3d& a, const Eigen::Ve
 }
 
 Selection select_goals(const MapQuery& map, const Eigen::Vector3d& position, const Eigen::Vector3d& goal,
-                       const GoalSelectionOptions& o, Rng& rng) {
+                       const GoalSelectionOptions& o, Rng& rng, const Guidance& guidance) {
   const maps::MapSnapshot* tsdf = as_tsdf(map);
   const Eigen::Vector3d to_goal = goal - position;
   const double goal_distance = to_goal.norm();
@@ -114,6 +116,12 @@ Selection select_goals(const MapQuery& map, const Eigen::Vector3d& position, con
   std::vector<std::pair<Eigen::Vector3d, CandidateKind>> points;
   if (goal_distance <= o.horizon) points.emplace_back(goal, CandidateKind::Goal);
   else if (goal_distance > 1e-9) points.emplace_back(position + to_goal * (o.horizon / goal_distance), CandidateKind::Direct);
+  // Points down the optimistic path: where the goal may be reachable around what is known.
+  const CostToGo* ctg = guidance.cost_to_go;
+  if (ctg && goal_distance > o.horizon) {
+    for (const double f : {1.0, 0.5})
+      if (const auto q = ctg->along_path(position, f * o.horizon)) points.emplace_back(*q, CandidateKind::Path);
+  }
   const double yaw0 = goal_distance > 1e-9 ? std::atan2(to_goal.y(), to_goal.x()) : 0.0;
   for (int i = 0; i < o.n_directions; ++i) {
     const double a = yaw0 + 2.0 * kPi * i / o.n_directions;
@@ -127,6 +135,11 @@ Selection select_goals(const MapQuery& map, const Eigen::Vector3d& position, con
     points.emplace_back(position + Eigen::Vector3d(r * std::cos(a), r * std::sin(a), dz), CandidateKind::Random);
   }
 
+  std::optional<double> h_here;
+  if (ctg) h_here = ctg->at(position);
+  const double w_gain = o.w_gain * guidance.gain_scale;
+  const double two_s2 = 2.0 * o.visited_radius * o.visited_radius;
+
   Selection sel;
   sel.n_sampled = static_cast<int>(points.size());
   std::vector<Candidate> valid;
@@ -138,11 +151,21 @@ Selection select_goals(const MapQuery& map, const Eigen::Vector3d& position, con
     c.kind = kind;
     const Eigen::Vector3d step = p - position;
     c.yaw = step.head<2>().norm() > 1e-9 ? std::atan2(step.y(), step.x()) : yaw0;
-    c.progress = goal_distance - (goal - p).norm();
-    c.gain = o.w_gain != 0.0 ? gain_with(map, tsdf, p, c.yaw, o) : 0.0;
+    if (h_here) {
+      const auto h = ctg->at(p);
+      c.progress = h ? *h_here - *h : -o.horizon;
+    } else {
+      c.progress = goal_distance - (goal - p).norm();
+    }
+    if (guidance.trail && o.w_visited != 0.0 && two_s2 > 0) {
+      double d2 = std::numeric_limits<double>::infinity();
+      for (const auto& q : *guidance.trail) d2 = std::min(d2, (q - p).squaredNorm());
+      if (std::isfinite(d2)) c.visited = std::exp(-d2 / two_s2);
+    }
+    c.gain = w_gain != 0.0 ? gain_with(map, tsdf, p, c.yaw, o) : 0.0;
     c.clearance = *clearance;
     const double deficit = o.clearance_target > 0 ? std::max(0.0, 1.0 - c.clearance / o.clearance_target) : 0.0;
-    c.score = o.w_progress * c.progress + o.w_gain * c.gain - o.w_clearance * deficit;
+    c.score = o.w_progress * c.progress + w_gain * c.gain - o.w_clearance * deficit - o.w_visited * c.visited;
     valid.push_back(c);
   }
   // The goal itself, when reachable in a straight line, is always tried first.

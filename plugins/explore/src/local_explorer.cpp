@@ -45,10 +45,21 @@ void validate(const ExplorerOptions& o) {
   require(o.max_attempts >= 1, "max_attempts", "must be >= 1");
   require(o.goal_tolerance >= 0, "goal_tolerance", "must be >= 0 m");
   require(o.check_dt > 0, "check_dt", "must be > 0 s");
+  require(o.safety_margin >= 0, "safety_margin", "must be >= 0 m");
+  require(o.guidance.resolution > 0, "guidance_resolution", "must be > 0 m");
+  require(o.guidance.margin >= 0, "guidance_margin", "must be >= 0 m");
+  require(o.stuck_time >= 0, "stuck_time", "must be >= 0 s");
+  require(o.stuck_distance >= 0, "stuck_distance", "must be >= 0 m");
+  require(o.stuck_gain_scale >= 0, "stuck_gain_scale", "must be >= 0");
+  require(s.w_visited >= 0, "w_visited", "must be >= 0");
+  require(s.visited_radius > 0, "visited_radius", "must be > 0 m");
+  require(o.trail_spacing > 0, "trail_spacing", "must be > 0 m");
+  require(o.trail_time >= 0, "trail_time", "must be >= 0 s");
 }
 
 LocalExplorer::LocalExplorer(ExplorerOptions options, std::uint64_t seed) : options_(std::move(options)), rng_(seed) {
-  options_.selection.collision_radius = options_.loco.collision_radius;
+  options_.selection.collision_radius = options_.loco.collision_radius + options_.safety_margin;
+  options_.guidance.radius = options_.loco.collision_radius;
   validate(options_);
 }
 
@@ -59,8 +70,34 @@ ReplanResult LocalExplorer::replan(const MapQuery& map, double time, const Vehic
     out.outcome = ReplanOutcome::Reached;
     return out;
   }
-  const double radius = options_.loco.collision_radius;
-  const Selection sel = select_goals(map, state.position, goal, options_.selection, rng_);
+  const double radius = options_.loco.collision_radius + options_.safety_margin;
+
+  // Memory of this goal's flight: the stuck detector's window and the trail.
+  if (goal_id != history_goal_) history_.clear(), trail_.clear(), history_goal_ = goal_id;
+  history_.push_back({time, state.position});
+  while (history_.size() > 1 && history_[1].time <= time - options_.stuck_time) history_.pop_front();
+  if (trail_.empty() || (trail_.back().position - state.position).norm() >= options_.trail_spacing)
+    trail_.push_back({time, state.position});
+  while (!trail_.empty() && trail_.front().time < time - options_.trail_time) trail_.pop_front();
+  if (options_.stuck_time > 0 && history_.front().time <= time - options_.stuck_time) {
+    out.stuck = true;
+    for (const Stamped& h : history_)
+      if ((h.position - state.position).norm() > options_.stuck_distance) out.stuck = false;
+  }
+
+  Guidance guidance;
+  std::optional<CostToGo> ctg;
+  if (options_.use_guidance) {
+    ctg = CostToGo::compute(map, state.position, goal, options_.guidance);
+    guidance.cost_to_go = &*ctg;
+  }
+  if (out.stuck) {
+    trail_points_.clear();
+    for (const Stamped& t : trail_) trail_points_.push_back(t.position);
+    guidance.trail = &trail_points_;
+    guidance.gain_scale = options_.stuck_gain_scale;
+  }
+  const Selection sel = select_goals(map, state.position, goal, options_.selection, rng_, guidance);
   out.n_candidates = static_cast<int>(sel.ranked.size());
 
   for (const Candidate& c : sel.ranked) {

@@ -40,7 +40,17 @@ ExplorerOptions options_from(const Params& p) {
   o.loco.max_iterations = static_cast<int>(p.integer("loco_iterations"));
   o.max_attempts = static_cast<int>(p.integer("max_attempts"));
   o.goal_tolerance = p.real("goal_tolerance");
-  o.selection.collision_radius = o.loco.collision_radius;
+  o.safety_margin = p.real("safety_margin");
+  o.use_guidance = p.boolean("use_guidance");
+  o.guidance.resolution = p.real("guidance_resolution");
+  o.guidance.margin = p.real("guidance_margin");
+  o.stuck_time = p.real("stuck_time");
+  o.stuck_distance = p.real("stuck_distance");
+  o.stuck_gain_scale = p.real("stuck_gain_scale");
+  s.w_visited = p.real("w_visited");
+  s.visited_radius = p.real("visited_radius");
+  o.selection.collision_radius = o.loco.collision_radius + o.safety_margin;
+  o.guidance.radius = o.loco.collision_radius;
   try {
     validate(o);
   } catch (const std::invalid_argument& e) {
@@ -111,6 +121,7 @@ class LocalExplorerStage final : public Stage {
     rep->set("goal_id", goal_id);
     rep->set("n_candidates", r.n_candidates);
     rep->set("attempts", r.attempts);
+    rep->set("stuck", r.stuck ? 1 : 0);
     rep->set("score", r.chosen ? r.chosen->score : 0.0);
     rep->set("progress", r.chosen ? r.chosen->progress : 0.0);
     rep->set("gain", r.chosen ? r.chosen->gain : 0.0);
@@ -155,7 +166,7 @@ StageSpec local_explorer_spec() {
       .latched_input<MapHandle>("map", "planning map (map.tsdf)")
       .latched_input<Goal>("goal", "navigation goal (plan.mission); overrides the goal parameter", false)
       .output<Trajectory>("trajectory", "t_start = this tick, status Success or NoPath (stop), goal_id of the goal")
-      .output<Metrics>("report", "per re-plan: status, candidate, n_candidates, attempts, score, progress, gain, distance_to_goal, replan_ms, planning_ms (total for the goal)")
+      .output<Metrics>("report", "per re-plan: status, candidate, n_candidates, attempts, stuck, score, progress, gain, distance_to_goal, replan_ms, planning_ms (total for the goal)")
       .param(ParamSpec::reals("goal", {}).with_length(3).make_optional().in("m").describe("fixed goal [x, y, z] when no goal input is connected"))
       .param(ParamSpec::real("horizon", 2.0).range(0.1, 50).in("m").describe("farthest intermediate goal from the vehicle"))
       .param(ParamSpec::real("min_step", 0.5).range(0.01, 50).in("m").describe("nearest random / direction candidate"))
@@ -182,6 +193,15 @@ StageSpec local_explorer_spec() {
       .param(ParamSpec::integer("max_attempts", 4).range(1, 1000).describe("loco plans tried per re-plan, best candidates first"))
       .param(ParamSpec::integer("replan_every", 1).range(1, 100000).describe("re-plan on every N-th call (calls follow the state input)"))
       .param(ParamSpec::real("goal_tolerance", 0.3).range(0, 100).in("m").describe("no planning within this distance of the goal"))
+      .param(ParamSpec::real("safety_margin", 0.0).range(0, 10).in("m").describe("added to collision_radius in the hard checks (candidates, trajectories), e.g. half a voxel for the ESDF's discretisation error"))
+      .param(ParamSpec::boolean("use_guidance", true).describe("measure progress along the optimistic cost-to-go (unobserved = free, observed obstacles block) instead of the straight line; adds candidates down its path"))
+      .param(ParamSpec::real("guidance_resolution", 0.2).range(0.02, 5).in("m").describe("cell size of the cost-to-go grid"))
+      .param(ParamSpec::real("guidance_margin", 3.0).range(0, 100).in("m").describe("the cost-to-go grid extends this far beyond the vehicle-goal box"))
+      .param(ParamSpec::real("stuck_time", 8.0).range(0, 1e4).in("s").describe("stuck detector window (0 = off)"))
+      .param(ParamSpec::real("stuck_distance", 0.75).range(0, 100).in("m").describe("stuck when the vehicle stayed this close to where it was stuck_time ago"))
+      .param(ParamSpec::real("stuck_gain_scale", 3.0).range(0, 1e6).describe("w_gain multiplier while stuck"))
+      .param(ParamSpec::real("w_visited", 1.0).range(0, 1e6).describe("score penalty, while stuck, for candidates on the recent trail"))
+      .param(ParamSpec::real("visited_radius", 0.75).range(0.01, 100).in("m").describe("length scale of the visited penalty"))
       .checked_by([](const Params& p, PortTypes&) { options_from(p); });
 }
 

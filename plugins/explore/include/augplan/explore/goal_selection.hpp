@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "augplan/explore/cost_to_go.hpp"
 #include "augplan/map_query.hpp"
 #include "augplan/rng.hpp"
 
@@ -34,9 +35,24 @@ struct GoalSelectionOptions {
   int rays_h = 7;                  // gain rays across the horizontal field of view
   int rays_v = 3;                  // gain rays across the vertical field of view
   double ray_step = 0.0;           // m between samples along a gain ray; 0 = 2 map voxels
+  double w_visited = 1.0;          // score penalty for a candidate on the recent trail (see Guidance)
+  double visited_radius = 0.75;    // m, length scale of the visited penalty
 };
 
-enum class CandidateKind { Goal, Direct, Direction, Random };
+/// What select_goals may use beyond the map. All optional.
+struct Guidance {
+  /// Optimistic cost-to-go: progress is measured along it instead of the straight line, and
+  /// points `horizon` and `horizon / 2` down its path are candidates (kind Path).
+  const CostToGo* cost_to_go = nullptr;
+  /// Recent positions of the vehicle: a candidate c pays
+  ///   w_visited * max_k exp(-|c - trail_k|^2 / (2 visited_radius^2))
+  /// (a tabu / visited-cell penalty, cf. the "coverage" memories of Balch & Arkin, "Avoiding the
+  /// past: a simple but effective strategy for reactive navigation", ICRA 1993).
+  const std::vector<Eigen::Vector3d>* trail = nullptr;
+  double gain_scale = 1.0;  // multiplies w_gain (the explorer raises it when stuck)
+};
+
+enum class CandidateKind { Goal, Direct, Path, Direction, Random };
 const char* to_string(CandidateKind k);
 
 /// One scored intermediate goal. `yaw` is the heading the vehicle will have on arrival (yaw
@@ -45,7 +61,8 @@ struct Candidate {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
   CandidateKind kind = CandidateKind::Random;
   double yaw = 0.0;        // rad
-  double progress = 0.0;   // m, |vehicle - goal| - |candidate - goal|
+  double progress = 0.0;   // m, |vehicle - goal| - |candidate - goal| (or along the cost-to-go)
+  double visited = 0.0;    // [0, 1], closeness to the recent trail (before w_visited)
   double gain = 0.0;       // [0, 1], fraction of view samples that are unobserved
   double clearance = 0.0;  // m, map distance at the candidate
   double score = 0.0;
@@ -78,7 +95,9 @@ bool segment_free(const MapQuery& map, const Eigen::Vector3d& a, const Eigen::Ve
 ///   score = w_progress * progress + w_gain * gain
 ///           - w_clearance * max(0, 1 - clearance / clearance_target)
 /// and returns them best first (ties broken by sampling order, so results are deterministic).
+/// With `guidance`, progress = cost_to_go(vehicle) - cost_to_go(candidate) (a candidate without
+/// a cost-to-go gets progress -horizon), the visited penalty is subtracted and w_gain is scaled.
 Selection select_goals(const MapQuery& map, const Eigen::Vector3d& position, const Eigen::Vector3d& goal,
-                       const GoalSelectionOptions& options, Rng& rng);
+                       const GoalSelectionOptions& options, Rng& rng, const Guidance& guidance = {});
 
 }  // namespace augplan::explore

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <deque>
 #include <memory>
 #include <optional>
 #include <string>
@@ -27,6 +28,22 @@ struct ExplorerOptions {
   int max_attempts = 4;          // loco plans tried per re-plan, best candidates first
   double goal_tolerance = 0.3;   // m; within this distance of the goal nothing is planned
   double check_dt = 0.05;        // s, sampling step of the collision checks
+  /// Added to the collision radius in the hard checks (candidate clearance, trajectory and
+  /// kept-trajectory checks), not in loco's cost or the optimistic cost-to-go: the ESDF of a
+  /// voxel map is off by up to about half a voxel, so a plan that keeps exactly the radius in
+  /// the map can come closer than the radius to the true surface.
+  double safety_margin = 0.0;    // m
+  /// Optimistic cost-to-go guidance (cost_to_go.hpp); its radius is loco.collision_radius.
+  bool use_guidance = true;
+  CostToGoOptions guidance;
+  /// Stuck detector: when the vehicle has stayed within stuck_distance of where it was
+  /// stuck_time ago, scoring switches to exploration: w_gain * stuck_gain_scale and the
+  /// visited penalty (selection.w_visited) on the trail, until it moves on.
+  double stuck_time = 8.0;         // s; 0 = never stuck
+  double stuck_distance = 0.75;    // m
+  double stuck_gain_scale = 3.0;
+  double trail_spacing = 0.25;     // m between remembered trail points
+  double trail_time = 60.0;        // s of trail remembered
 };
 
 /// Throws std::invalid_argument "<name>: why", <name> being the plan.local_explorer parameter
@@ -48,6 +65,7 @@ struct ReplanResult {
   std::optional<Candidate> chosen;  // the accepted candidate (Planned)
   int n_candidates = 0;             // valid candidates scored
   int attempts = 0;                 // loco plans tried
+  bool stuck = false;               // the stuck detector was on for this re-plan
 };
 
 class LocalExplorer {
@@ -68,6 +86,14 @@ class LocalExplorer {
   ExplorerOptions options_;
   Rng rng_;
   std::shared_ptr<const Trajectory> current_;
+  struct Stamped {
+    double time;
+    Eigen::Vector3d position;
+  };
+  int history_goal_ = -1;
+  std::deque<Stamped> history_;  // positions of the last stuck_time seconds (every re-plan)
+  std::deque<Stamped> trail_;    // positions every trail_spacing metres, last trail_time seconds
+  std::vector<Eigen::Vector3d> trail_points_;
 };
 
 /// True when the part of `trajectory` from `from_time` (s since its t_start) to its end keeps a

@@ -1,0 +1,184 @@
+// Optimistic geodesic cost-to-go; see cost_to_go.hpp.
+#include "augplan/explore/cost_to_go.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <stdexcept>
+
+#include "augplan/maps/map_snapshot.hpp"
+
+namespace augplan::explore {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+const maps::MapSnapshot* as_tsdf(const MapQuery& map) {
+  if (map.backend() != "tsdf") return nullptr;
+  return dynamic_cast<const maps::MapSnapshot*>(&map);
+}
+
+}  // namespace
+
+CostToGo CostToGo::compute(const MapQuery& map, const Eigen::Vector3d& position, const Eigen::Vector3d& goal,
+                           const CostToGoOptions& o) {
+  if (!(o.resolution > 0)) throw std::invalid_argument("guidance_resolution: must be > 0 m");
+  if (!(o.margin >= 0)) throw std::invalid_argument("guidance_margin: must be >= 0 m");
+  CostToGo g;
+  g.res_ = o.resolution;
+  const Eigen::Vector2d lo = position.head<2>().cwiseMin(goal.head<2>()).array() - o.margin;
+  const Eigen::Vector2d hi = position.head<2>().cwiseMax(goal.head<2>()).array() + o.margin;
+  g.origin_ = lo;
+  g.nx_ = std::max(1, static_cast<int>(std::ceil((hi.x() - lo.x()) / g.res_)));
+  g.ny_ = std::max(1, static_cast<int>(std::ceil((hi.y() - lo.y()) / g.res_)));
+  const int n = g.nx_ * g.ny_;
+  std::vector<char> obstacle(n, 0);
+  const double z_lo = std::min(position.z(), goal.z()) - o.radius;
+  const double z_hi = std::max(position.z(), goal.z()) + o.radius;
+
+  // Observed obstacles in the flight slab. Unobserved space is free (the freespace assumption);
+  // for map.tsdf the TSDF weight tells hallucinated obstacles from real surfaces.
+  if (const maps::MapSnapshot* tsdf = as_tsdf(map)) {
+    const double vs = tsdf->info().voxel_size;
+    const float min_w = tsdf->info().min_weight;
+    const int kz0 = static_cast<int>(std::floor(z_lo / vs)), kz1 = static_cast<int>(std::floor(z_hi / vs));
+    const int kx0 = static_cast<int>(std::floor(lo.x() / vs)), ky0 = static_cast<int>(std::floor(lo.y() / vs));
+    const int kx1 = static_cast<int>(std::floor((lo.x() + g.nx_ * g.res_) / vs));
+    const int ky1 = static_cast<int>(std::floor((lo.y() + g.ny_ * g.res_) / vs));
+    for (int kx = kx0; kx <= kx1; ++kx)
+      for (int ky = ky0; ky <= ky1; ++ky) {
+        const int cx = static_cast<int>(std::floor(((kx + 0.5) * vs - lo.x()) / g.res_));
+        const int cy = static_cast<int>(std::floor(((ky + 0.5) * vs - lo.y()) / g.res_));
+        if (cx < 0 || cy < 0 || cx >= g.nx_ || cy >= g.ny_ || obstacle[cy * g.nx_ + cx]) continue;
+        for (int kz = kz0; kz <= kz1; ++kz) {
+          const maps::TsdfVoxel* v = tsdf->tsdf_voxel(kx, ky, kz);
+          if (v && v->weight >= min_w && v->distance <= 0) {
+            obstacle[cy * g.nx_ + cx] = 1;
+            break;
+          }
+        }
+      }
+  } else {
+    const double step = 0.5 * map.resolution();
+    const int sub = std::max(1, static_cast<int>(std::ceil(g.res_ / step)));
+    const int nz = std::max(1, static_cast<int>(std::ceil((z_hi - z_lo) / step)));
+    for (int cy = 0; cy < g.ny_; ++cy)
+      for (int cx = 0; cx < g.nx_; ++cx) {
+        bool hit = false;
+        for (int a = 0; a < sub && !hit; ++a)
+          for (int b = 0; b < sub && !hit; ++b)
+            for (int c = 0; c <= nz && !hit; ++c) {
+              const Eigen::Vector3d p(lo.x() + (cx + (a + 0.5) / sub) * g.res_, lo.y() + (cy + (b + 0.5) / sub) * g.res_,
+                                      z_lo + (z_hi - z_lo) * c / nz);
+              hit = map.state(p) == VoxelState::Occupied;
+            }
+        obstacle[cy * g.nx_ + cx] = hit;
+      }
+  }
+
+  // Inflate by the radius less half a cell: the obstacle may lie anywhere in its cell, and an
+  // optimistic guide must not close a doorway that the vehicle fits through.
+  g.blocked_.assign(n, 0);
+  const double inflate = std::max(0.0, o.radius - 0.5 * g.res_);
+  const int r = static_cast<int>(std::floor(inflate / g.res_));
+  for (int cy = 0; cy < g.ny_; ++cy)
+    for (int cx = 0; cx < g.nx_; ++cx) {
+      if (!obstacle[cy * g.nx_ + cx]) continue;
+      for (int dy = -r; dy <= r; ++dy)
+        for (int dx = -r; dx <= r; ++dx) {
+          const int x = cx + dx, y = cy + dy;
+          if (x < 0 || y < 0 || x >= g.nx_ || y >= g.ny_) continue;
+          if (std::hypot(dx, dy) * g.res_ <= inflate + 1e-9) g.blocked_[y * g.nx_ + x] = 1;
+        }
+    }
+
+  // Dijkstra from the goal cell (seeded even when blocked: the goal is where we must get).
+  g.cost_.assign(n, kInf);
+  g.parent_.assign(n, -1);
+  const int start = g.index(goal);
+  if (start < 0) return g;
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  g.cost_[start] = 0.0;
+  open.emplace(0.0, start);
+  const double diag = std::sqrt(2.0) * g.res_;
+  while (!open.empty()) {
+    const auto [c, i] = open.top();
+    open.pop();
+    if (c > g.cost_[i]) continue;
+    const int cx = i % g.nx_, cy = i / g.nx_;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        if (!dx && !dy) continue;
+        const int x = cx + dx, y = cy + dy;
+        if (x < 0 || y < 0 || x >= g.nx_ || y >= g.ny_) continue;
+        const int j = y * g.nx_ + x;
+        if (g.blocked_[j]) continue;
+        // No corner cutting past a blocked cell.
+        if (dx && dy && (g.blocked_[cy * g.nx_ + x] || g.blocked_[y * g.nx_ + cx])) continue;
+        const double nc = c + (dx && dy ? diag : g.res_);
+        if (nc < g.cost_[j]) {
+          g.cost_[j] = nc;
+          g.parent_[j] = i;
+          open.emplace(nc, j);
+        }
+      }
+  }
+  return g;
+}
+
+int CostToGo::index(const Eigen::Vector3d& p) const {
+  const int cx = static_cast<int>(std::floor((p.x() - origin_.x()) / res_));
+  const int cy = static_cast<int>(std::floor((p.y() - origin_.y()) / res_));
+  if (cx < 0 || cy < 0 || cx >= nx_ || cy >= ny_) return -1;
+  return cy * nx_ + cx;
+}
+
+Eigen::Vector2d CostToGo::centre(int i) const {
+  return origin_ + res_ * Eigen::Vector2d(i % nx_ + 0.5, i / nx_ + 0.5);
+}
+
+int CostToGo::best_reached_neighbour(int i) const {
+  const int cx = i % nx_, cy = i / nx_;
+  int best = -1;
+  double best_cost = kInf;
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx) {
+      const int x = cx + dx, y = cy + dy;
+      if ((!dx && !dy) || x < 0 || y < 0 || x >= nx_ || y >= ny_) continue;
+      const int j = y * nx_ + x;
+      const double c = cost_[j] + std::hypot(dx, dy) * res_;
+      if (c < best_cost) best_cost = c, best = j;
+    }
+  return best;
+}
+
+std::optional<double> CostToGo::at(const Eigen::Vector3d& p) const {
+  const int i = index(p);
+  if (i < 0) return std::nullopt;
+  if (std::isfinite(cost_[i])) return cost_[i];
+  const int j = best_reached_neighbour(i);
+  if (j < 0) return std::nullopt;
+  return cost_[j] + (centre(j) - centre(i)).norm();
+}
+
+std::optional<Eigen::Vector3d> CostToGo::along_path(const Eigen::Vector3d& p, double length) const {
+  int i = index(p);
+  if (i < 0) return std::nullopt;
+  if (!std::isfinite(cost_[i])) i = best_reached_neighbour(i);
+  if (i < 0) return std::nullopt;
+  const double target = std::max(0.0, cost_[i] - length);
+  while (parent_[i] >= 0 && cost_[i] > target) i = parent_[i];
+  const Eigen::Vector2d c = centre(i);
+  return Eigen::Vector3d(c.x(), c.y(), p.z());
+}
+
+bool CostToGo::blocked(const Eigen::Vector3d& p) const {
+  const int i = index(p);
+  return i >= 0 && blocked_[i];
+}
+
+int CostToGo::n_blocked() const { return static_cast<int>(std::count(blocked_.begin(), blocked_.end(), 1)); }
+
+}  // namespace augplan::explore

@@ -1,0 +1,135 @@
+// Escaping local minima: the optimistic cost-to-go on an analytic U-shaped trap, and the closed
+// re-planning loop (perfect tracking) that greedy straight-line progress leaves stuck in the
+// trap while the guided explorer flies out of the open end and around to the goal.
+#include <catch2/catch.hpp>
+
+#include "analytic_map.hpp"
+#include "augplan/explore/cost_to_go.hpp"
+#include "augplan/explore/local_explorer.hpp"
+
+using namespace augplan;
+using namespace augplan::explore;
+using namespace explore_test;
+
+namespace {
+
+/// Known free x, y in [-4, 5], z in [0, 3] (floor and ceiling walls), and a U of full-height
+/// walls 0.2 m thick: the closed end at x in [1, 1.2], the arms at |y| in [1.5, 1.7] from x = -1.5
+/// to 1.2. The U opens toward -x; the vehicle starts inside at the origin, the goal is behind
+/// the closed end at (3, 0).
+AnalyticMap u_trap() {
+  return AnalyticMap(box(-4, -4, 0, 5, 4, 3),
+                     {box(1, -1.7, -0.2, 1.2, 1.7, 3.2), box(-1.5, 1.5, -0.2, 1.2, 1.7, 3.2),
+                      box(-1.5, -1.7, -0.2, 1.2, -1.5, 3.2), box(-4.2, -4.2, -0.2, 5.2, 4.2, 0),
+                      box(-4.2, -4.2, 3, 5.2, 4.2, 3.2)});
+}
+
+const Eigen::Vector3d kStart(0, 0, 1.5);
+const Eigen::Vector3d kGoal(3, 0, 1.5);
+
+struct Flight {
+  double closest = 1e9;  // m, closest approach to the goal
+  bool left_trap = false;
+  int stuck_replans = 0;
+  bool reached = false;
+  double time = 0.0;
+};
+
+/// Re-plans every 0.25 s for at most `seconds`, the vehicle tracking each trajectory perfectly.
+Flight fly(const AnalyticMap& map, ExplorerOptions o, double seconds) {
+  LocalExplorer ex(o, 3);
+  VehicleState s;
+  s.position = kStart;
+  Flight f;
+  for (double t = 0; t <= seconds; t += 0.25) {
+    const ReplanResult r = ex.replan(map, t, s, kGoal, 1);
+    f.stuck_replans += r.stuck;
+    if (r.outcome == ReplanOutcome::Reached) {
+      f.reached = true;
+      f.time = t;
+      break;
+    }
+    const auto& cur = ex.current();
+    REQUIRE(cur);
+    const double tau = std::min(t + 0.25 - cur->t_start, cur->duration());
+    s.position = cur->evaluate(tau, 0);
+    s.velocity = tau < cur->duration() ? cur->evaluate(tau, 1) : Eigen::Vector3d::Zero();
+    s.acceleration = tau < cur->duration() ? cur->evaluate(tau, 2) : Eigen::Vector3d::Zero();
+    // Never inside a wall: perfect tracking of collision-checked trajectories.
+    REQUIRE(map.distance(s.position));
+    REQUIRE(map.distance(s.position)->distance > 0.3);
+    f.closest = std::min(f.closest, (s.position - kGoal).norm());
+    if (s.position.x() < -1.5 || std::abs(s.position.y()) > 1.7) f.left_trap = true;
+  }
+  return f;
+}
+
+ExplorerOptions base() {
+  ExplorerOptions o;
+  o.loco.collision_radius = 0.3;
+  o.selection.w_gain = 0.0;  // the analytic map is fully known: no information to gain
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("cost-to-go routes out of the open end of a U-shaped trap", "[explore][escape]") {
+  const AnalyticMap map = u_trap();
+  CostToGoOptions o;
+  o.resolution = 0.1;
+  o.radius = 0.3;
+  const CostToGo g = CostToGo::compute(map, kStart, kGoal, o);
+  CHECK(g.nx() == 90);  // x in [-3, 6] with the 3 m margin
+  CHECK(g.ny() == 60);  // y in [-3, 3]
+  // Goal cell: 0; the wall and its 0.25 m inflation blocked.
+  REQUIRE(g.at(kGoal));
+  CHECK(*g.at(kGoal) == Approx(0.0));
+  CHECK(g.blocked({1.1, 0, 1.5}));
+  CHECK(g.blocked({1.35, 0, 1.5}));        // cell centre 0.2 m from the wall cells' centres
+  CHECK_FALSE(g.blocked({1.45, 0, 1.5}));  // 0.3 m: beyond the 0.25 m inflation
+  // The shortest way around: (0, 0) -> (-1.8, 1.8) -> (1.5, 1.8) -> (3, 0), about 8.1 m
+  // (an 8-connected grid is up to 8 % longer); the straight line is 3 m.
+  const auto h = g.at(kStart);
+  REQUIRE(h);
+  CHECK(*h > 7.6);
+  CHECK(*h < 8.8);
+  // Its first 2 m lead toward the opening (-x), not into the closed end.
+  const auto q = g.along_path(kStart, 2.0);
+  REQUIRE(q);
+  CHECK(q->x() < -1.0);
+  CHECK(std::abs(q->y()) > 0.5);
+  CHECK(*g.at(*q) == Approx(*h - 2.0).margin(0.15));
+  // Outside the grid: no cost-to-go.
+  CHECK_FALSE(g.at({20, 0, 1.5}));
+  CHECK_THROWS_WITH(CostToGo::compute(map, kStart, kGoal, CostToGoOptions{0.0, 3.0, 0.3}),
+                    Catch::Contains("guidance_resolution"));
+}
+
+TEST_CASE("greedy straight-line progress stays in the U-shaped trap", "[explore][escape]") {
+  ExplorerOptions o = base();
+  o.use_guidance = false;
+  o.stuck_time = 0.0;  // no stuck detector either
+  const Flight f = fly(u_trap(), o, 40.0);
+  CHECK_FALSE(f.reached);
+  CHECK_FALSE(f.left_trap);
+  CHECK(f.closest > 1.9);  // in front of the closed end (x <= 1 - 0.3), 2 m from the goal
+  CHECK(f.stuck_replans == 0);
+}
+
+TEST_CASE("the stuck detector switches on in the trap when only the visited penalty helps", "[explore][escape]") {
+  ExplorerOptions o = base();
+  o.use_guidance = false;
+  o.stuck_time = 4.0;
+  const Flight f = fly(u_trap(), o, 20.0);
+  CHECK(f.stuck_replans > 0);
+}
+
+TEST_CASE("the guided explorer flies out of the U-shaped trap and reaches the goal", "[explore][escape]") {
+  const Flight f = fly(u_trap(), base(), 40.0);
+  CHECK(f.left_trap);
+  CHECK(f.reached);
+  // About 8 m at <= 1 m/s with acceleration: well under 40 s.
+  CHECK(f.time > 8.0);
+  CHECK(f.time < 25.0);
+  CHECK(f.stuck_replans == 0);
+}
