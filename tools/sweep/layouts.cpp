@@ -113,6 +113,8 @@ std::vector<Trial> planning_trials(const Collected& c, const std::string& stage,
     t.relative_length = value(r, "relative_length");
     t.time_s = value(r, "time_s");
     t.collision_world = value(r, "collision_world");
+    // A judge without the world checks against the ground-truth map (the paper's LiDAR map).
+    if (!t.collision_world) t.collision_world = value(r, "collision_map");
     out.push_back(t);
     with_record.insert(r.cell->index);
   }
@@ -224,7 +226,8 @@ std::string global_table(const Collected& c, const LayoutOptions& o) {
 
   std::ostringstream out;
   out << header(c, "Global planning (Table II, real world experiment)", stage);
-  out << "S: success [%], C: failure due to collision with the ground truth (collision_world) [%], "
+  out << "S: success [%], C: failure due to collision with the ground truth (collision_world; "
+         "collision_map for a judge that has only the ground-truth map) [%], "
          "L: mean path length of the successes [m].\n";
   std::size_t min_n = SIZE_MAX, max_n = 0;
   for (const auto& table : tables) {

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# The paper's studies in tiny configurations, through the real tools: `augplan sweep` over the
+# pipelines of pipelines/paper/, then `augplan collect --layout ...` must produce each table.
+#   bash tests/pipelines/paper_studies.sh BUILD_DIR
+set -euo pipefail
+build=$(cd "$1" && pwd)
+cd "$(dirname "$0")/../.."
+augplan="$build/bin/augplan"
+t=$(mktemp -d)
+trap 'rm -rf "$t"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+expect() {  # expect FILE TEXT: FILE contains TEXT
+  grep -qF -- "$2" "$1" || { cat "$1" >&2; fail "$1 lacks '$2'"; }
+}
+
+# Table II (top): 2 waypoint pairs x 2 sensors, 12 s of flight each.
+"$augplan" sweep pipelines/paper/online_planning.yaml -m vars.sensor=ground_truth,sparse vars.pair=2,13 \
+  vars.max_time=12.0 --out "$t/online" --jobs 2 --progress-interval 60 > "$t/online.log" 2>&1 || { cat "$t/online.log"; fail "online sweep"; }
+"$augplan" collect "$t/online" --layout online > /dev/null
+expect "$t/online/collect/table_online.md" "| ground_truth |"
+expect "$t/online/collect/table_online.md" "| sparse |"
+expect "$t/online/collect/table_online.md" "/2 - "
+ls "$t"/online/0/flight.csv > /dev/null || fail "no flight.csv in cell 0"
+
+# Table III: the first 20 ticks of the four_rooms tour, sparse vs augmented.
+"$augplan" sweep pipelines/paper/map_quality.yaml -m vars.sensor=sparse,augmented --ticks 20 \
+  --out "$t/mq" --jobs 2 --progress-interval 60 > "$t/mq.log" 2>&1 || { cat "$t/mq.log"; fail "map-quality sweep"; }
+"$augplan" collect "$t/mq" --layout map_quality > /dev/null
+expect "$t/mq/collect/table_map_quality.md" "| sparse |"
+expect "$t/mq/collect/table_map_quality.md" "| augmented |"
+
+# Table II (bottom): a lidar map of an 8 m leg, then RRT* + Richter / loco on it.
+"$augplan" sweep pipelines/paper/hall_map.yaml -m vars.sensor=lidar "vars.hall_flight=[[2.0, 2.0, 1.5], [10.0, 2.5, 1.5]]" \
+  vars.map_dir="$t/maps" --out "$t/maps_sweep" --progress-interval 60 > "$t/maps.log" 2>&1 || { cat "$t/maps.log"; fail "map sweep"; }
+[[ -f "$t/maps/hall_lidar.augmap" ]] || fail "no hall_lidar.augmap"
+"$augplan" sweep pipelines/paper/global_planning.yaml -m vars.planner=plan.richter,plan.loco vars.radius=0.4 \
+  "vars.start=[2.0, 2.0, 1.5]" "vars.goal=[10.0, 2.5, 1.5]" vars.rrt_iterations=500 vars.rrt_time=60.0 \
+  vars.map_dir="$t/maps" --out "$t/global" --jobs 2 --progress-interval 60 > "$t/global.log" 2>&1 || { cat "$t/global.log"; fail "global sweep"; }
+"$augplan" collect "$t/global" --layout global --stage judge > /dev/null
+expect "$t/global/collect/table_global.md" "plan.richter"
+expect "$t/global/collect/table_global.md" "100.0 / 0.0 /"   # Richter on the open leg, lidar map
+echo "paper studies: all tables produced"
