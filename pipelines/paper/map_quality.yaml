@@ -1,8 +1,8 @@
 # Map quality (the paper's Table III): fly the four_rooms tour at 4 Hz, integrate the selected
 # sensor variant into a 10 cm TSDF/ESDF and, side by side from the same frames, the ideal depth
 # into a reference map (the paper's "map obtained from ground truth"). eval.map labels voxels
-# with the reference map (free / occupied / unobserved) and measures distances against the
-# world's exact geometry: false positives, false negatives, coverage, RMSE.
+# with the reference map (free / occupied / unobserved) and compares the two maps' TSDF
+# distances: false positives, false negatives, coverage, RMSE.
 #   augplan run pipelines/paper/map_quality.yaml vars.sensor=augmented
 description: Table III — map from one sensor variant vs the map from ground-truth depth
 vars: {sensor: sparse, layout: four_rooms, voxel: 0.1}
@@ -33,5 +33,8 @@ stages:
              update_esdf_every: 4}
   quality:
     type: eval.map
-    inputs: {map: map.map, world: world.world, reference: reference_map.map}
+    # No world here: labels and RMSE distances both come from the reference map (TSDF vs TSDF,
+    # as the paper); with the world connected the RMSE would be against exact Euclidean
+    # distances, which a projective TSDF overestimates at grazing angles (~0.15 m at 10 cm).
+    inputs: {map: map.map, reference: reference_map.map}
     params: {resolution: "${voxel}"}

@@ -8,19 +8,10 @@
 using namespace augplan;
 using namespace augplan::evalplan;
 using augplan::test::BoxRoom;
+using augplan::test::BoxRoomWorld;
 using augplan::test::BoxRoomMap;
 
 namespace {
-
-class BoxRoomWorld final : public WorldModel {
- public:
-  std::string name() const override { return "box_room"; }
-  Eigen::AlignedBox3d bounds() const override { return BoxRoom::interior(); }
-  std::optional<RayHit> raycast(const Eigen::Vector3d&, const Eigen::Vector3d&, double) const override {
-    return std::nullopt;
-  }
-  double signed_distance(const Eigen::Vector3d& p) const override { return BoxRoom::sdf(p); }
-};
 
 /// Constant-velocity trajectory a -> b in `duration` seconds (one linear segment).
 Trajectory line(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double duration) {

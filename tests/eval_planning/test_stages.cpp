@@ -12,19 +12,10 @@
 
 using namespace augplan;
 using augplan::test::BoxRoom;
+using augplan::test::BoxRoomWorld;
 using Catch::Matchers::Contains;
 
 namespace {
-
-class BoxRoomWorld final : public WorldModel {
- public:
-  std::string name() const override { return "box_room"; }
-  Eigen::AlignedBox3d bounds() const override { return BoxRoom::interior(); }
-  std::optional<RayHit> raycast(const Eigen::Vector3d&, const Eigen::Vector3d&, double) const override {
-    return std::nullopt;
-  }
-  double signed_distance(const Eigen::Vector3d& p) const override { return BoxRoom::sdf(p); }
-};
 
 /// Emits the box room's map and world once.
 class RoomSource final : public Stage {

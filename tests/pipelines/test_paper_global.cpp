@@ -5,24 +5,14 @@
 
 #include <nlohmann/json.hpp>
 
-#include "augplan_test_support.hpp"
+#include "pipeline_test_support.hpp"
 
 using namespace augplan;
 namespace fs = std::filesystem;
 
 namespace {
-const PluginRegistry& plugins() {
-  static PluginRegistry* r = [] {
-    auto* reg = new PluginRegistry();
-    reg->load_search_path({AUGPLAN_BINARY_DIR "/lib/augplan/plugins"});
-    return reg;
-  }();
-  return *r;
-}
 Graph build(const fs::path& file, const std::vector<std::string>& overrides, const fs::path& out) {
-  BuildOptions o;
-  o.output_dir = out;
-  return build_graph(load_pipeline(file, overrides), file, plugins(), o);
+  return test::build_pipeline(file, overrides, out);
 }
 // The values of the one record of `stage` in a metrics file.
 nlohmann::json values_of(const nlohmann::json& metrics, const std::string& stage) {

@@ -83,4 +83,16 @@ class WorldSdfMap final : public MapQuery {
   double resolution_;
 };
 
+/// The box room's exact geometry as a WorldModel (no ray casting: the planning tests need only
+/// the signed distance).
+class BoxRoomWorld final : public WorldModel {
+ public:
+  std::string name() const override { return "box_room"; }
+  Eigen::AlignedBox3d bounds() const override { return BoxRoom::interior(); }
+  std::optional<RayHit> raycast(const Eigen::Vector3d&, const Eigen::Vector3d&, double) const override {
+    return std::nullopt;
+  }
+  double signed_distance(const Eigen::Vector3d& p) const override { return BoxRoom::sdf(p); }
+};
+
 }  // namespace augplan::test

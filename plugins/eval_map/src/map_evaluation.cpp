@@ -31,9 +31,9 @@ TruthLabel ReferenceTruth::label(const Eigen::Vector3d& p) const {
 
 std::optional<double> ReferenceTruth::distance(const Eigen::Vector3d& p) const {
   if (world_) return world_->signed_distance(p);
-  auto d = ref_.distance(p);
-  if (!d) return std::nullopt;
-  return d->distance;
+  // Like the map's side: the reference's surface (TSDF) distance, so that two projective TSDFs
+  // are compared as the paper does (Table III: TSDF vs the TSDF from ground-truth depth).
+  return ref_.surface_distance(p);
 }
 
 MapEvalResult evaluate_map(const MapQuery& map, const Truth& truth, const MapEvalOptions& opts) {

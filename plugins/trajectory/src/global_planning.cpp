@@ -74,21 +74,28 @@ std::string check_options(const RichterOptions& o) {
   return {};
 }
 
-}  // namespace
-
-PathTrajectory plan_richter(const std::vector<Eigen::Vector3d>& input, const RichterOptions& o, const MapQuery* map) {
-  PathTrajectory r;
+// Checks the options and the path (at least two distinct waypoints, kept in r.waypoints);
+// false with r.status / r.detail set when planning cannot start.
+bool prepare(const std::vector<Eigen::Vector3d>& input, const RichterOptions& o, PathTrajectory& r) {
   if (const std::string bad = check_options(o); !bad.empty()) {
     r.detail = bad;
-    return r;
+    return false;
   }
   r.waypoints = distinct(input);
   if (r.waypoints.size() < 2) {
     r.status = PlanStatus::NoPath;
     r.detail = "the path needs at least two distinct waypoints";
     r.waypoints.clear();
-    return r;
+    return false;
   }
+  return true;
+}
+
+}  // namespace
+
+PathTrajectory plan_richter(const std::vector<Eigen::Vector3d>& input, const RichterOptions& o, const MapQuery* map) {
+  PathTrajectory r;
+  if (!prepare(input, o, r)) return r;
   try {
     const int nd = PolynomialOptions::minimizing(o.derivative).derivatives_per_vertex();
     for (;;) {
@@ -129,17 +136,7 @@ PathTrajectory plan_richter(const std::vector<Eigen::Vector3d>& input, const Ric
 PathTrajectory plan_loco_path(const std::vector<Eigen::Vector3d>& input, const RichterOptions& o,
                               const LocoPathOptions& l, const MapQuery& map) {
   PathTrajectory r;
-  if (const std::string bad = check_options(o); !bad.empty()) {
-    r.detail = bad;
-    return r;
-  }
-  r.waypoints = distinct(input);
-  if (r.waypoints.size() < 2) {
-    r.status = PlanStatus::NoPath;
-    r.detail = "the path needs at least two distinct waypoints";
-    r.waypoints.clear();
-    return r;
-  }
+  if (!prepare(input, o, r)) return r;
   try {
     const int nd = PolynomialOptions::minimizing(o.derivative).derivatives_per_vertex();
     const std::vector<Vertex> seed_vertices = rest_to_rest(r.waypoints, nd);
