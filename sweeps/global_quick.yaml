@@ -14,5 +14,5 @@ grid:
   vars.radius: [0.25, 0.4, 0.5]
   vars.rrt_iterations: 3000
   vars.rrt_time: 60.0
-trials: 8
+trials: 2
 seed: 1
