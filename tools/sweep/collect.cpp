@@ -40,8 +40,9 @@ std::string short_number(double v) {
 Collected collect(const fs::path& dir, bool summary_only) {
   Collected c;
   c.dir = dir;
-  c.spec = read_sweep(dir);
-  c.cells = read_cells(dir, c.spec.grid);
+  SweepFolder folder = read_sweep_folder(dir);
+  c.spec = std::move(folder.spec);
+  c.cells = std::move(folder.cells);
   std::set<std::string> metric_seen, label_seen;
   for (const auto& cell : c.cells) {
     const CellState s = cell_state(dir, cell.index);

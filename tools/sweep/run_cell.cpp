@@ -136,15 +136,10 @@ std::string describe_exit_code(int code) {
 
 int run_cell(const fs::path& dir_in, int index, const RunCellOptions& options) {
   const fs::path dir = fs::absolute(dir_in);
-  SweepSpec spec;
-  std::vector<Cell> cells;
-  try {
-    spec = read_sweep(dir);
-    cells = read_cells(dir, spec.grid);
-  } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
-  }
+  const auto folder = read_sweep_folder_or_report(dir);
+  if (!folder) return 2;
+  const SweepSpec& spec = folder->spec;
+  const std::vector<Cell>& cells = folder->cells;
   if (index < 0 || index >= static_cast<int>(cells.size())) {
     std::cerr << "error: --cell " << index << ": the sweep in " << dir.string() << " has cells 0.."
               << cells.size() - 1 << "\n";

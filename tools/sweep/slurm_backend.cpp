@@ -154,15 +154,10 @@ int submit_slurm(const fs::path& dir, const SweepSpec& spec, const std::vector<C
 
 int sweep_status(const fs::path& dir_in, double wait_s) {
   const fs::path dir = fs::absolute(dir_in);
-  SweepSpec spec;
-  std::vector<Cell> cells;
-  try {
-    spec = read_sweep(dir);
-    cells = read_cells(dir, spec.grid);
-  } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
-  }
+  const auto folder = read_sweep_folder_or_report(dir);
+  if (!folder) return 2;
+  const SweepSpec& spec = folder->spec;
+  const std::vector<Cell>& cells = folder->cells;
   const std::vector<std::string> jobs = recorded_jobs(dir);
   const bool squeue = !jobs.empty() && have_program("squeue");
   const auto t0 = std::chrono::steady_clock::now();

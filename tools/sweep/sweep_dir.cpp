@@ -1,3 +1,4 @@
+#include <iostream>
 #include "sweep_dir.hpp"
 
 #include <fcntl.h>
@@ -114,6 +115,22 @@ SweepSpec read_sweep(const fs::path& dir) {
     return sweep_from_json(read_sweep_json(dir));
   } catch (const json::exception& e) {
     throw std::runtime_error((dir / "sweep.json").string() + ": " + e.what());
+  }
+}
+
+SweepFolder read_sweep_folder(const fs::path& dir) {
+  SweepFolder f;
+  f.spec = read_sweep(dir);
+  f.cells = read_cells(dir, f.spec.grid);
+  return f;
+}
+
+std::optional<SweepFolder> read_sweep_folder_or_report(const fs::path& dir) {
+  try {
+    return read_sweep_folder(dir);
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return std::nullopt;
   }
 }
 

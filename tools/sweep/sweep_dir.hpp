@@ -52,6 +52,16 @@ nlohmann::json read_sweep_json(const std::filesystem::path& dir);
 SweepSpec read_sweep(const std::filesystem::path& dir);
 std::vector<Cell> read_cells(const std::filesystem::path& dir, const Grid& grid);
 
+/// A sweep folder's definition and its cells, as written by write_sweep.
+struct SweepFolder {
+  SweepSpec spec;
+  std::vector<Cell> cells;
+};
+/// read_sweep + read_cells. Throws std::runtime_error naming the file.
+SweepFolder read_sweep_folder(const std::filesystem::path& dir);
+/// The same for command-line tools: nullopt after printing "error: ..." to stderr.
+std::optional<SweepFolder> read_sweep_folder_or_report(const std::filesystem::path& dir);
+
 enum class CellState { Pending, Running, Done, Failed };
 const char* to_string(CellState s);
 
