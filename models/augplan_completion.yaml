@@ -4,9 +4,9 @@ description: >-
   + mask + nearest fill -> residual over the nearest fill + Laplace scale b (m). Trained from
   scratch on the CPU (tools/train/train.sh) on 3072 synthetic frames (320x240) of 96 procedural
   worlds (four_rooms, industrial_hall, office_corridor, world seeds 1-32): Kinect noise +
-  sparsify.gradient phi 0.25 (p 0.5), 2000 uniform samples, raw sensor, raw < 10 m; 2699 steps of
-  batch 8 (128x192 crops, ~7 passes over the frames), 22.0 min on 2 shared cores. Held-out and
-  real-data metrics: docs/depth-completion.md, "Results".
+  sparsify.gradient phi 0.25 (p 0.5), 2000 uniform samples, raw sensor, raw < 10 m; loss L1 +
+  Laplace NLL weighted by min(1, 3 m / z); 26925 steps of batch 8 (128x192 crops, ~70 per frame),
+  45.0 min on 2 cores. Held-out and real-data metrics: docs/depth-completion.md, "Results".
 model: augplan_completion.onnx
 z_max: 10.0
 input:

@@ -54,6 +54,31 @@ class Pool:
         return None if not n else ((se / n) ** 0.5, rel / n, 100 * d1 / n)
 
 
+class Calibration:
+    """Pools eval.depth's calib.bin<k> summaries (count, mean |e|, mean b) over runs."""
+
+    def __init__(self, prefix="pixel.calib."):
+        self.prefix, self.bins = prefix, {}
+
+    def add(self, v):
+        k = 0
+        while f"{self.prefix}bin{k}.count" in v:
+            n = v[f"{self.prefix}bin{k}.count"]
+            if n:
+                a = self.bins.setdefault(k, [0.0, 0.0, 0.0])
+                a[0] += n
+                a[1] += n * v[f"{self.prefix}bin{k}.mean_abs_error"]
+                a[2] += n * v[f"{self.prefix}bin{k}.mean_scale"]
+            k += 1
+
+    def rows(self):
+        """[(bin, count, mean |e| m, mean b m)] and the count-weighted mean gap |mean |e| - mean b|."""
+        out = [(k, int(n), e / n, b / n) for k, (n, e, b) in sorted(self.bins.items())]
+        total = sum(r[1] for r in out)
+        gap = sum(r[1] * abs(r[2] - r[3]) for r in out) / total if total else float("nan")
+        return out, gap
+
+
 def fmt(t):
     return "—" if t is None else f"{t[0]:.3f} / {t[1]:.3f} / {t[2]:.1f}"
 
@@ -68,6 +93,7 @@ def main():
     model = os.path.abspath(args.model)
     rows = []
     synth = {m: Pool() for m in METHODS}
+    calib = {"synthetic": Calibration(), "real": Calibration()}
     for layout in LAYOUTS:
         per_layout = {m: Pool() for m in METHODS}
         for seed in TEST_SEEDS:
@@ -75,6 +101,7 @@ def main():
             s = summaries(run(args.binary, "depth_eval_synthetic.yaml", out,
                               [f"vars.layout={layout}", f"vars.world_seed={seed}", f"vars.views={args.views}",
                                f"vars.model={model}"]))
+            calib["synthetic"].add(s["eval_network"])
             for m in METHODS:
                 synth[m].add(s[f"eval_{m}"])
                 per_layout[m].add(s[f"eval_{m}"])
@@ -84,6 +111,7 @@ def main():
         rows.append((m, "synthetic, all held-out worlds", synth[m]))
     s = summaries(run(args.binary, "depth_eval_real.yaml", os.path.join(args.out, "real"), [f"vars.model={model}"]))
     for prefix, name in [("s7", "7-Scenes redkitchen (50 frames)"), ("tum", "TUM (1 frame)"), ("nyu", "NYU-Depth-v2 raw (1 frame)")]:
+        calib["real"].add(s[f"{prefix}_eval_network"])
         for m in METHODS:
             p = Pool()
             p.add(s[f"{prefix}_eval_{m}"])
@@ -94,8 +122,18 @@ def main():
     for m, name, p in rows:
         print(f"| complete.{m} | {name} | {fmt(p.get(''))} | {fmt(p.get('near.'))} | {fmt(p.get('unobserved.'))} |")
         result.append({"method": m, "data": name, **{(k or "all."): p.get(k) for k in SETS}})
+    # Calibration of the network's Laplace scale b: for a calibrated Laplace, mean |e| = mean b per bin.
+    calibration = {}
+    for name, c in calib.items():
+        bins, gap = c.rows()
+        calibration[name] = {"bins": bins, "mean_gap": gap}
+        print(f"\ncalibration, {name} (all pixels with truth): mean gap {gap:.3f} m")
+        print("| b bin | pixels | mean abs error (m) | mean b (m) |")
+        print("|---|---|---|---|")
+        for k, n, e, b in bins:
+            print(f"| {k} | {n} | {e:.3f} | {b:.3f} |")
     with open(os.path.join(args.out, "summary.json"), "w") as f:
-        json.dump(result, f, indent=1)
+        json.dump({"rows": result, "calibration": calibration}, f, indent=1)
 
 
 if __name__ == "__main__":

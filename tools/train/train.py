@@ -30,6 +30,11 @@ MEAN = np.array([0.485, 0.456, 0.406], np.float32)  # R, G, B (ImageNet)
 STD = np.array([0.229, 0.224, 0.225], np.float32)
 INPUTS = {"gradient": 0.5, "uniform": 0.15, "raw": 0.2, "raw_cut": 0.15}
 TRUTH_MAX = 30.0  # m: farther truth is not trained on
+# Per-pixel loss weight min(1, NEAR_WEIGHT_RANGE / z): full weight up to 3 m, then the error counts
+# relative to depth. With plain metres the few far pixels of the 30 m hall dominated the loss and
+# the first model learned "beyond the 6 m cut is far" (it pushed a NYU room seen through a door
+# from 6-8 m to > 8 m). The weight does not move the NLL's optimum b for a pixel (still E|e|).
+NEAR_WEIGHT_RANGE = 3.0
 
 
 def load_split(folder):
@@ -91,21 +96,25 @@ def forward(model, x, prior_m):
     return torch.from_numpy(prior_m)[:, None] + residual * Z_MAX, b
 
 
-def loss_fn(pred, b, gt_m):
+def loss_fn(pred, b, gt_m, weighting="relative"):
     gt = torch.from_numpy(gt_m)[:, None]
     valid = (gt > 0) & (gt <= TRUTH_MAX)
     e = (pred - gt).abs()[valid]
     bb = b[valid]
-    l1 = e.mean()
-    nll = (e / bb + torch.log(bb)).mean()
-    return l1 + nll, l1.item()
+    z = gt[valid]
+    w = (NEAR_WEIGHT_RANGE / z.clamp(min=NEAR_WEIGHT_RANGE)) if weighting == "relative" else torch.ones_like(z)
+    w = w / w.mean()
+    l1 = (w * e).mean()
+    nll = (w * (e / bb + torch.log(bb))).mean()
+    return l1 + nll, e.mean().item()
 
 
 def evaluate(model, data, max_frames=96):
     """Pixel-weighted RMSE / MAE (m) over valid truth <= TRUTH_MAX, full frames, gradient input."""
     model.eval()
-    se = ae = cnt = 0.0
-    se_near = cnt_near = 0.0
+    se = ae = cnt = rel = 0.0
+    se_prior = ae_prior = rel_prior = 0.0
+    se_near = cnt_near = se_prior_near = 0.0
     with torch.no_grad():
         for i in range(0, min(max_frames, len(data["truth"])), 8):
             sl = slice(i, min(i + 8, max_frames, len(data["truth"])))
@@ -115,12 +124,19 @@ def evaluate(model, data, max_frames=96):
             pred = pred[:, 0].numpy()
             pred = np.where(sp > 0, sp, pred)  # keep_measured, as complete.network
             v = (gt > 0) & (gt <= TRUTH_MAX)
-            e = (pred - gt)[v]
-            en = (pr - gt)[v]
+            e, ep = (pred - gt)[v], (pr - gt)[v]
             se += float((e ** 2).sum()); ae += float(np.abs(e).sum()); cnt += e.size
-            se_near += float((en ** 2).sum()); cnt_near += en.size
+            rel += float((np.abs(e) / gt[v]).sum())
+            se_prior += float((ep ** 2).sum()); ae_prior += float(np.abs(ep).sum())
+            rel_prior += float((np.abs(ep) / gt[v]).sum())
+            near = (gt > 0) & (gt <= 6.0)
+            se_near += float(((pred - gt)[near] ** 2).sum()); cnt_near += int(near.sum())
+            se_prior_near += float(((pr - gt)[near] ** 2).sum())
     model.train()
-    return {"rmse": (se / cnt) ** 0.5, "mae": ae / cnt, "nearest_rmse": (se_near / cnt_near) ** 0.5}
+    return {"rmse": (se / cnt) ** 0.5, "mae": ae / cnt, "rel": rel / cnt,
+            "near_rmse": (se_near / cnt_near) ** 0.5,
+            "nearest_rmse": (se_prior / cnt) ** 0.5, "nearest_mae": ae_prior / cnt,
+            "nearest_rel": rel_prior / cnt, "nearest_near_rmse": (se_prior_near / cnt_near) ** 0.5}
 
 
 def export_onnx(model, path, width=320, height=240):
@@ -150,6 +166,8 @@ def main():
     ap.add_argument("--lr", type=float, default=2e-3)
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--weighting", choices=["relative", "metres"], default="relative",
+                    help="per-pixel loss weight: min(1, 3 m / z) (default) or 1 (the first model)")
     ap.add_argument("--smoke", action="store_true", help="CI check: assert the loss decreases, export nothing")
     args = ap.parse_args()
     torch.set_num_threads(args.threads)
@@ -191,7 +209,7 @@ def main():
         bgr, sp, pr, gt = fixed if args.smoke else sample_batch(data, rng, args.batch, *args.crop)
         x = make_input(bgr, sp, pr)
         pred, b = forward(model, x, pr)
-        loss, l1 = loss_fn(pred, b, gt)
+        loss, l1 = loss_fn(pred, b, gt, args.weighting)
         opt.zero_grad()
         loss.backward()
         opt.step()
@@ -216,7 +234,7 @@ def main():
         return 0
     summary = {"steps": step, "seconds": round(elapsed, 1), "samples": step * args.batch,
                "frames": int(len(data["truth"])), "worlds": len(files), "batch": args.batch,
-               "crop": args.crop, "lr": args.lr, "threads": args.threads,
+               "crop": args.crop, "lr": args.lr, "threads": args.threads, "weighting": args.weighting,
                "parameters": count_params(model), "log": log}
     if val is not None:
         summary["val"] = evaluate(model, val, max_frames=len(val["truth"]))
