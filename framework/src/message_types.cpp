@@ -56,6 +56,8 @@ std::optional<Eigen::Vector3d> MapQuery::raycast(const Eigen::Vector3d& origin,
   return std::nullopt;
 }
 
+VoxelState MapQuery::observed_state(const Eigen::Vector3d& p_world) const { return state(p_world); }
+
 std::optional<double> MapQuery::surface_distance(const Eigen::Vector3d& p_world) const {
   const auto d = distance(p_world);
   if (!d) return std::nullopt;

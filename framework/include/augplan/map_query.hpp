@@ -37,6 +37,11 @@ class MapQuery {
   virtual Eigen::AlignedBox3d bounds() const = 0;
   /// State of the voxel containing `p_world`.
   virtual VoxelState state(const Eigen::Vector3d& p_world) const = 0;
+  /// State of the voxel containing `p_world` as measured by the sensors alone: Unknown wherever
+  /// state() reports Free or Occupied only from a map-side assumption (e.g. map.tsdf's occupied
+  /// or cleared sphere of unobserved space around the robot). Exploration planners use it to tell
+  /// space they have seen from space they assumed. Default: state().
+  virtual VoxelState observed_state(const Eigen::Vector3d& p_world) const;
   /// Distance (and gradient when available; trilinear where the backend supports it).
   virtual std::optional<DistanceSample> distance(const Eigen::Vector3d& p_world) const = 0;
   /// The backend's most accurate signed distance to the nearest observed surface at the voxel of

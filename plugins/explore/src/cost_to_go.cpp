@@ -7,17 +7,10 @@
 #include <queue>
 #include <stdexcept>
 
-#include "augplan/maps/map_snapshot.hpp"
-
 namespace augplan::explore {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-const maps::MapSnapshot* as_tsdf(const MapQuery& map) {
-  if (map.backend() != "tsdf") return nullptr;
-  return dynamic_cast<const maps::MapSnapshot*>(&map);
-}
 
 }  // namespace
 
@@ -37,45 +30,25 @@ CostToGo CostToGo::compute(const MapQuery& map, const Eigen::Vector3d& position,
   const double z_lo = std::min(position.z(), goal.z()) - o.radius;
   const double z_hi = std::max(position.z(), goal.z()) + o.radius;
 
-  // Observed obstacles in the flight slab. Unobserved space is free (the freespace assumption);
-  // for map.tsdf the TSDF weight tells hallucinated obstacles from real surfaces.
-  if (const maps::MapSnapshot* tsdf = as_tsdf(map)) {
-    const double vs = tsdf->info().voxel_size;
-    const float min_w = tsdf->info().min_weight;
-    const int kz0 = static_cast<int>(std::floor(z_lo / vs)), kz1 = static_cast<int>(std::floor(z_hi / vs));
-    const int kx0 = static_cast<int>(std::floor(lo.x() / vs)), ky0 = static_cast<int>(std::floor(lo.y() / vs));
-    const int kx1 = static_cast<int>(std::floor((lo.x() + g.nx_ * g.res_) / vs));
-    const int ky1 = static_cast<int>(std::floor((lo.y() + g.ny_ * g.res_) / vs));
-    for (int kx = kx0; kx <= kx1; ++kx)
-      for (int ky = ky0; ky <= ky1; ++ky) {
-        const int cx = static_cast<int>(std::floor(((kx + 0.5) * vs - lo.x()) / g.res_));
-        const int cy = static_cast<int>(std::floor(((ky + 0.5) * vs - lo.y()) / g.res_));
-        if (cx < 0 || cy < 0 || cx >= g.nx_ || cy >= g.ny_ || obstacle[cy * g.nx_ + cx]) continue;
-        for (int kz = kz0; kz <= kz1; ++kz) {
-          const maps::TsdfVoxel* v = tsdf->tsdf_voxel(kx, ky, kz);
-          if (v && v->weight >= min_w && v->distance <= 0) {
-            obstacle[cy * g.nx_ + cx] = 1;
-            break;
-          }
+  // Observed obstacles in the flight slab, sampled at the map's voxel centres (exact for backends
+  // on a grid aligned at the origin: map.tsdf, OctoMap). Unobserved space is free (the freespace
+  // assumption), and observed_state() keeps map.tsdf's hallucinated obstacles out.
+  const double vs = map.resolution();
+  const auto cell = [vs](double v) { return static_cast<int>(std::floor(v / vs)); };
+  const int kz0 = cell(z_lo), kz1 = cell(z_hi);
+  const int kx1 = cell(lo.x() + g.nx_ * g.res_), ky1 = cell(lo.y() + g.ny_ * g.res_);
+  for (int kx = cell(lo.x()); kx <= kx1; ++kx)
+    for (int ky = cell(lo.y()); ky <= ky1; ++ky) {
+      const double x = (kx + 0.5) * vs, y = (ky + 0.5) * vs;
+      const int cx = static_cast<int>(std::floor((x - lo.x()) / g.res_));
+      const int cy = static_cast<int>(std::floor((y - lo.y()) / g.res_));
+      if (cx < 0 || cy < 0 || cx >= g.nx_ || cy >= g.ny_ || obstacle[cy * g.nx_ + cx]) continue;
+      for (int kz = kz0; kz <= kz1; ++kz)
+        if (map.observed_state({x, y, (kz + 0.5) * vs}) == VoxelState::Occupied) {
+          obstacle[cy * g.nx_ + cx] = 1;
+          break;
         }
-      }
-  } else {
-    const double step = 0.5 * map.resolution();
-    const int sub = std::max(1, static_cast<int>(std::ceil(g.res_ / step)));
-    const int nz = std::max(1, static_cast<int>(std::ceil((z_hi - z_lo) / step)));
-    for (int cy = 0; cy < g.ny_; ++cy)
-      for (int cx = 0; cx < g.nx_; ++cx) {
-        bool hit = false;
-        for (int a = 0; a < sub && !hit; ++a)
-          for (int b = 0; b < sub && !hit; ++b)
-            for (int c = 0; c <= nz && !hit; ++c) {
-              const Eigen::Vector3d p(lo.x() + (cx + (a + 0.5) / sub) * g.res_, lo.y() + (cy + (b + 0.5) / sub) * g.res_,
-                                      z_lo + (z_hi - z_lo) * c / nz);
-              hit = map.state(p) == VoxelState::Occupied;
-            }
-        obstacle[cy * g.nx_ + cx] = hit;
-      }
-  }
+    }
 
   // Inflate by the radius less half a cell: the obstacle may lie anywhere in its cell, and an
   // optimistic guide must not close a doorway that the vehicle fits through.

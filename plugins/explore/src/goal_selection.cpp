@@ -6,31 +6,12 @@
 #include <limits>
 #include <optional>
 
-#include "augplan/maps/map_snapshot.hpp"
-
 namespace augplan::explore {
-namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
-/// The TSDF snapshot behind a map.tsdf handle, or null for other backends. The dynamic_cast
-/// compares type names (libstdc++), so it also works for a snapshot made by the maps plugin;
-/// if it ever failed we would only lose the hallucination-aware gain, not safety.
-const maps::MapSnapshot* as_tsdf(const MapQuery& map) {
-  if (map.backend() != "tsdf") return nullptr;
-  return dynamic_cast<const maps::MapSnapshot*>(&map);
-}
-
-Observation observe_with(const MapQuery& map, const maps::MapSnapshot* tsdf, const Eigen::Vector3d& p) {
-  if (tsdf) {
-    const double inv = 1.0 / tsdf->info().voxel_size;
-    const auto idx = [inv](double v) { return static_cast<int>(std::floor(v * inv)); };
-    const maps::TsdfVoxel* v = tsdf->tsdf_voxel(idx(p.x()), idx(p.y()), idx(p.z()));
-    // Hallucinated obstacles (unobserved space near the robot) have no TSDF weight.
-    if (!v || v->weight < tsdf->info().min_weight) return Observation::Unobserved;
-    return v->distance <= 0 ? Observation::Obstacle : Observation::Free;
-  }
-  switch (map.state(p)) {
+// MapQuery::observed_state, so that map.tsdf's hallucinated obstacles near the robot count as
+// unobserved (there is something to see there).
+Observation observe(const MapQuery& map, const Eigen::Vector3d& p_world) {
+  switch (map.observed_state(p_world)) {
     case VoxelState::Free: return Observation::Free;
     case VoxelState::Occupied: return Observation::Obstacle;
     case VoxelState::Unknown: break;
@@ -38,7 +19,11 @@ Observation observe_with(const MapQuery& map, const maps::MapSnapshot* tsdf, con
   return Observation::Unobserved;
 }
 
-double gain_with(const MapQuery& map, const maps::MapSnapshot* tsdf, const Eigen::Vector3d& position,
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+double gain_with(const MapQuery& map, const Eigen::Vector3d& position,
                  double yaw, const GoalSelectionOptions& o) {
   const double step = o.ray_step > 0 ? o.ray_step : 2.0 * map.resolution();
   const int n_steps = std::max(1, static_cast<int>(std::floor(o.sensor_range / step)));
@@ -54,7 +39,7 @@ double gain_with(const MapQuery& map, const maps::MapSnapshot* tsdf, const Eigen
       // obstacle lowers the gain (nothing behind it will be seen).
       total += n_steps;
       for (int k = 1; k <= n_steps; ++k) {
-        const Observation s = observe_with(map, tsdf, position + (k * step) * dir);
+        const Observation s = observe(map, position + (k * step) * dir);
         if (s == Observation::Obstacle) break;
         if (s == Observation::Unobserved) ++unobserved;
       }
@@ -65,9 +50,9 @@ double gain_with(const MapQuery& map, const maps::MapSnapshot* tsdf, const Eigen
 
 /// Clearance at p when p is a valid intermediate goal: observed free (not merely cleared around
 /// the robot by map.tsdf's clear sphere) with distance above the radius.
-std::optional<double> clearance_at(const MapQuery& map, const maps::MapSnapshot* tsdf, const Eigen::Vector3d& p,
+std::optional<double> clearance_at(const MapQuery& map, const Eigen::Vector3d& p,
                                    double radius) {
-  if (map.state(p) != VoxelState::Free || observe_with(map, tsdf, p) != Observation::Free) return std::nullopt;
+  if (map.state(p) != VoxelState::Free || observe(map, p) != Observation::Free) return std::nullopt;
   const auto d = map.distance(p);
   if (!d || !(d->distance > radius)) return std::nullopt;
   return d->distance;
@@ -86,13 +71,9 @@ const char* to_string(CandidateKind k) {
   return "?";
 }
 
-Observation observe(const MapQuery& map, const Eigen::Vector3d& p_world) {
-  return observe_with(map, as_tsdf(map), p_world);
-}
-
 double information_gain(const MapQuery& map, const Eigen::Vector3d& position, double yaw,
                         const GoalSelectionOptions& options) {
-  return gain_with(map, as_tsdf(map), position, yaw, options);
+  return gain_with(map, position, yaw, options);
 }
 
 bool segment_free(const MapQuery& map, const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius) {
@@ -108,7 +89,6 @@ bool segment_free(const MapQuery& map, const Eigen::Vector3d& a, const Eigen::Ve
 
 Selection select_goals(const MapQuery& map, const Eigen::Vector3d& position, const Eigen::Vector3d& goal,
                        const GoalSelectionOptions& o, Rng& rng, const Guidance& guidance) {
-  const maps::MapSnapshot* tsdf = as_tsdf(map);
   const Eigen::Vector3d to_goal = goal - position;
   const double goal_distance = to_goal.norm();
 
@@ -144,7 +124,7 @@ Selection select_goals(const MapQuery& map, const Eigen::Vector3d& position, con
   sel.n_sampled = static_cast<int>(points.size());
   std::vector<Candidate> valid;
   for (const auto& [p, kind] : points) {
-    const auto clearance = clearance_at(map, tsdf, p, o.collision_radius);
+    const auto clearance = clearance_at(map, p, o.collision_radius);
     if (!clearance || !segment_free(map, position, p, o.collision_radius)) continue;
     Candidate c;
     c.position = p;
@@ -162,7 +142,7 @@ Selection select_goals(const MapQuery& map, const Eigen::Vector3d& position, con
       for (const auto& q : *guidance.trail) d2 = std::min(d2, (q - p).squaredNorm());
       if (std::isfinite(d2)) c.visited = std::exp(-d2 / two_s2);
     }
-    c.gain = w_gain != 0.0 ? gain_with(map, tsdf, p, c.yaw, o) : 0.0;
+    c.gain = w_gain != 0.0 ? gain_with(map, p, c.yaw, o) : 0.0;
     c.clearance = *clearance;
     const double deficit = o.clearance_target > 0 ? std::max(0.0, 1.0 - c.clearance / o.clearance_target) : 0.0;
     c.score = o.w_progress * c.progress + w_gain * c.gain - o.w_clearance * deficit - o.w_visited * c.visited;

@@ -59,6 +59,13 @@ VoxelState MapSnapshot::state(const Eigen::Vector3d& p) const {
   return voxel_state(grid_floor(p.x(), inv), grid_floor(p.y(), inv), grid_floor(p.z(), inv));
 }
 
+VoxelState MapSnapshot::observed_state(const Eigen::Vector3d& p) const {
+  const double inv = 1.0 / info_.voxel_size;
+  const TsdfVoxel* v = tsdf_voxel(grid_floor(p.x(), inv), grid_floor(p.y(), inv), grid_floor(p.z(), inv));
+  if (!v || v->weight < info_.min_weight) return VoxelState::Unknown;
+  return v->distance <= 0 ? VoxelState::Occupied : VoxelState::Free;
+}
+
 std::optional<double> MapSnapshot::surface_distance(const Eigen::Vector3d& p) const {
   const double inv = 1.0 / info_.voxel_size;
   const int x = grid_floor(p.x(), inv), y = grid_floor(p.y(), inv), z = grid_floor(p.z(), inv);

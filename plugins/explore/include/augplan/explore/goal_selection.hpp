@@ -75,8 +75,8 @@ struct Selection {
   int n_sampled = 0;  // candidates generated (valid or not)
 };
 
-/// What a ray sample sees. Maps built by map.tsdf mark unobserved space near the robot as
-/// (hallucinated) occupied; for those the TSDF weight tells unobserved from a real surface.
+/// What a ray sample sees, from MapQuery::observed_state: map.tsdf marks unobserved space near the
+/// robot as (hallucinated) occupied in state(), but observed_state() reports it Unknown.
 enum class Observation { Free, Obstacle, Unobserved };
 Observation observe(const MapQuery& map, const Eigen::Vector3d& p_world);
 

@@ -42,6 +42,8 @@ class MapSnapshot final : public MapQuery {
   /// Occupied: observed with TSDF distance <= 0, or hallucinated obstacle. Free: observed with
   /// positive distance, or inside the clearing sphere. Unknown otherwise.
   VoxelState state(const Eigen::Vector3d& p_world) const override;
+  /// The TSDF's own verdict: Unknown below min_weight, whatever the hallucinated spheres say.
+  VoxelState observed_state(const Eigen::Vector3d& p_world) const override;
   /// ESDF distance, trilinear over the 8 surrounding voxel centres when all 8 have a distance
   /// (gradient = normalised derivative of the interpolant); the containing voxel's value
   /// (zero gradient) when only some have; nullopt where the containing voxel has none.
