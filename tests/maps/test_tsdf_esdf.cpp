@@ -159,6 +159,10 @@ TEST_CASE("unknown space stays unknown, carving frees, the occupied sphere adds 
   CHECK(s->state({-1.5, 0.0, 1.2}) == VoxelState::Unknown);
   CHECK_FALSE(s->distance({-1.5, 0.0, 1.2}));
   CHECK(s->state({1.0, 0.0, 1.2}) == VoxelState::Free);  // observed space is not touched
+  // observed_state reports what the sensor saw: the hallucinated sphere is not a measurement.
+  CHECK(s->observed_state({-0.7, 0.0, 1.2}) == VoxelState::Unknown);
+  CHECK(s->observed_state({-1.5, 0.0, 1.2}) == VoxelState::Unknown);
+  CHECK(s->observed_state({1.0, 0.0, 1.2}) == VoxelState::Free);
   // Free space now also sees the hallucinated obstacles: distances can only shrink.
   CHECK(s->distance({1.0, 0.0, 1.2})->distance <= d->distance + 1e-6);
 }
@@ -201,4 +205,33 @@ TEST_CASE("confidence scales the integration weight", "[maps][confidence]") {
   CHECK(weight_with(b.data(), DepthFrame::ConfidenceKind::LaplaceScale, ConfidenceMode::ScaleWeight) == Approx(w0 * 0.5));
   CHECK(weight_with(w.data(), DepthFrame::ConfidenceKind::Weight, ConfidenceMode::ScaleWeight) == Approx(w0 * 0.25));
   CHECK(weight_with(b.data(), DepthFrame::ConfidenceKind::LaplaceScale, ConfidenceMode::Ignore) == Approx(w0));
+}
+
+TEST_CASE("an uncertain prediction still carves the free space well in front of it", "[maps][confidence]") {
+  const Camera cam;
+  const Eigen::Isometry3d T = look({0, 0, 1.2}, 0.0, 0.0);
+  const auto depth = render(room_sdf, cam, T);  // the wall at x = 2 m
+  const std::vector<float> b(depth.size(), 0.5f);  // a far-range network prediction: b = 0.5 m
+  auto weight_at = [&](const Eigen::Vector3d& probe, const float* conf, bool free_space) {
+    MapperConfig c = config(0.1);
+    c.confidence_b0 = 0.05;
+    c.confidence_free_space = free_space;
+    TsdfEsdfMapper m(c);
+    DepthFrame f = frame(depth, cam, T);
+    f.confidence = conf;
+    f.confidence_kind = conf ? DepthFrame::ConfidenceKind::LaplaceScale : DepthFrame::ConfidenceKind::None;
+    m.integrate_depth(f);
+    const auto s = m.snapshot();
+    const auto* v = s->tsdf_voxel(grid_floor(probe.x(), 10), grid_floor(probe.y(), 10), grid_floor(probe.z(), 10));
+    REQUIRE(v);
+    return double(v->weight);
+  };
+  const Eigen::Vector3d free_probe(0.55, 0.0, 1.25), band_probe(1.95, 0.0, 1.25);
+  const double w_free = weight_at(free_probe, nullptr, true), w_band = weight_at(band_probe, nullptr, true);
+  const double surface_factor = 1.0 / (1.0 + 10.0 * 10.0);  // 1 / (1 + (b / b0)^2)
+  // 1.15 m in front of the band: P(surface beyond the band) = 1 - exp(-1.15 / 0.5) / 2 = 0.95.
+  CHECK(weight_at(free_probe, b.data(), true) == Approx(w_free * 0.95).epsilon(0.03));
+  CHECK(weight_at(free_probe, b.data(), false) == Approx(w_free * surface_factor));
+  // The surface band keeps the precision weight either way.
+  CHECK(weight_at(band_probe, b.data(), true) == Approx(w_band * surface_factor));
 }

@@ -11,6 +11,8 @@
 // Update (voxblox, Oleynikova et al. 2017, "const_weight = false", "use_weight_dropoff"):
 //   sdf  = range(point) - range(voxel) along the viewing ray, clamped to <= truncation
 //   w    = max(1 / z_point^2, weight_floor) * confidence factor
+//          (Laplace scale b: 1 / (1 + (b/b0)^2) in the band; in front of it, with
+//          confidence_free_space, at least P(surface beyond the band) = 1 - exp(-margin/b) / 2)
 //   w   *= (truncation + sdf) / (truncation - voxel_size)   when sdf < -voxel_size (drop-off)
 //   D    = (D * W + sdf * w) / (W + w),  W = min(W + w, max_weight)
 // Unlike voxblox the sdf is clamped before averaging, so one far free-space observation cannot
@@ -173,6 +175,7 @@ IntegrationStats TsdfEsdfMapper::integrate_depth(const DepthFrame& f) {
                         f.confidence_kind != DepthFrame::ConfidenceKind::None;
   const bool laplace = f.confidence_kind == DepthFrame::ConfidenceKind::LaplaceScale;
   const float inv_b0 = static_cast<float>(1.0 / c.confidence_b0);
+  const bool free_space_conf = c.confidence_free_space;
   const bool carving = c.carving, clear_invalid = c.clear_invalid && clear_range > 0;
   const UpdateParams up = update_params(c);
   const float block_radius = static_cast<float>(bs * 0.8660254);
@@ -200,6 +203,7 @@ IntegrationStats TsdfEsdfMapper::integrate_depth(const DepthFrame& f) {
           const float range_v = p.norm();
           const float scale = range_v * inv_z;  // ray length per unit of z
           float sdf, w;
+          float free_margin = 0.0f;  // ray length between the band's front edge and this voxel (m)
           if (d > 0 && std::isfinite(d)) {
             const float r = d * scale;
             if (r >= min_ray && r <= max_ray) {
@@ -207,6 +211,7 @@ IntegrationStats TsdfEsdfMapper::integrate_depth(const DepthFrame& f) {
               if (sdf < -ftrunc) continue;
               if (sdf > ftrunc) {
                 if (!carving) continue;
+                free_margin = sdf - ftrunc;
                 sdf = ftrunc;
               }
               w = std::max(1.0f / (d * d), floor_w);
@@ -228,6 +233,8 @@ IntegrationStats TsdfEsdfMapper::integrate_depth(const DepthFrame& f) {
             if (laplace) {
               const float b = q * inv_b0;
               k = (q >= 0 && std::isfinite(q)) ? 1.0f / (1.0f + b * b) : 0.0f;
+              if (free_space_conf && free_margin > 0 && q > 0 && std::isfinite(q))
+                k = std::max(k, 1.0f - 0.5f * std::exp(-free_margin / (q * scale)));  // b along the ray
             } else {
               k = std::isfinite(q) ? std::clamp(q, 0.0f, 1.0f) : 0.0f;
             }

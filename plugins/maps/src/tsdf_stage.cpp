@@ -26,6 +26,7 @@ MapperConfig config_from(const Params& p) {
   c.clear_invalid = p.boolean("clear_invalid");
   c.confidence_mode = p.str("confidence_mode") == "ignore" ? ConfidenceMode::Ignore : ConfidenceMode::ScaleWeight;
   c.confidence_b0 = p.real("confidence_b0");
+  c.confidence_free_space = p.boolean("confidence_free_space");
   c.esdf_max_distance = p.real("esdf_max_distance");
   c.esdf_min_distance = p.real("esdf_min_distance");
   c.esdf_min_diff = p.real("esdf_min_diff");
@@ -216,6 +217,9 @@ StageSpec tsdf_stage_spec() {
       .param(ParamSpec::string("confidence_mode", "scale_weight").one_of({"ignore", "scale_weight"})
                  .describe("use DepthImage::confidence: laplace_scale b -> w *= 1/(1+(b/b0)^2); weight c -> w *= c"))
       .param(ParamSpec::real("confidence_b0", 0.05).at_least(1e-6).in("m").describe("Laplace scale that halves the weight"))
+      .param(ParamSpec::boolean("confidence_free_space", true)
+                 .describe("laplace_scale on carving updates in front of the band: w *= max(1/(1+(b/b0)^2), "
+                           "1 - exp(-margin/b)/2), the probability that the surface lies beyond the band"))
       .param(ParamSpec::real("esdf_max_distance", 2.0).at_least(0.0).in("m").describe("ESDF saturation distance"))
       .param(ParamSpec::real("esdf_min_distance", 0.0).at_least(0.0).in("m")
                  .describe("fixed band |tsdf| < this takes the TSDF value; 0 = truncation"))

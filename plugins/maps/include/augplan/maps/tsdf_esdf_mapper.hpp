@@ -39,6 +39,12 @@ struct MapperConfig {
   bool clear_invalid = false;        // invalid (0) pixels also carve up to clearing_distance
   ConfidenceMode confidence_mode = ConfidenceMode::ScaleWeight;
   double confidence_b0 = 0.05;       // m, Laplace scale at which the weight halves
+  /// Laplace scale b on free-space (carving) updates in front of the truncation band: weight by
+  /// the probability that the surface lies beyond the band, 1 - exp(-margin / b) / 2 (margin =
+  /// distance from the voxel's band edge to the predicted surface), not by the surface
+  /// precision 1 / (1 + (b / b0)^2). A far prediction with b = 2 m says little about where the
+  /// wall is but nearly for certain that the first metres of the ray are free.
+  bool confidence_free_space = true;
   // ESDF
   double esdf_max_distance = 2.0;    // m
   double esdf_min_distance = 0.0;    // m, fixed band |tsdf| < this; 0 = truncation
