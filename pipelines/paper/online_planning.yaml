@@ -50,4 +50,9 @@ stages:
     type: eval.planning
     inputs: {state: vehicle.state, goal: mission.goal, start: mission.start, map: map.map, world: world.world,
              report: planner.report}
-    params: {collision_radius: "${radius}", tolerance: 1.0, max_time: "${max_time}", trajectory_file: flight.csv}
+    # A crash is physical: success = goal reached without coming within the radius of the world's
+    # geometry. The vehicle's own final map is checked and reported (collision_map,
+    # min_clearance_map) but does not fail a trial: with a completion network it holds surfaces
+    # predicted after the vehicle passed, where the world is clear (the paper judges in Gazebo).
+    params: {collision_radius: "${radius}", tolerance: 1.0, max_time: "${max_time}", trajectory_file: flight.csv,
+             map_collision_fails: false}

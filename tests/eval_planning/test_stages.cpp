@@ -237,6 +237,30 @@ TEST_CASE("eval.planning online: success stops the run, collisions and max_time 
   CHECK(on.records.size() == 1);
 }
 
+TEST_CASE("eval.planning map_collision_fails: the map's collisions fail a trial or are only reported",
+          "[eval_planning][pipeline]") {
+  // The door flight judged against the map alone with a radius wider than the 0.5 m jamb clearance.
+  const std::vector<std::string> map_only = {"++eval.inputs.map=room.map", "~eval.inputs.world",
+                                             "eval.params.collision_radius=0.6"};
+  const RunResult fails = run_graph(build(kOnline, map_only));
+  INFO(fails.error);
+  REQUIRE(fails.records.size() == 1);
+  const Metrics& f = *fails.records[0].metrics;
+  CHECK(*f.value("success") == 0.0);
+  CHECK(*f.value("collision_map") == 1.0);
+  CHECK(*f.value("min_clearance_map") == Approx(0.5).margin(0.06));
+  CHECK(label(f, "failure") == "collision_map");
+
+  auto reported_only = map_only;
+  reported_only.push_back("++eval.params.map_collision_fails=false");
+  const RunResult reported = run_graph(build(kOnline, reported_only));
+  REQUIRE(reported.records.size() == 1);
+  const Metrics& r = *reported.records[0].metrics;
+  CHECK(*r.value("success") == 1.0);
+  CHECK(*r.value("collision_map") == 1.0);  // still measured
+  CHECK(label(r, "failure") == "none");
+}
+
 TEST_CASE("eval.planning trajectory mode: sampled, status from the trajectory, missing ones fail",
           "[eval_planning][pipeline]") {
   const char* yaml = R"(

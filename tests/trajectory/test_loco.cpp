@@ -152,6 +152,39 @@ TEST_CASE("loco: unknown space and failures are outcomes", "[trajectory]") {
   CHECK_THAT(plan_local_trajectory(map, q, neg).detail, Catch::Matchers::Contains("v_max"));
 }
 
+namespace {
+/// The sphere's distances with gradients of the wrong sign: a cost whose reported gradient
+/// contradicts its values, so that L-BFGS's line search must give up.
+class LyingGradientMap final : public MapQuery {
+ public:
+  std::string backend() const override { return "test_lying"; }
+  double resolution() const override { return 0.1; }
+  Eigen::AlignedBox3d bounds() const override { return truth_.bounds(); }
+  VoxelState state(const Eigen::Vector3d& p) const override { return truth_.state(p); }
+  std::optional<DistanceSample> distance(const Eigen::Vector3d& p) const override {
+    auto s = truth_.distance(p);
+    if (s) s->gradient = -s->gradient;
+    return s;
+  }
+
+ private:
+  SphereMap truth_{{3.0, 0.15, 1.0}, 0.6};
+};
+}  // namespace
+
+TEST_CASE("loco: a failed line search keeps the best trajectory seen", "[trajectory]") {
+  const MinDerivativeProblem p = three_segments(false);
+  const LyingGradientMap map;
+  LocoCostOptions c;
+  c.epsilon = 1.0;
+  const LocoResult r = optimize_loco(p, map, c, p.solve(), 200);
+  INFO(r.message);
+  CHECK(r.ok);
+  CHECK_THAT(r.message, Catch::Matchers::Contains("nlopt failure") && Catch::Matchers::Contains("kept the best"));
+  CHECK(r.after.total <= r.before.total);
+  CHECK(r.evaluations > 0);
+}
+
 TEST_CASE("check_trajectory: minimum distance, first violation, unknown space", "[trajectory]") {
   // Straight rest-to-rest pass along y = 1 by a sphere of radius 0.5 at (3, 0, 1): clearance 0.5 m at t = 3 s.
   const SphereMap map({3.0, 0.0, 1.0}, 0.5);

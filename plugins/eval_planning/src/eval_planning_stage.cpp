@@ -29,6 +29,7 @@ class EvalPlanningStage final : public Stage {
     opts_.check_step = p.real("check_step");
     sample_dt_ = p.real("sample_dt");
     stop_on_success_ = p.boolean("stop_on_success");
+    map_collision_fails_ = p.boolean("map_collision_fails");
     if (p.has("max_time")) max_time_ = p.real("max_time");
     if (p.has("goal")) {
       const auto& g = p.get<std::vector<double>>("goal");
@@ -155,9 +156,10 @@ class EvalPlanningStage final : public Stage {
     if (failure == "none") {
       if (!r.reached) failure = "not_reached";
       else if (r.collision_world.value_or(false)) failure = "collision_world";
-      else if (r.collision_map.value_or(false)) failure = "collision_map";
+      else if (map_collision_fails_ && r.collision_map.value_or(false)) failure = "collision_map";
     }
-    rec.set("success", plan_ok && r.success() ? 1.0 : 0.0)
+    const bool ok = map_collision_fails_ ? r.success() : r.reached && !r.collision_world.value_or(false);
+    rec.set("success", plan_ok && ok ? 1.0 : 0.0)
         .set("reached", r.reached ? 1.0 : 0.0)
         .set("final_distance", r.final_distance);
     if (r.collision_map) rec.set("collision_map", *r.collision_map ? 1.0 : 0.0);
@@ -206,6 +208,7 @@ class EvalPlanningStage final : public Stage {
   PlanningEvalOptions opts_;
   double sample_dt_ = 0.05;
   bool stop_on_success_ = true;
+  bool map_collision_fails_ = true;
   std::optional<double> max_time_;
   std::optional<Eigen::Vector3d> goal_param_, start_;
   std::optional<std::string> file_;
@@ -257,6 +260,10 @@ StageSpec eval_planning_spec() {
       .param(ParamSpec::real("max_time", 0.0).make_optional().range(1e-6, 1e9).in("s").describe(
           "online mode: failure 'timeout' and stop after this much flown (simulated) time"))
       .param(ParamSpec::boolean("stop_on_success", true).describe("online mode: stop the run when the goal is reached"))
+      .param(ParamSpec::boolean("map_collision_fails", true).describe(
+          "a curve within collision_radius of the map input's obstacles fails ('collision_map'); false: "
+          "collision_map and min_clearance_map are only reported (online runs judged against the world, "
+          "where the final map holds surfaces added after the vehicle passed)"))
       .param(ParamSpec::required("trajectory_file", ParamType::OutputPath).make_optional().describe(
           "CSV of the judged curves (goal_id,t,x,y,z; t = distance along a bare path), written at the end"))
       .checked_by([](const Params& p, PortTypes& t) {

@@ -160,6 +160,13 @@ LocoResult optimize_loco(const MinDerivativeProblem& problem, const MapQuery& ma
     r.message = res == nlopt::MAXEVAL_REACHED ? "iteration limit" : "converged";
   } catch (const nlopt::roundoff_limited&) {
     r.message = "roundoff limited";  // the best point so far is still valid
+  } catch (const std::runtime_error& e) {
+    // NLOPT_FAILURE: L-BFGS's line search gave up, typically where the cost is not smooth (entering
+    // unknown space adds a flat penalty without a gradient). Every evaluated point is a candidate
+    // trajectory, so the best one seen is kept (never worse than the start); the caller's hard
+    // collision check judges it like any other result.
+    r.ok = obj.best_free.size() > 0 && std::isfinite(obj.best);
+    r.message = std::string("nlopt: ") + e.what() + (r.ok ? " (kept the best point seen)" : "");
   } catch (const std::exception& e) {
     r.ok = false;
     r.message = std::string("nlopt: ") + e.what();
