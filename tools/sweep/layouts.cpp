@@ -129,6 +129,20 @@ std::vector<Trial> planning_trials(const Collected& c, const std::string& stage,
   return out;
 }
 
+/// The first two lines of a Markdown table: a column per row key (short names), then the
+/// right-aligned metric columns.
+std::string table_head(const std::vector<std::string>& row_keys, const std::vector<std::string>& metrics) {
+  std::ostringstream o;
+  o << "|";
+  for (const auto& k : row_keys) o << " " << short_key(k) << " |";
+  for (const auto& m : metrics) o << " " << m << " |";
+  o << "\n|";
+  for (std::size_t i = 0; i < row_keys.size(); ++i) o << " --- |";
+  for (std::size_t i = 0; i < metrics.size(); ++i) o << " ---: |";
+  o << "\n";
+  return o.str();
+}
+
 std::string header(const Collected& c, const std::string& title, const std::string& stage) {
   std::map<std::string, int> n;
   for (const auto& [i, s] : c.cell_status) ++n[s];
@@ -175,11 +189,7 @@ std::string online_table(const Collected& c, const LayoutOptions& o) {
 
   std::ostringstream out;
   out << header(c, "Online planning (Table II, simulation)", stage);
-  out << "|";
-  for (const auto& k : rk) out << " " << short_key(k) << " |";
-  out << " Success (# - rate) | Path (abs - rel) | Time |\n|";
-  for (std::size_t i = 0; i < rk.size(); ++i) out << " --- |";
-  out << " ---: | ---: | ---: |\n";
+  out << table_head(rk, {"Success (# - rate)", "Path (abs - rel)", "Time"});
   for (const auto& row : rows) {
     int n = 0, ok = 0;
     std::vector<double> len, rel, time;
@@ -231,13 +241,9 @@ std::string global_table(const Collected& c, const LayoutOptions& o) {
          "L: mean path length of the successes [m].\n";
   std::size_t min_n = SIZE_MAX, max_n = 0;
   for (const auto& table : tables) {
-    out << "\n## " << short_key(o.table_key) << " " << table << "\n\n|";
-    for (const auto& k : rk) out << " " << short_key(k) << " |";
-    for (const auto& col : cols) out << " " << short_key(o.col_key) << " = " << col << " (S / C / L) |";
-    out << "\n|";
-    for (std::size_t i = 0; i < rk.size(); ++i) out << " --- |";
-    for (std::size_t i = 0; i < cols.size(); ++i) out << " ---: |";
-    out << "\n";
+    std::vector<std::string> metrics;
+    for (const auto& col : cols) metrics.push_back(short_key(o.col_key) + " = " + col + " (S / C / L)");
+    out << "\n## " << short_key(o.table_key) << " " << table << "\n\n" << table_head(rk, metrics);
     for (const Cell* rc : row_cells) {
       const std::string row = key_of(c, *rc, rk);
       out << "|";
@@ -291,11 +297,7 @@ std::string map_quality_table(const Collected& c, const LayoutOptions& o) {
 
   std::ostringstream out;
   out << header(c, "Map quality (Table III)", stage);
-  out << "|";
-  for (const auto& k : rk) out << " " << short_key(k) << " |";
-  out << " False Pos. | False Neg. | Coverage | RMSE | maps |\n|";
-  for (std::size_t i = 0; i < rk.size(); ++i) out << " --- |";
-  out << " ---: | ---: | ---: | ---: | ---: |\n";
+  out << table_head(rk, {"False Pos.", "False Neg.", "Coverage", "RMSE", "maps"});
   for (const Cell* rc : row_cells) {
     const std::string row = key_of(c, *rc, rk);
     std::map<std::string, std::vector<double>> v;

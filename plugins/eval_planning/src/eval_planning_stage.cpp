@@ -158,8 +158,7 @@ class EvalPlanningStage final : public Stage {
       else if (r.collision_world.value_or(false)) failure = "collision_world";
       else if (map_collision_fails_ && r.collision_map.value_or(false)) failure = "collision_map";
     }
-    const bool ok = map_collision_fails_ ? r.success() : r.reached && !r.collision_world.value_or(false);
-    rec.set("success", plan_ok && ok ? 1.0 : 0.0)
+    rec.set("success", plan_ok && r.success(map_collision_fails_) ? 1.0 : 0.0)
         .set("reached", r.reached ? 1.0 : 0.0)
         .set("final_distance", r.final_distance);
     if (r.collision_map) rec.set("collision_map", *r.collision_map ? 1.0 : 0.0);

@@ -231,10 +231,13 @@ IntegrationStats TsdfEsdfMapper::integrate_depth(const DepthFrame& f) {
             const float q = f.confidence[pix];
             float k;
             if (laplace) {
-              const float b = q * inv_b0;
-              k = (q >= 0 && std::isfinite(q)) ? 1.0f / (1.0f + b * b) : 0.0f;
-              if (free_space_conf && free_margin > 0 && q > 0 && std::isfinite(q))
-                k = std::max(k, 1.0f - 0.5f * std::exp(-free_margin / (q * scale)));  // b along the ray
+              k = 0.0f;
+              if (q >= 0 && std::isfinite(q)) {
+                const float b = q * inv_b0;
+                k = 1.0f / (1.0f + b * b);
+                if (free_space_conf && free_margin > 0 && q > 0)
+                  k = std::max(k, 1.0f - 0.5f * std::exp(-free_margin / (q * scale)));  // b along the ray
+              }
             } else {
               k = std::isfinite(q) ? std::clamp(q, 0.0f, 1.0f) : 0.0f;
             }

@@ -48,9 +48,10 @@ struct PlanningEvalResult {
   std::optional<bool> collision_world;      // signed distance <= radius somewhere
   std::optional<double> min_clearance_world;
   /// Paper (Sec. V-B): a trial succeeds when the goal is reached without collision in the map
-  /// or the ground truth (the collision checks that were available).
-  bool success() const {
-    return reached && !collision_map.value_or(false) && !collision_world.value_or(false);
+  /// or the ground truth (the collision checks that were available). `map_collision_fails`
+  /// false: only the ground truth counts (the map's collisions are reported, not failed).
+  bool success(bool map_collision_fails = true) const {
+    return reached && !(map_collision_fails && collision_map.value_or(false)) && !collision_world.value_or(false);
   }
 };
 
