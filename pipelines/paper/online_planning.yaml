@@ -5,26 +5,30 @@
 # exact geometry and stops the run on success or after max_time. One run is one trial: ordered
 # pair `pair` (0..41) of the 7 waypoints of configs/missions/four_rooms_waypoints.yaml.
 #   augplan run pipelines/paper/online_planning.yaml vars.sensor=sparse vars.pair=17
+# worlds: four_rooms (the paper's world, configs/studies/online_four_rooms.yaml) or generated
+# (any generated world and its generated mission, configs/studies/online_generated.yaml):
+#   augplan run pipelines/paper/online_planning.yaml vars.worlds=generated vars.family=house vars.world=3001 vars.pair=5
 # sensor: ground_truth, raw, raw_10m, sparse, augmented, augmented_nearest, augmented_ip_basic.
 # Algorithm and parameters: docs/online-planning.md; sensor variants: configs/sensors/README.md.
 description: Table II (top) — one online trial in four_rooms, one sensor variant, one waypoint pair
 vars:
+  worlds: four_rooms   # four_rooms | generated
   sensor: augmented
   pair: 2              # waypoint 0 (room A) -> waypoint 3 (room D)
   voxel: 0.10
   radius: 0.3          # m; the four_rooms doorways are 1 m wide
   max_time: 90.0       # s of simulated flight before the trial counts as failed
 include:
-  - ../../configs/missions/four_rooms_waypoints.yaml
+  - ../../configs/studies/online_${worlds}.yaml
   - ../../configs/sensors/${sensor}.yaml
 clock: {dt: 0.25}
 seed: 1
 stages:
-  world: {type: sim.indoor_world, params: {layout: four_rooms, seed: 0}}
+  world: {type: sim.indoor_world}
   mission:
     type: plan.mission
     inputs: {state: vehicle.state~}
-    params: {waypoints: "${four_rooms_waypoints}", pair: "${pair}", tolerance: 1.0, mode: sequence}
+    params: {tolerance: 1.0, mode: sequence}
   vehicle:
     type: sim.mav
     inputs: {trajectory: planner.trajectory~, start: mission.start}
@@ -54,5 +58,5 @@ stages:
     # geometry. The vehicle's own final map is checked and reported (collision_map,
     # min_clearance_map) but does not fail a trial: with a completion network it holds surfaces
     # predicted after the vehicle passed, where the world is clear (the paper judges in Gazebo).
-    params: {collision_radius: "${radius}", tolerance: 1.0, max_time: "${max_time}", trajectory_file: flight.csv,
+    params: {collision_radius: "${radius}", tolerance: 1.0, trajectory_file: flight.csv,
              map_collision_fails: false}

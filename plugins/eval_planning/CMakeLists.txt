@@ -1,7 +1,7 @@
 # Plugin family "eval_planning": the trial definition (plan.mission) and the per-trial judging
 # of planners (eval.planning: success, collisions with map and ground truth, path length).
 # Needs only the SDK (MapQuery, WorldModel, messages).
-add_library(augplan_eval_planning_lib STATIC src/path_evaluation.cpp)
+add_library(augplan_eval_planning_lib STATIC src/path_evaluation.cpp src/clearance_grid.cpp src/mission_generator.cpp)
 target_include_directories(augplan_eval_planning_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(augplan_eval_planning_lib PUBLIC augplan::sdk)
 

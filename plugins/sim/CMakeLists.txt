@@ -27,12 +27,13 @@ add_library(augplan_sim_lib STATIC
   src/occupancy_grid.cpp
   src/renderer.cpp
   src/plan_image.cpp
+  src/world_generator.cpp
   ${_sim_embedded})
 target_include_directories(augplan_sim_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(augplan_sim_lib
   PUBLIC augplan::sdk
-  PRIVATE embree ${OpenCV_LIBS} Threads::Threads)
+  PRIVATE embree ${OpenCV_LIBS} Threads::Threads spdlog::spdlog)
 
 augplan_add_plugin(sim plugin.cpp src/indoor_world_stage.cpp src/rgbd_camera_stage.cpp
-                   src/random_viewpoints_stage.cpp)
+                   src/random_viewpoints_stage.cpp src/world_source.cpp)
 target_link_libraries(augplan_sim PRIVATE augplan_sim_lib)

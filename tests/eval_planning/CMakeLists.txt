@@ -14,3 +14,9 @@ if(TARGET augplan_rrt AND TARGET augplan_sim AND TARGET augplan_motion AND TARGE
   add_dependencies(test_eval_planning_global augplan_eval_planning augplan_rrt augplan_sim augplan_motion
                    augplan_maps)
 endif()
+# Missions for any world, on generated and hand-written layouts.
+if(TARGET augplan_sim_lib)
+  augplan_add_test(test_mission_generator LABEL eval_planning
+    SOURCES test_mission_generator.cpp
+    LIBS augplan_eval_planning_lib augplan_sim_lib)
+endif()

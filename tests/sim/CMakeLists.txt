@@ -1,6 +1,9 @@
 augplan_add_test(test_sim_world LABEL sim
   SOURCES test_world.cpp test_layout.cpp test_mesh.cpp
   LIBS augplan_sim_lib)
+augplan_add_test(test_sim_generator LABEL sim
+  SOURCES test_generator.cpp test_splits.cpp
+  LIBS augplan_sim_lib augplan_eval_planning_lib)
 augplan_add_test(test_sim_render LABEL sim
   SOURCES test_render.cpp
   LIBS augplan_sim_lib)

@@ -2,6 +2,8 @@
 # timeouts, collect) as separate processes; the Slurm path end to end (skipped without Slurm
 # outside CI).
 augplan_add_test(test_sweep_grid LABEL sweep SOURCES test_sweep_grid.cpp LIBS augplan_sweep)
+# The online layout's statistics (Wilson interval, exact McNemar test) against hand-computed values.
+augplan_add_test(test_statistics LABEL sweep SOURCES test_statistics.cpp LIBS augplan_sweep)
 if(TARGET augplan_collect)
   find_package(OpenCV QUIET COMPONENTS core imgproc imgcodecs)
   augplan_add_test(test_sweep_layouts LABEL sweep SOURCES test_sweep_layouts.cpp LIBS augplan_collect_lib ${OpenCV_LIBS})

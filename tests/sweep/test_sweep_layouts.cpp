@@ -91,9 +91,9 @@ TEST_CASE("online layout: success n/N, path and time over the commonly successfu
   const std::string md = layout_table(collect(d, false), "online", {});
   INFO(md);
   CHECK(table_line(md, "| sensor |") == "| sensor | Success (# - rate) | Path (abs - rel) | Time |");
-  CHECK(table_line(md, "| ground_truth") == "| ground_truth | 2/3 - 67% | 10.00 m - 1.20·d | 20.00 s |");
-  CHECK(table_line(md, "| augmented") == "| augmented | 3/3 - 100% | 11.00 m - 1.25·d | 22.00 s |");
-  CHECK(table_line(md, "| sparse") == "| sparse | 1/3 - 33% | 13.00 m - 1.40·d | 26.00 s |");
+  CHECK(table_line(md, "| ground_truth") == "| ground_truth | 2/3 - 67% [21–94 %] | 10.00 m - 1.20·d | 20.00 s |");
+  CHECK(table_line(md, "| augmented") == "| augmented | 3/3 - 100% [44–100 %] | 11.00 m - 1.25·d | 22.00 s |");
+  CHECK(table_line(md, "| sparse") == "| sparse | 1/3 - 33% [6–79 %] | 13.00 m - 1.40·d | 26.00 s |");
   CHECK_THAT(md, Contains("means over the 1 trial successful with every sensor"));
   CHECK_THAT(md, Contains("1 failed cells without a record count as unsuccessful trials"));
   CHECK_THAT(md, Contains("Records of stage `judge`"));
@@ -102,14 +102,14 @@ TEST_CASE("online layout: success n/N, path and time over the commonly successfu
   LayoutOptions o;
   o.row_keys = {"sensor"};
   CHECK(table_line(layout_table(collect(d, false), "online", o), "| augmented") ==
-        "| augmented | 3/3 - 100% | 11.00 m - 1.25·d | 22.00 s |");
+        "| augmented | 3/3 - 100% [44–100 %] | 11.00 m - 1.25·d | 22.00 s |");
 
   // Partial results: with augmented's pair 0 not run yet, no trial is commonly successful.
   fs::remove(d / "3" / "DONE");
   const std::string partial = layout_table(collect(d, false), "online", {});
   INFO(partial);
-  CHECK(table_line(partial, "| augmented") == "| augmented | 2/2 - 100% | — | — |");
-  CHECK(table_line(partial, "| ground_truth") == "| ground_truth | 2/3 - 67% | — | — |");
+  CHECK(table_line(partial, "| augmented") == "| augmented | 2/2 - 100% [34–100 %] | — | — |");
+  CHECK(table_line(partial, "| ground_truth") == "| ground_truth | 2/3 - 67% [21–94 %] | — | — |");
   CHECK_THAT(partial, Contains("over the 0 trials"));
   CHECK_THAT(partial, Contains("1 missing"));
 
@@ -117,8 +117,84 @@ TEST_CASE("online layout: success n/N, path and time over the commonly successfu
   write_cell(d, 3, {planning(1, 11, 1.25, 22), [] { json j = planning(1, 5, 1, 5); j["stage"] = "judge2"; return j; }()});
   CHECK_THROWS_WITH(layout_table(collect(d, false), "online", {}), Contains("judge, judge2): choose one with --stage"));
   o.stage = "judge2";
-  CHECK(table_line(layout_table(collect(d, false), "online", o), "| augmented") == "| augmented | 1/1 - 100% | — | — |");
+  CHECK(table_line(layout_table(collect(d, false), "online", o), "| augmented") == "| augmented | 1/1 - 100% [21–100 %] | — | — |");
   CHECK_THROWS_WITH(layout_table(collect(d, false), "table4", {}), Contains("unknown layout 'table4'"));
+}
+
+TEST_CASE("online layout: Wilson intervals, pairing with ground_truth, failure causes, per family", "[sweep][collect]") {
+  const fs::path d = test::temp_dir("layout_online_stats") / "s";
+  const auto cells = make_sweep(
+      d, {{"vars.sensor", {"ground_truth", "augmented", "sparse"}}, {"vars.family", {"apartment", "office"}}, {"vars.pair", {"0", "1", "2"}}},
+      1);
+  REQUIRE(cells.size() == 18);  // index = (sensor * 2 + family) * 3 + pair
+  const auto ok = planning(1, 10, 1.2, 20);
+  const auto fail = [](const std::string& cause) {
+    json j = planning(0, 30, 3, 90);
+    j["labels"]["failure"] = cause;
+    return j;
+  };
+  // ground_truth: fails office/2 only.
+  for (int i = 0; i < 6; ++i) write_cell(d, i, {i == 5 ? fail("not_reached") : ok});
+  // augmented: fails apartment/0 only (collision), succeeds where ground_truth failed.
+  for (int i = 6; i < 12; ++i) write_cell(d, i, {i == 6 ? fail("collision_world") : ok});
+  // sparse: succeeds on apartment/2 only; office/0 crashed without a record; office/2 not run yet.
+  write_cell(d, 12, {fail("timeout")});
+  write_cell(d, 13, {fail("collision_world")});
+  write_cell(d, 14, {ok});
+  write_cell(d, 15, {}, "failed");
+  write_cell(d, 16, {fail("not_reached")});
+  write_cell(d, 17, {}, "missing");
+
+  const std::string md = layout_table(collect(d, false), "online", {});
+  INFO(md);
+  CHECK(table_line(md, "| ground_truth") == "| ground_truth | 5/6 - 83% [44–97 %] | 10.00 m - 1.20·d | 20.00 s |");
+  CHECK(table_line(md, "| augmented") == "| augmented | 5/6 - 83% [44–97 %] | 10.00 m - 1.20·d | 20.00 s |");
+  CHECK(table_line(md, "| sparse") == "| sparse | 1/5 - 20% [4–62 %] | 10.00 m - 1.20·d | 20.00 s |");
+  CHECK_THAT(md, Contains("means over the 1 trial successful with every sensor"));
+  CHECK_THAT(md, Contains("Success: successful / judged trials - rate [95 % Wilson score interval]."));
+
+  // Paired with ground_truth: augmented b = 1 (apartment/0), c = 1 (office/2): p = 1. sparse on the
+  // 5 trials both have (the crashed office/0 is an unsuccessful trial): b = 4, c = 0, p = 2/16.
+  const auto paired_at = md.find("\n## Paired with ground_truth\n");
+  REQUIRE(paired_at != std::string::npos);
+  const std::string paired = md.substr(paired_at, md.find("\n## Failure causes") - paired_at);
+  CHECK(table_line(paired, "| sensor") ==
+        "| sensor | common trials | both ok | only ground_truth | only row | difference (points) | McNemar p |");
+  CHECK(table_line(paired, "| augmented") == "| augmented | 6 | 4 | 1 | 1 | +0.0 | 1 |");
+  CHECK(table_line(paired, "| sparse") == "| sparse | 5 | 1 | 4 | 0 | -80.0 | 0.125 |");
+  CHECK(table_line(paired, "| ground_truth") == "(no line starting with '| ground_truth')");
+
+  // Failure causes: the records' failure labels, run_failed for the crashed cell.
+  const auto causes_at = md.find("\n## Failure causes\n");
+  REQUIRE(causes_at != std::string::npos);
+  const std::string causes = md.substr(causes_at, md.find("\n## Per family") - causes_at);
+  CHECK(table_line(causes, "| sensor") == "| sensor | unsuccessful | collision_world | not_reached | run_failed | timeout |");
+  CHECK(table_line(causes, "| ground_truth") == "| ground_truth | 1 | 0 | 1 | 0 | 0 |");
+  CHECK(table_line(causes, "| augmented") == "| augmented | 1 | 1 | 0 | 0 | 0 |");
+  CHECK(table_line(causes, "| sparse") == "| sparse | 4 | 1 | 1 | 1 | 1 |");
+
+  // Per family: a success table per value of vars.family.
+  const auto apartment_at = md.find("\n### family apartment\n"), office_at = md.find("\n### family office\n");
+  REQUIRE(apartment_at != std::string::npos);
+  REQUIRE(office_at != std::string::npos);
+  const std::string apartment = md.substr(apartment_at, office_at - apartment_at), office = md.substr(office_at);
+  CHECK(table_line(apartment, "| sensor") == "| sensor | Success (# - rate) |");
+  CHECK(table_line(apartment, "| ground_truth") == "| ground_truth | 3/3 - 100% [44–100 %] |");
+  CHECK(table_line(apartment, "| augmented") == "| augmented | 2/3 - 67% [21–94 %] |");
+  CHECK(table_line(apartment, "| sparse") == "| sparse | 1/3 - 33% [6–79 %] |");
+  CHECK(table_line(office, "| ground_truth") == "| ground_truth | 2/3 - 67% [21–94 %] |");
+  CHECK(table_line(office, "| augmented") == "| augmented | 3/3 - 100% [44–100 %] |");
+  CHECK(table_line(office, "| sparse") == "| sparse | 0/2 - 0% [0–66 %] |");
+
+  // Rows by family: no ground_truth row to pair with, and no per-family tables of the row key.
+  LayoutOptions o;
+  o.row_keys = {"family"};
+  const std::string by_family = layout_table(collect(d, false), "online", o);
+  INFO(by_family);
+  CHECK(table_line(by_family, "| apartment") == "| apartment | 6/9 - 67% [35–88 %] | 10.00 m - 1.20·d | 20.00 s |");
+  CHECK(by_family.find("## Paired with") == std::string::npos);
+  CHECK(by_family.find("## Per family") == std::string::npos);
+  CHECK_THAT(by_family, Contains("## Failure causes"));
 }
 
 TEST_CASE("global layout: a table per pair, rows sensor x planner, columns radius, S / C / L", "[sweep][collect]") {

@@ -1,7 +1,10 @@
 # augplan sweep: grids of runs on a local process pool or Slurm (linked into the augplan CLI),
 # and augplan-collect (tables and OpenCV plots; a separate program so that the CLI stays free of
 # OpenCV and starts fast).
-add_library(augplan_sweep STATIC grid.cpp sweep_dir.cpp run_cell.cpp local_backend.cpp slurm_backend.cpp sweep_cli.cpp)
+# statistics.cpp (Wilson interval, exact McNemar test) is used by the collect layouts; it lives here,
+# free of OpenCV, so that its tests build without OpenCV too.
+add_library(augplan_sweep STATIC grid.cpp sweep_dir.cpp run_cell.cpp local_backend.cpp slurm_backend.cpp sweep_cli.cpp
+  statistics.cpp)
 target_include_directories(augplan_sweep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(augplan_sweep PUBLIC augplan nlohmann_json::nlohmann_json CLI11::CLI11 PRIVATE spdlog::spdlog)
 

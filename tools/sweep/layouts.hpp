@@ -1,5 +1,10 @@
 // augplan collect — Markdown tables in the paper's layouts (Fehr, Taubner et al.):
-//   online       Table II top:    per sensor "Success (# - rate) | Path (abs - rel) | Time"
+//   online       Table II top:    per sensor "Success (# - rate) | Path (abs - rel) | Time", the
+//                success as "ok/n - rate% [lo–hi %]" (95 % Wilson interval, statistics.hpp);
+//                then each other row paired with the row "ground_truth" (one row key only:
+//                discordant trials, difference in points, exact McNemar p), the failure labels
+//                of the unsuccessful trials per row, and a success table per vars.family value
+//                when that is swept and not a row key
 //   global       Table II bottom: per waypoint pair, rows sensor x planner, columns radius, "S / C / L"
 //   map_quality  Table III:       per sensor "False Pos. | False Neg. | Coverage | RMSE"
 // Keys name a swept axis ("vars.sensor"; "sensor" matches it too) or a fixed override. Works

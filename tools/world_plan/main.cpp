@@ -4,6 +4,7 @@
 //   augplan_world_plan --layout four_rooms --height 1.0 -o plan.png
 //   augplan_world_plan --layout my.yaml --seed 3 --waypoints "-4,-4,1 0,-2.5,1 4,4,1" -o p.png
 //   augplan_world_plan --layout four_rooms --waypoints-file path.txt -o p.png   (x y z per line)
+//   augplan_world_plan --generator office --seed 17 --emit-layout office_17.yaml -o p.png
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -13,6 +14,7 @@
 #include "augplan/sim/layout.hpp"
 #include "augplan/sim/plan_image.hpp"
 #include "augplan/sim/sim_world.hpp"
+#include "augplan/sim/world_generator.hpp"
 
 namespace {
 
@@ -35,11 +37,14 @@ std::vector<Eigen::Vector3d> parse_points(const std::string& text, const std::st
 
 int main(int argc, char** argv) {
   CLI::App app{"Top-down plan PNG of an augplan world (occupancy slice at a height, optional waypoints)"};
-  std::string layout = "four_rooms", output = "plan.png", waypoints, waypoints_file;
+  std::string layout = "four_rooms", output = "plan.png", waypoints, waypoints_file, generator, emit_layout;
   int seed = 0;
   augplan::sim::PlanOptions opt;
   app.add_option("--layout", layout, "built-in layout (four_rooms, industrial_hall, office_corridor) or a layout/mesh file");
-  app.add_option("--seed", seed, "world seed (0 = canonical)")->check(CLI::NonNegativeNumber);
+  app.add_option("--seed", seed, "world seed (0 = canonical); with --generator the generated world's seed")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--generator", generator, "a generated world of this family (apartment, office, house, hall) instead of --layout");
+  app.add_option("--emit-layout", emit_layout, "with --generator: also write the generated layout YAML here");
   app.add_option("--height", opt.height, "slice height, m (world z)");
   app.add_option("--band", opt.band, "if > 0: occupied anywhere within height +- band/2, m");
   app.add_option("--resolution", opt.resolution, "m per pixel")->check(CLI::PositiveNumber);
@@ -49,7 +54,26 @@ int main(int argc, char** argv) {
   app.add_option("-o,--output", output, "PNG to write");
   CLI11_PARSE(app, argc, argv);
   try {
-    const augplan::sim::SimWorld world(augplan::sim::load_world_scene(layout, static_cast<std::uint64_t>(seed)));
+    namespace sim = augplan::sim;
+    sim::Scene scene;
+    if (!generator.empty()) {
+      sim::GeneratorOptions go;
+      go.family = sim::world_family_from(generator);
+      go.seed = static_cast<std::uint64_t>(seed);
+      const sim::GeneratedWorld g = sim::generate_world(go);
+      if (!emit_layout.empty()) {
+        std::ofstream out(emit_layout);
+        out << g.layout;
+        if (!out) throw std::runtime_error(emit_layout + ": cannot write");
+      }
+      std::printf("%s: %.1f x %.1f x %.2f m, %zu rooms, %zu openings\n", g.name.c_str(), g.footprint.sizes().x(),
+                  g.footprint.sizes().y(), g.height, g.rooms.size(), g.openings.size());
+      scene = sim::generated_scene(go);
+    } else {
+      if (!emit_layout.empty()) throw std::runtime_error("--emit-layout needs --generator");
+      scene = sim::load_world_scene(layout, static_cast<std::uint64_t>(seed));
+    }
+    const sim::SimWorld world(std::move(scene));
     if (!waypoints.empty()) opt.waypoints = parse_points(waypoints, "--waypoints");
     if (!waypoints_file.empty()) {
       std::ifstream in(waypoints_file);

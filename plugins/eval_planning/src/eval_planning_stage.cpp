@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "augplan/eval_planning/clearance_grid.hpp"
 #include "augplan/eval_planning/path_evaluation.hpp"
 #include "augplan/messages.hpp"
 #include "augplan/runtime/runner.hpp"
@@ -31,6 +32,7 @@ class EvalPlanningStage final : public Stage {
     stop_on_success_ = p.boolean("stop_on_success");
     map_collision_fails_ = p.boolean("map_collision_fails");
     if (p.has("max_time")) max_time_ = p.real("max_time");
+    if (p.has("time_budget")) time_budget_ = p.get<std::vector<double>>("time_budget");
     if (p.has("goal")) {
       const auto& g = p.get<std::vector<double>>("goal");
       goal_param_ = Eigen::Vector3d(g[0], g[1], g[2]);
@@ -117,6 +119,7 @@ class EvalPlanningStage final : public Stage {
     flown_.t.push_back(s->stamp - t0_);
     flown_.p.push_back(s->position);
     const auto goal = goal_of(newest_goal_);
+    if (!time_budget_.empty() && !max_time_ && goal) set_budget(s->position, *goal);
     if (goal && (s->position - *goal).norm() <= opts_.goal_tolerance) {
       finish_online(&io, "none");
       if (stop_on_success_) io.request_stop("goal reached");
@@ -126,10 +129,31 @@ class EvalPlanningStage final : public Stage {
     }
   }
 
+  /// max_time = base + per_metre * (shortest collision-free path start -> goal on the ground
+  /// truth at the start's height); without a free path, the straight line stands in for it.
+  void set_budget(const Eigen::Vector3d& from, const Eigen::Vector3d& goal) {
+    const Eigen::Vector3d start = start_.value_or(from);
+    std::optional<double> geo;
+    if (const WorldModel* w = world()) {
+      ClearanceGridOptions go;
+      go.height = start.z();
+      go.band = 0.0;
+      go.resolution = 0.1;
+      geo = ClearanceGrid::from_world(*w, go).geodesic(start.head<2>(), goal.head<2>(), opts_.collision_radius);
+    }
+    if (geo) geodesic_ = *geo;
+    else ctx_.log().warn("no collision-free path from start to goal on the ground truth; time budget from the straight line");
+    max_time_ = time_budget_[0] + time_budget_[1] * geo.value_or((goal - start).norm());
+    ctx_.log().info("time budget {:.1f} s ({} {:.2f} m)", *max_time_, geo ? "shortest free path" : "straight line",
+                    geo.value_or((goal - start).norm()));
+  }
+
   void finish_online(Io* io, const std::string& failure) {
     done_ = true;
     auto rec = std::make_shared<Metrics>();
     rec->set("goal_id", newest_goal_);
+    if (max_time_) rec->set("time_budget", *max_time_);
+    if (geodesic_) rec->set("geodesic_length", *geodesic_);
     const auto goal = goal_of(newest_goal_);
     if (!goal) {
       rec->set("success", 0.0).label("mode", "online").label("failure", "no_goal");
@@ -209,6 +233,8 @@ class EvalPlanningStage final : public Stage {
   bool stop_on_success_ = true;
   bool map_collision_fails_ = true;
   std::optional<double> max_time_;
+  std::vector<double> time_budget_;   // [base s, s per metre of shortest free path]
+  std::optional<double> geodesic_;
   std::optional<Eigen::Vector3d> goal_param_, start_;
   std::optional<std::string> file_;
   std::shared_ptr<const MapHandle> map_;
@@ -258,6 +284,10 @@ StageSpec eval_planning_spec() {
           "the final goal (online mode with a goal sequence); default: the goal input"))
       .param(ParamSpec::real("max_time", 0.0).make_optional().range(1e-6, 1e9).in("s").describe(
           "online mode: failure 'timeout' and stop after this much flown (simulated) time"))
+      .param(ParamSpec::reals("time_budget", {}).make_optional().with_length(2).at_least(0.0).describe(
+          "online mode, instead of max_time: [base s, s per m]; max_time = base + per_m * the shortest "
+          "collision-free path from start to goal on the ground truth (needs 'world'; recorded as "
+          "geodesic_length and time_budget)"))
       .param(ParamSpec::boolean("stop_on_success", true).describe("online mode: stop the run when the goal is reached"))
       .param(ParamSpec::boolean("map_collision_fails", true).describe(
           "a curve within collision_radius of the map input's obstacles fails ('collision_map'); false: "
@@ -272,6 +302,11 @@ StageSpec eval_planning_spec() {
         if (!connected(t, "goal") && !p.has("goal"))
           throw ParamError("goal", "eval.planning needs the goal: connect input 'goal' or set parameter 'goal'");
         if (p.has("max_time") && !online) throw ParamError("max_time", "'max_time' needs input 'state' (online mode)");
+        if (p.has("time_budget")) {
+          if (p.has("max_time")) throw ParamError("time_budget", "give either 'max_time' or 'time_budget', not both");
+          if (!online) throw ParamError("time_budget", "'time_budget' needs input 'state' (online mode)");
+          if (!connected(t, "world")) throw ParamError("time_budget", "'time_budget' needs input 'world' (the ground truth)");
+        }
       });
 }
 

@@ -13,27 +13,12 @@
 #include "augplan/sim/mesh_io.hpp"
 #include "augplan/sim/sim_world.hpp"
 #include "sim_stages.hpp"
+#include "world_source.hpp"
 
 namespace augplan::sim {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
-
-Scene viewpoint_scene(const Params& p) {
-  const bool from_file = p.has("file");
-  const std::string key = from_file ? "file" : "layout";
-  const std::string spec = p.str(key);
-  const auto seed = static_cast<std::uint64_t>(p.integer("seed"));
-  try {
-    const std::string ext = std::filesystem::path(spec).extension().string();
-    if (ext == ".obj" || ext == ".ply" || ext == ".OBJ" || ext == ".PLY") return mesh_world(spec, seed, {});
-    return load_world_scene(spec, seed);
-  } catch (const LayoutError& e) {
-    throw ParamError(key, e.what());
-  } catch (const MeshError& e) {
-    throw ParamError(key, e.what());
-  }
-}
 
 struct ViewParams {
   std::int64_t count = 30;
@@ -64,7 +49,7 @@ class RandomViewpoints final : public Stage {
  public:
   explicit RandomViewpoints(StageContext& ctx)
       : ctx_(ctx), v_(view_params(ctx.params())),
-        world_(std::make_shared<const SimWorld>(viewpoint_scene(ctx.params()))) {}
+        world_(std::make_shared<const SimWorld>(world_scene_from(ctx.params()))) {}
 
   void process(Io& io) override {
     if (io.tick() == 0) {
@@ -120,7 +105,7 @@ class RandomViewpoints final : public Stage {
 }  // namespace
 
 StageSpec random_viewpoints_spec() {
-  return StageSpec::of<RandomViewpoints>(
+  StageSpec spec = StageSpec::of<RandomViewpoints>(
              "sim.random_viewpoints",
              "Source of random camera poses in free space (training data). Builds the world like "
              "sim.indoor_world (and emits it on 'world' at tick 0), then every tick a T_world_camera "
@@ -128,10 +113,8 @@ StageSpec random_viewpoints_spec() {
              "signed distance > clearance, yaw uniform, pitch uniform in 'pitch'; views whose optical "
              "axis hits a surface closer than min_view_distance are redrawn. Ends after 'count' poses.")
       .output<WorldHandle>("world", "the world (emitted once, at tick 0)")
-      .output<Pose>("pose", "T_world_camera of the optical frame (x right, y down, z forward)")
-      .param(ParamSpec::string("layout", "four_rooms").describe("as sim.indoor_world"))
-      .param(ParamSpec::path("file").make_optional().describe("as sim.indoor_world; overrides 'layout'"))
-      .param(ParamSpec::integer("seed", 0).at_least(0).describe("world randomisation seed (as sim.indoor_world)"))
+      .output<Pose>("pose", "T_world_camera of the optical frame (x right, y down, z forward)");
+  add_world_params(spec)
       .param(ParamSpec::integer("count", 30).at_least(1).describe("poses to emit, one per tick"))
       .param(ParamSpec::real("clearance", 0.3).at_least(0.0).in("m").describe("minimum distance to any surface"))
       .param(ParamSpec::reals("height", {0.3, 2.2}).with_length(2).in("m").describe("[min, max] world z of the camera"))
@@ -141,8 +124,9 @@ StageSpec random_viewpoints_spec() {
       .param(ParamSpec::integer("max_attempts", 20000).at_least(1).describe("rejection-sampling attempts per pose"))
       .checked_by([](const Params& p, PortTypes&) {
         (void)view_params(p);
-        (void)viewpoint_scene(p);
+        (void)world_scene_from(p);
       });
+  return spec;
 }
 
 }  // namespace augplan::sim
