@@ -22,6 +22,18 @@ expect "$t/online/collect/table_online.md" "| sparse |"
 expect "$t/online/collect/table_online.md" "/2 - "
 ls "$t"/online/0/flight.csv > /dev/null || fail "no flight.csv in cell 0"
 
+# The online study on generated worlds (a validation seed) and their generated missions, two
+# sensors, 40 ticks: the multi-world table sections and the geodesic time budget.
+"$augplan" sweep pipelines/paper/online_planning.yaml -m vars.worlds=generated vars.family=house,hall vars.world=2000 \
+  vars.sensor=ground_truth,sparse vars.pair=0 --ticks 40 --out "$t/gen" --jobs 2 --progress-interval 60 \
+  > "$t/gen.log" 2>&1 || { cat "$t/gen.log"; fail "generated-world online sweep"; }
+"$augplan" collect "$t/gen" --layout online > /dev/null
+expect "$t/gen/collect/table_online.md" "Paired with ground_truth"
+expect "$t/gen/collect/table_online.md" "### family house"
+expect "$t/gen/collect/table_online.md" "/1 - "
+grep -q '"geodesic_length"' "$t"/gen/0/metrics.json || fail "no geodesic_length in the generated trial's metrics"
+grep -q '"time_budget"' "$t"/gen/0/metrics.json || fail "no time_budget in the generated trial's metrics"
+
 # Table III: the first 20 ticks of the four_rooms tour, sparse vs augmented.
 "$augplan" sweep pipelines/paper/map_quality.yaml -m vars.sensor=sparse,augmented --ticks 20 \
   --out "$t/mq" --jobs 2 --progress-interval 60 > "$t/mq.log" 2>&1 || { cat "$t/mq.log"; fail "map-quality sweep"; }

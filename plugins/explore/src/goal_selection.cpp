@@ -98,8 +98,10 @@ Selection select_goals(const MapQuery& map, const Eigen::Vector3d& position, con
   else if (goal_distance > 1e-9) points.emplace_back(position + to_goal * (o.horizon / goal_distance), CandidateKind::Direct);
   // Points down the optimistic path: where the goal may be reachable around what is known.
   const CostToGo* ctg = guidance.cost_to_go;
-  if (ctg && goal_distance > o.horizon) {
-    for (const double f : {1.0, 0.5})
+  // Also when the goal is within the horizon: behind a wall it is not reachable in a straight
+  // line, and the optimistic path (through the door) is the way there.
+  if (ctg) {
+    for (const double f : {1.0, 0.5, 0.25})
       if (const auto q = ctg->along_path(position, f * o.horizon)) points.emplace_back(*q, CandidateKind::Path);
   }
   const double yaw0 = goal_distance > 1e-9 ? std::atan2(to_goal.y(), to_goal.x()) : 0.0;

@@ -42,7 +42,7 @@ struct GoalSelectionOptions {
 /// What select_goals may use beyond the map. All optional.
 struct Guidance {
   /// Optimistic cost-to-go: progress is measured along it instead of the straight line, and
-  /// points `horizon` and `horizon / 2` down its path are candidates (kind Path).
+  /// points `horizon`, `horizon / 2` and `horizon / 4` down its path are candidates (kind Path).
   const CostToGo* cost_to_go = nullptr;
   /// Recent positions of the vehicle: a candidate c pays
   ///   w_visited * max_k exp(-|c - trail_k|^2 / (2 visited_radius^2))
