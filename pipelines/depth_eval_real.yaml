@@ -1,5 +1,5 @@
-# Depth completion on the real frames of /work/shared/data (paths relative to this file: the
-# repository is /work/main, the shared data /work/shared/data): 7-Scenes redkitchen (50 Kinect
+# Depth completion on the real frames of ../shared/data (beside the repository; paths here are
+# relative to this file): 7-Scenes redkitchen (50 Kinect
 # frames), the Open3D TUM frame and the raw NYU-Depth-v2 frame, all at 320x240. Sparse input:
 # the gradient sparsifier (phi = 0.25, z <= 6 m) on the real Kinect depth; truth = that raw
 # depth (valid pixels). Caveat: 7-Scenes and NYU raw colour is not registered to the depth.

@@ -22,7 +22,7 @@ namespace fs = std::filesystem;
 
 inline fs::path shared_data() { return fs::path(AUGPLAN_SHARED_DATA).lexically_normal(); }
 
-/// Skips the calling test case (with a visible warning) when /work/shared/data is absent.
+/// Skips the calling test case (with a visible warning) when ../shared/data is absent.
 #define AUGPLAN_REQUIRE_SHARED_DATA()                                                          \
   do {                                                                                         \
     if (!std::filesystem::exists(::augplan::test::shared_data())) {                            \

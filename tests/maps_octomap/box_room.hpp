@@ -1,4 +1,4 @@
-// The box_room scene of /work/shared/data/box_room_320x240 as exact geometry: an 8 x 6 x 3 m
+// The box_room scene of ../shared/data/box_room_320x240 as exact geometry: an 8 x 6 x 3 m
 // room (solid outside) with three solid boxes, rendered by ray casting.
 #pragma once
 
@@ -153,7 +153,7 @@ inline augplan::Image<float> render_depth(const World& w, const augplan::CameraI
   return img;
 }
 
-/// Dataset helpers (/work/shared/data/box_room_320x240); empty when absent.
+/// Dataset helpers (../shared/data/box_room_320x240); empty when absent.
 inline std::string dataset_dir() { return std::string(AUGPLAN_SHARED_DATA) + "/box_room_320x240"; }
 
 inline std::vector<Eigen::Isometry3d> dataset_poses() {

@@ -12,7 +12,6 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
-#include <numeric>
 #include <optional>
 
 #include "augplan/rng.hpp"
@@ -76,9 +75,6 @@ std::optional<SharedEdge> shared_edge(const Box& a, const Box& b) {
   return std::nullopt;
 }
 
-struct Rect {  // a furniture footprint
-  Box box;
-};
 bool overlaps(const Box& a, const Box& b, double gap = 0.0) {
   return a.min().x() < b.max().x() + gap && b.min().x() < a.max().x() + gap && a.min().y() < b.max().y() + gap &&
          b.min().y() < a.max().y() + gap;
@@ -724,7 +720,7 @@ class Generator {
   std::vector<Room> rooms_;
   std::vector<Link> links_;
   std::vector<Box> solids_;
-  int split_hall_ = -1;  // the hall's site office room (its walls are emitted apart)
+  int split_hall_ = -1;  // the hall's site office room (it stands inside the hall: its two walls are emitted apart)
   std::vector<std::string> walls_, items_, hall_items_, clutter_, keep_clear_, lights_;
 };
 
