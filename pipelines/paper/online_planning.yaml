@@ -31,7 +31,10 @@ stages:
     params: {tolerance: 1.0, mode: sequence}
   vehicle:
     type: sim.mav
-    inputs: {trajectory: planner.trajectory~, start: mission.start}
+    # The planner sets the heading (look along the plan; turn to look around when nothing in
+    # view is free to fly to): docs/online-planning.md, "Heading".
+    inputs: {trajectory: planner.trajectory~, start: mission.start, heading: planner.heading~}
+    params: {yaw: command}
   camera:
     type: sim.rgbd_camera
     inputs: {world: world.world, pose: vehicle.camera_pose}
@@ -46,9 +49,10 @@ stages:
   planner:
     type: plan.local_explorer
     inputs: {state: vehicle.state, map: map.map, goal: mission.goal}
-    # safety_margin 0: a half-voxel margin (0.05) avoids the 1-5 cm radius violations against the
-    # true geometry but blocks doorways more often (docs/online-planning.md, "The study").
-    params: {collision_radius: "${radius}", safety_margin: 0.0, v_max: 1.0, a_max: 1.0, horizon: 2.0,
+    # safety_margin: half a voxel in the hard checks; the map's distances are off by up to about
+    # that, and without it 1-9 cm radius violations against the true geometry were the most
+    # common failure on the validation worlds (docs/online-planning.md, "The study").
+    params: {collision_radius: "${radius}", safety_margin: 0.05, v_max: 1.0, a_max: 1.0, horizon: 2.0,
              goal_tolerance: 0.3}
   judge:
     type: eval.planning

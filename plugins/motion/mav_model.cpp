@@ -66,9 +66,12 @@ VehicleState MavSimulator::step(double t) {
   }
   last_position_ = s.position;
 
-  if (params_.yaw_follows_velocity && s.velocity.head<2>().norm() >= params_.min_speed_for_yaw) {
-    const double target = std::atan2(s.velocity.y(), s.velocity.x());
-    double change = wrap(target - yaw_);
+  std::optional<double> target;
+  if (params_.yaw_commanded && heading_) target = *heading_;
+  else if (params_.yaw_follows_velocity && s.velocity.head<2>().norm() >= params_.min_speed_for_yaw)
+    target = std::atan2(s.velocity.y(), s.velocity.x());
+  if (target) {
+    double change = wrap(*target - yaw_);
     if (params_.yaw_time_constant > 0) change *= 1.0 - std::exp(-dt / params_.yaw_time_constant);
     const double limit = params_.max_yaw_rate * dt;
     yaw_ = wrap(yaw_ + std::clamp(change, -limit, limit));

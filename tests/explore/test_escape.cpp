@@ -78,6 +78,8 @@ TEST_CASE("cost-to-go routes out of the open end of a U-shaped trap", "[explore]
   CostToGoOptions o;
   o.resolution = 0.1;
   o.radius = 0.3;
+  o.cover_map = false;  // the vehicle-goal box only
+  o.clearance = 0.0;    // plain shortest paths: costs are lengths
   const CostToGo g = CostToGo::compute(map, kStart, kGoal, o);
   CHECK(g.nx() == 90);  // x in [-3, 6] with the 3 m margin
   CHECK(g.ny() == 60);  // y in [-3, 3]
@@ -103,6 +105,48 @@ TEST_CASE("cost-to-go routes out of the open end of a U-shaped trap", "[explore]
   CHECK_FALSE(g.at({20, 0, 1.5}));
   CHECK_THROWS_WITH(CostToGo::compute(map, kStart, kGoal, CostToGoOptions{0.0, 3.0, 0.3}),
                     Catch::Contains("guidance_resolution"));
+  CostToGoOptions bad = o;
+  bad.clearance = -1.0;
+  CHECK_THROWS_WITH(CostToGo::compute(map, kStart, kGoal, bad), Catch::Contains("guidance_clearance"));
+
+  // Covering the map: the grid spans the map's bounds (walls to +-4.2 m, x up to 5.2 m) plus the
+  // margin, so detours beyond the vehicle-goal box are on it.
+  o.cover_map = true;
+  const CostToGo wide = CostToGo::compute(map, kStart, kGoal, o);
+  CHECK(wide.nx() == 154);  // x in [-7.2, 8.2]
+  CHECK(wide.ny() == 144);  // y in [-7.2, 7.2]
+  CHECK(*wide.at(kStart) <= *h + 1e-9);  // the detour may now leave y = +-3 (it is shorter)
+  CHECK(*wide.at(kStart) > 7.6);
+  // ... unless the map is larger than max_extent: the part around vehicle and goal is kept.
+  o.max_extent = 10.0;
+  const CostToGo capped = CostToGo::compute(map, kStart, kGoal, o);
+  CHECK(capped.nx() == 100);
+  CHECK(capped.ny() == 100);
+}
+
+TEST_CASE("the clearance preference keeps the guide off walls it could graze", "[explore][escape]") {
+  // A wall along y = -1 (top face at -1.0) and open known space up to y = 3; start and goal
+  // 0.5 m from the wall, 5 m apart.
+  const AnalyticMap map(box(-2, -1, 0, 7, 3, 3), {box(-2, -1.2, -0.2, 7, -1.0, 3.2)});
+  const Eigen::Vector3d a(0, -0.5, 1.5), b(5, -0.5, 1.5);
+  CostToGoOptions o;
+  o.resolution = 0.1;
+  o.radius = 0.3;
+  o.clearance = 0.0;
+  const CostToGo plain = CostToGo::compute(map, a, b, o);
+  const auto mid_plain = plain.along_path(a, 2.5);
+  REQUIRE(mid_plain);
+  CHECK(mid_plain->y() == Approx(-0.5).margin(0.1));  // the straight line along the wall
+  CHECK(*plain.at(a) == Approx(5.0).margin(0.05));
+
+  o.clearance = 1.0;
+  o.clearance_weight = 2.0;
+  const CostToGo kept = CostToGo::compute(map, a, b, o);
+  const auto mid = kept.along_path(a, 2.5);  // metres along the path, not weighted cost
+  REQUIRE(mid);
+  CHECK(mid->y() > -0.15);  // moved out to about 1 m from the wall
+  CHECK(*kept.at(a) > 5.0);  // weighted: above the length where the path runs near the wall
+  CHECK(*kept.at(a) < 10.0); // below the cost of the straight line at factor 2
 }
 
 TEST_CASE("greedy straight-line progress stays in the U-shaped trap", "[explore][escape]") {

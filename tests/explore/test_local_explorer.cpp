@@ -25,9 +25,12 @@ VehicleState on(const Trajectory& t, double tau) {
   return s;
 }
 
+/// Straight-line progress only (no gain, no cost-to-go guidance): these cases test the
+/// re-planning loop's mechanics; the guide has its own tests (test_escape.cpp).
 ExplorerOptions greedy() {
   ExplorerOptions o;
   o.selection.w_gain = 0.0;
+  o.use_guidance = false;
   return o;
 }
 
@@ -206,4 +209,59 @@ TEST_CASE("safety_margin widens the hard checks but not loco's radius", "[explor
 
   o.safety_margin = -0.1;
   CHECK_THROWS_WITH(LocalExplorer(o, 1), Catch::Contains("safety_margin"));
+}
+
+TEST_CASE("heading: along the plan when moving, looking around when nothing in view is free", "[explore]") {
+  const AnalyticMap room = open_side_room();
+  LocalExplorer ex(greedy(), 1);
+  VehicleState s = at_rest({0, 0, 1.5});
+  const ReplanResult first = ex.replan(room, 0.0, s, {10, 0, 1.5}, 0);
+  REQUIRE(first.outcome == ReplanOutcome::Planned);
+  REQUIRE(first.heading);
+  // From rest: toward the chosen candidate (+x, the direct step).
+  CHECK(*first.heading == Approx(0.0).margin(1e-6));
+  // On the way, moving along +x: the heading follows the planned velocity.
+  double tau = 0;
+  while (first.trajectory->evaluate(tau, 1).norm() < 0.5) tau += 0.01;
+  s = on(*first.trajectory, tau);
+  const ReplanResult moving = ex.replan(room, tau, s, {10, 0, 1.5}, 0);
+  REQUIRE(moving.heading);
+  CHECK(std::abs(*moving.heading) < 0.05);
+
+  // Boxed in (no candidate, no guide): turn by scan_step per re-plan from the current yaw.
+  const AnalyticMap cell(box(-0.55, -0.55, 0.95, 0.55, 0.55, 2.05), {});
+  LocalExplorer boxed(greedy(), 1);
+  VehicleState still = at_rest({0, 0, 1.5});
+  still.yaw = 0.3;
+  const ReplanResult r = boxed.replan(cell, 2.0, still, {5, 0, 1.5}, 0);
+  CHECK(r.n_candidates == 0);
+  REQUIRE(r.heading);
+  CHECK(*r.heading == Approx(0.3 + boxed.options().scan_step));
+  // With the guide: first toward its path (+x, the goal's side), then scanning on from there.
+  ExplorerOptions guided = greedy();
+  guided.use_guidance = true;
+  LocalExplorer g(guided, 1);
+  still.yaw = 2.5;
+  const ReplanResult toward = g.replan(cell, 2.0, still, {5, 0, 1.5}, 0);
+  REQUIRE(toward.heading);
+  CHECK(std::abs(*toward.heading) < 0.2);
+  still.yaw = *toward.heading;
+  const ReplanResult scan = g.replan(cell, 2.25, still, {5, 0, 1.5}, 0);
+  REQUIRE(scan.heading);
+  CHECK(*scan.heading == Approx(still.yaw + guided.scan_step));
+}
+
+TEST_CASE("escape: a vehicle closer to a wall than the radius may still move away", "[explore]") {
+  // Wall face at x = 1.0; the vehicle at x = 0.6 is 0.4 m from it, inside the 0.5 m radius.
+  const AnalyticMap map(box(-4, -3, 0, 1.0, 3, 3), {box(1.0, -3.2, -0.2, 1.2, 3.2, 3.2)});
+  LocalExplorer ex(greedy(), 1);
+  const ReplanResult r = ex.replan(map, 0.0, at_rest({0.6, 0, 1.5}), {-3, 0, 1.5}, 0);
+  CHECK(r.escape);
+  REQUIRE(r.outcome == ReplanOutcome::Planned);
+  // It moves away from the wall, never closer than where it started.
+  const Trajectory& t = *r.trajectory;
+  CHECK(t.evaluate(t.duration(), 0).x() < 0.0);
+  for (double tau = 0; tau <= t.duration(); tau += 0.05) CHECK(map.distance(t.evaluate(tau, 0))->distance > 0.37);
+  // Away from walls there is no escape.
+  CHECK_FALSE(ex.replan(map, 0.25, at_rest({-2, 0, 1.5}), {-3, 0, 1.5}, 0).escape);
 }

@@ -213,3 +213,40 @@ TEST_CASE("mav: yaw follows the velocity, rate limited, kept when slow", "[motio
   }
   CHECK(last == Approx(kPi / 2).margin(0.01));
 }
+
+TEST_CASE("mav: commanded heading turns the vehicle at any speed, rate limited", "[motion][mav]") {
+  MavParams p;
+  p.start_position = Eigen::Vector3d::Zero();
+  p.yaw_time_constant = 0.0;
+  p.max_yaw_rate = 90.0 * kPi / 180.0;  // 9 deg per 0.1 s step
+  p.yaw_commanded = true;
+  MavSimulator mav(p);
+  auto tr = std::make_shared<Trajectory>();  // 1 m/s along +y
+  PolynomialSegment s;
+  s.duration = 5.0;
+  s.coefficients = Eigen::MatrixXd::Zero(3, 2);
+  s.coefficients.col(1) = Eigen::Vector3d(0, 1, 0);
+  tr->segments = {s};
+  mav.step(0.0);
+  mav.set_trajectory(tr);
+  // Until the first command: the velocity heading (+y).
+  for (int k = 1; k <= 10; ++k) mav.step(0.1 * k);
+  CHECK(mav.step(1.0).yaw == Approx(kPi / 2));
+  // Commanded -y while flying +y: it turns (9 deg per step, the short way round is either).
+  mav.set_heading(-kPi / 2);
+  double prev = kPi / 2;
+  for (int k = 11; k <= 30; ++k) {
+    const double yaw = mav.step(0.1 * k).yaw;
+    const double step = std::abs(std::remainder(yaw - prev, 2 * kPi));
+    REQUIRE(step <= 9.0 * kPi / 180 + 1e-9);
+    prev = yaw;
+  }
+  CHECK(std::abs(std::remainder(prev + kPi / 2, 2 * kPi)) < 1e-9);
+  // At rest (after the end) a command still turns it: a planner can look around in place.
+  mav.step(6.0);
+  mav.set_heading(0.0);
+  double yaw = 0;
+  for (int k = 1; k <= 12; ++k) yaw = mav.step(6.0 + 0.1 * k).yaw;
+  CHECK(yaw == Approx(0.0).margin(1e-9));
+  CHECK(mav.step(7.3).position.isApprox(Eigen::Vector3d(0, 5, 0), 1e-9));
+}

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "augplan/trajectory/extrema.hpp"
 #include "augplan/trajectory/local_planning.hpp"
 #include "augplan/trajectory/loco.hpp"
 #include "augplan/trajectory/polynomial.hpp"
@@ -215,4 +216,46 @@ TEST_CASE("check_trajectory: minimum distance, first violation, unknown space", 
   CHECK(lax.collision_free);
   CHECK(lax.min_distance == Approx(0.5).margin(1e-9));
   CHECK(check_trajectory(map, {}, 0.4, true).collision_free);
+}
+
+TEST_CASE("local plans use the speed and acceleration limits, from rest and on the move", "[trajectory]") {
+  // Far from the sphere: the collision term is flat, the seed's timing decides.
+  const SphereMap map({0.0, 30.0, 1.0}, 0.5);
+  LocoOptions o;
+  o.collision_radius = 0.3;
+  o.v_max = 1.0;
+  o.a_max = 1.0;
+  LocalPlanRequest q;
+  q.start_position = {0, 0, 1};
+  q.goal_position = {2, 0, 1};
+  const LocalPlanResult rest = plan_local_trajectory(map, q, o);
+  REQUIRE(rest.status == PlanStatus::Success);
+  const double v_rest = max_magnitude(rest.segments, 1).value, a_rest = max_magnitude(rest.segments, 2).value;
+  // Within the limits (loco may move the seed a little), and one of them nearly reached: the
+  // ramp time alone (3 s for 2 m) gave a polynomial whose peak speed was half of v_max after
+  // stretching for acceleration.
+  CHECK(v_rest <= 1.05);
+  CHECK(a_rest <= 1.05);
+  CHECK(std::max(v_rest, a_rest) >= 0.85);
+  const double T_rest = total_duration(rest.segments);
+  CHECK(T_rest < 4.5);  // min-snap rest to rest: about 1.45 x the 3 s trapezoid
+
+  // Already flying at 0.8 m/s toward the goal: the move is timed from that speed, faster than
+  // from rest, and starts with the vehicle's velocity.
+  q.start_velocity = {0.8, 0, 0};
+  const LocalPlanResult moving = plan_local_trajectory(map, q, o);
+  REQUIRE(moving.status == PlanStatus::Success);
+  CHECK(total_duration(moving.segments) < T_rest);
+  CHECK((evaluate(moving.segments, 0.0, 1) - q.start_velocity).norm() < 1e-9);
+  CHECK(max_magnitude(moving.segments, 1).value <= 1.05);
+  CHECK(max_magnitude(moving.segments, 2).value <= 1.1);
+  CHECK(evaluate(moving.segments, total_duration(moving.segments), 1).norm() < 1e-9);
+
+  // Braking at a_max already (the start acceleration cannot be changed by timing): the move
+  // is not stretched without end because of it.
+  q.start_velocity = {0.5, 0, 0};
+  q.start_acceleration = {-1.0, 0, 0};
+  const LocalPlanResult braking = plan_local_trajectory(map, q, o);
+  REQUIRE(braking.status == PlanStatus::Success);
+  CHECK(total_duration(braking.segments) < 2.0 * T_rest);
 }

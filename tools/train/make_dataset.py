@@ -4,8 +4,12 @@
 
 Seeds (documented in docs/depth-completion.md; evaluation must never use training seeds):
   train: 1..32 on each of four_rooms, industrial_hall, office_corridor (96 worlds)
-  val:   801, 802 on each layout (model selection during training)
-  test:  901..903 on each layout (held out; pipelines/depth_eval_synthetic.yaml)
+         + generated worlds (sim world generator, configs/splits.yaml "train" seeds 1000..):
+         --generated N worlds spread evenly over apartment, office, house, hall
+  val:   801, 802 on each layout, and the first --generated-val validation seeds (2000..) per
+         family (monitoring during training only)
+  test:  901..903 on each layout, test seeds 3000.. of generated worlds (held out; only the
+         evaluation pipelines use them)
 
   /usr/bin/python3 tools/train/make_dataset.py --out out/train_data [--seeds 32 --views 32]
 """
@@ -27,6 +31,17 @@ STREAMS = ["truth", "gradient", "uniform", "raw", "raw_cut",
            "gradient_nearest", "uniform_nearest", "raw_nearest", "raw_cut_nearest"]
 VAL_SEEDS = [801, 802]
 TEST_SEEDS = [901, 902, 903]
+FAMILIES = ["apartment", "office", "house", "hall"]
+
+
+def split_range(name):
+    """(first, last) seeds of a split in configs/splits.yaml (a two-number list per split)."""
+    with open(os.path.join(REPO, "configs", "splits.yaml")) as f:
+        for line in f:
+            if line.startswith(name + ":"):
+                a, b = line.split("[", 1)[1].split("]", 1)[0].split(",")
+                return int(a), int(b)
+    raise RuntimeError(f"configs/splits.yaml has no '{name}' split")
 
 
 def to_mm(depth):
@@ -37,12 +52,17 @@ def to_mm(depth):
     return mm.astype(np.uint16)
 
 
-def run_world(binary, layout, seed, views, out_npz, tmp):
+def run_world(binary, layout, seed, views, out_npz, tmp, threads):
+    """One world: a built-in layout name, or "gen:<family>" for a generated world of that seed."""
     if os.path.exists(tmp):
         shutil.rmtree(tmp)
     cmd = [binary, "run", os.path.join(REPO, "pipelines", "make_training_set.yaml"),
-           f"vars.layout={layout}", f"vars.world_seed={seed}", f"vars.views={views}",
-           "--output-dir", tmp, "--threads", "2", "--quiet", "--log-level", "warn"]
+           f"vars.world_seed={seed}", f"vars.views={views}",
+           "--output-dir", tmp, "--threads", str(threads), "--quiet", "--log-level", "warn"]
+    if layout.startswith("gen:"):
+        cmd.append(f"+views.params.generator={layout[4:]}")
+    else:
+        cmd.append(f"vars.layout={layout}")
     for attempt in range(3):  # a plugin being relinked by a concurrent build fails to load: retry
         if subprocess.run(cmd).returncode == 0:
             break
@@ -70,18 +90,35 @@ def main():
     ap.add_argument("--val-views", type=int, default=16)
     ap.add_argument("--layouts", nargs="+", default=LAYOUTS)
     ap.add_argument("--no-val", action="store_true")
+    ap.add_argument("--generated", type=int, default=0,
+                    help="generated training worlds (train-split seeds, families in turn)")
+    ap.add_argument("--generated-views", type=int, default=8, help="views per generated world")
+    ap.add_argument("--generated-val", type=int, default=2, help="validation seeds per family")
+    ap.add_argument("--threads", type=int, default=2)
     args = ap.parse_args()
     t0 = time.time()
     jobs = [("train", l, s, args.views) for s in range(1, args.seeds + 1) for l in args.layouts]
+    train_first, train_last = split_range("train")
+    if args.generated > train_last - train_first + 1:
+        raise SystemExit(f"--generated {args.generated}: the train split has only "
+                         f"{train_last - train_first + 1} seeds")
+    # World i gets family i mod 4 and seed first + i: every seed is used once, every family gets
+    # a quarter of the worlds.
+    jobs += [("train", "gen:" + FAMILIES[i % len(FAMILIES)], train_first + i, args.generated_views)
+             for i in range(args.generated)]
     if not args.no_val:
         jobs += [("val", l, s, args.val_views) for s in VAL_SEEDS for l in args.layouts]
+        val_first, _ = split_range("validation")
+        if args.generated:
+            jobs += [("val", "gen:" + f, val_first + k, args.generated_views)
+                     for k in range(args.generated_val) for f in FAMILIES]
     for split, layout, seed, views in jobs:
         folder = os.path.join(args.out, split)
         os.makedirs(folder, exist_ok=True)
-        npz = os.path.join(folder, f"{layout}_{seed:04d}.npz")
+        npz = os.path.join(folder, f"{layout.replace(':', '_')}_{seed:04d}.npz")
         if os.path.exists(npz):
             continue
-        run_world(args.binary, layout, seed, views, npz, os.path.join(args.out, "_tmp"))
+        run_world(args.binary, layout, seed, views, npz, os.path.join(args.out, "_tmp"), args.threads)
     print(f"{len(jobs)} worlds in {time.time() - t0:.0f} s -> {args.out}")
 
 

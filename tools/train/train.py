@@ -42,12 +42,21 @@ def load_split(folder):
     if not files:
         raise SystemExit(f"no .npz files in {folder} (run tools/train/make_dataset.py)")
     keys = ["rgb", "truth"] + [k for s in INPUTS for k in (s, s + "_nearest")]
-    parts = {k: [] for k in keys}
+    counts = []
     for f in files:
         with np.load(f) as z:
+            counts.append(z["truth"].shape[0])
+            shapes = {k: z[k].shape[1:] for k in keys}
+            dtypes = {k: z[k].dtype for k in keys}
+    # Preallocated, filled file by file: the set is several GB, a list + concatenate would double it.
+    out = {k: np.empty((sum(counts),) + shapes[k], dtypes[k]) for k in keys}
+    at = 0
+    for f, n in zip(files, counts):
+        with np.load(f) as z:
             for k in keys:
-                parts[k].append(z[k])
-    return {k: np.concatenate(v) for k, v in parts.items()}, files
+                out[k][at:at + n] = z[k]
+        at += n
+    return out, files
 
 
 def make_input(bgr, sparse_m, prior_m):
@@ -71,6 +80,41 @@ def jitter(bgr, rng):
     return np.clip(x, 0, 255)
 
 
+def blur(x, sigma):
+    """Separable Gaussian blur of an (H, W, 3) float image (edge padding), sigma in pixels."""
+    r = max(1, int(np.ceil(2.5 * sigma)))
+    k = np.exp(-0.5 * (np.arange(-r, r + 1) / sigma) ** 2)
+    k /= k.sum()
+    p = np.pad(x, ((r, r), (0, 0), (0, 0)), mode="edge")
+    x = sum(k[i] * p[i:i + x.shape[0]] for i in range(2 * r + 1))
+    p = np.pad(x, ((0, 0), (r, r), (0, 0)), mode="edge")
+    return sum(k[i] * p[:, i:i + x.shape[1]] for i in range(2 * r + 1))
+
+
+def photometric(bgr, rng):
+    """Photometric randomization against the synthetic-to-real gap (issue: generalization):
+    exposure (gain and gamma), white-balance shift per channel, brightness/contrast/saturation,
+    an illumination gradient across the crop (lighting the renderer's point lights do not vary),
+    defocus/motion-like blur and sensor noise. Each draw comes from the training seed's rng."""
+    x = jitter(bgr, rng) / 255.0
+    x = x ** rng.uniform(0.7, 1.4)                                   # exposure curve (gamma)
+    x = x * rng.uniform(0.85, 1.15, size=3)                          # white balance, B G R
+    if rng.random() < 0.5:                                           # illumination gradient
+        h, w = x.shape[:2]
+        gy, gx = np.mgrid[0:h, 0:w].astype(np.float32)
+        d = rng.normal(size=2)
+        d /= np.linalg.norm(d) + 1e-9
+        ramp = ((gy / h - 0.5) * d[0] + (gx / w - 0.5) * d[1])[..., None]
+        x = x * (1.0 + rng.uniform(-0.6, 0.6) * ramp)
+    x = np.clip(x, 0.0, 1.0) * 255.0
+    if rng.random() < 0.3:
+        x = blur(x, rng.uniform(0.5, 1.5))
+    if rng.random() < 0.5:                                           # read + shot noise
+        sigma = rng.uniform(1.0, 8.0)
+        x = x + rng.normal(size=x.shape).astype(np.float32) * sigma * np.sqrt(np.maximum(x, 1.0) / 128.0)
+    return np.clip(x, 0, 255)
+
+
 def sample_batch(data, rng, batch, crop_h, crop_w):
     n, H, W = data["truth"].shape
     names = list(INPUTS)
@@ -84,7 +128,7 @@ def sample_batch(data, rng, batch, crop_h, crop_w):
         src = names[rng.choice(len(names), p=probs)]
         y0, x0 = rng.integers(H - crop_h + 1), rng.integers(W - crop_w + 1)
         win = (f, slice(y0, y0 + crop_h), slice(x0, x0 + crop_w))
-        b, s, p, t = jitter(data["rgb"][win], rng), data[src][win], data[src + "_nearest"][win], data["truth"][win]
+        b, s, p, t = photometric(data["rgb"][win], rng), data[src][win], data[src + "_nearest"][win], data["truth"][win]
         if rng.random() < 0.5:  # horizontal flip (the nearest fill commutes with it)
             b, s, p, t = b[:, ::-1], s[:, ::-1], p[:, ::-1], t[:, ::-1]
         bgr[i], sp[i], pr[i], gt[i] = b, s * 1e-3, p * 1e-3, t * 1e-3
@@ -115,9 +159,11 @@ def evaluate(model, data, max_frames=96):
     se = ae = cnt = rel = 0.0
     se_prior = ae_prior = rel_prior = 0.0
     se_near = cnt_near = se_prior_near = 0.0
+    n = len(data["truth"])
+    frames = np.unique(np.linspace(0, n - 1, min(max_frames, n)).round().astype(int))  # spread over all worlds
     with torch.no_grad():
-        for i in range(0, min(max_frames, len(data["truth"])), 8):
-            sl = slice(i, min(i + 8, max_frames, len(data["truth"])))
+        for i in range(0, len(frames), 8):
+            sl = frames[i:i + 8]
             sp, pr = data["gradient"][sl] * 1e-3, data["gradient_nearest"][sl] * 1e-3
             gt = data["truth"][sl] * 1e-3
             pred, _ = forward(model, make_input(data["rgb"][sl], sp, pr), pr.astype(np.float32))
@@ -169,6 +215,11 @@ def main():
     ap.add_argument("--weighting", choices=["relative", "metres"], default="relative",
                     help="per-pixel loss weight: min(1, 3 m / z) (default) or 1 (the first model)")
     ap.add_argument("--smoke", action="store_true", help="CI check: assert the loss decreases, export nothing")
+    ap.add_argument("--checkpoint", default=None,
+                    help="file the training state is saved to every 500 steps (atomically) and at the end")
+    ap.add_argument("--resume", action="store_true",
+                    help="continue from --checkpoint: model, optimiser, step, elapsed time and rng; "
+                         "--minutes / --steps are then the totals over all runs")
     args = ap.parse_args()
     torch.set_num_threads(args.threads)
     torch.manual_seed(args.seed)
@@ -195,6 +246,24 @@ def main():
     t0 = time.time()
     step, losses, log = 0, [], []
     lr_stage = 0
+    if args.resume:
+        if not args.checkpoint or not os.path.isfile(args.checkpoint):
+            raise SystemExit(f"--resume: no checkpoint file '{args.checkpoint}'")
+        ck = torch.load(args.checkpoint)
+        model.load_state_dict(ck["model"])
+        opt.load_state_dict(ck["optimizer"])
+        step, log, lr_stage = ck["step"], ck["log"], ck["lr_stage"]
+        t0 -= ck["elapsed"]  # the budget counts the earlier runs' time
+        rng.bit_generator.state = ck["rng"]
+        torch.set_rng_state(ck["torch_rng"])
+        print(f"resumed {args.checkpoint} at step {step} ({ck['elapsed'] / 60:.1f} min)", flush=True)
+
+    def save_checkpoint():
+        tmp = args.checkpoint + ".tmp"
+        torch.save({"model": model.state_dict(), "optimizer": opt.state_dict(), "step": step,
+                    "log": log, "lr_stage": lr_stage, "elapsed": time.time() - t0,
+                    "rng": rng.bit_generator.state, "torch_rng": torch.get_rng_state()}, tmp)
+        os.replace(tmp, args.checkpoint)  # atomic: an interrupted save keeps the previous state
 
     def progress():
         return step / args.steps if args.steps else (time.time() - t0) / budget
@@ -222,8 +291,12 @@ def main():
                 rec["val"] = evaluate(model, val)
             log.append(rec)
             print(json.dumps(rec), flush=True)
+        if args.checkpoint and not args.smoke and step % 500 == 0:
+            save_checkpoint()
 
     elapsed = time.time() - t0
+    if args.checkpoint and not args.smoke:
+        save_checkpoint()
     if args.smoke:
         after = fixed_loss()
         print(f"smoke: {step} steps in {elapsed:.1f} s; loss on a fixed batch {before:.4f} -> {after:.4f}")

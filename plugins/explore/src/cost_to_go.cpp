@@ -18,10 +18,35 @@ CostToGo CostToGo::compute(const MapQuery& map, const Eigen::Vector3d& position,
                            const CostToGoOptions& o) {
   if (!(o.resolution > 0)) throw std::invalid_argument("guidance_resolution: must be > 0 m");
   if (!(o.margin >= 0)) throw std::invalid_argument("guidance_margin: must be >= 0 m");
+  if (!(o.max_extent > 0)) throw std::invalid_argument("guidance_max_extent: must be > 0 m");
+  if (!(o.clearance >= 0)) throw std::invalid_argument("guidance_clearance: must be >= 0 m");
+  if (!(o.clearance_weight >= 0)) throw std::invalid_argument("guidance_clearance_weight: must be >= 0");
   CostToGo g;
   g.res_ = o.resolution;
-  const Eigen::Vector2d lo = position.head<2>().cwiseMin(goal.head<2>()).array() - o.margin;
-  const Eigen::Vector2d hi = position.head<2>().cwiseMax(goal.head<2>()).array() + o.margin;
+  // The grid spans the vehicle, the goal and everything the map has observed (obstacles exist
+  // only there; beyond it all is free), plus the margin: a detour that leaves the vehicle-goal box
+  // (the door at the far end of a corridor) must be on the grid, or the guide has no answer.
+  Eigen::Vector2d lo = position.head<2>().cwiseMin(goal.head<2>());
+  Eigen::Vector2d hi = position.head<2>().cwiseMax(goal.head<2>());
+  if (o.cover_map) {
+    const Eigen::AlignedBox3d b = map.bounds();
+    if (!b.isEmpty() && b.min().allFinite() && b.max().allFinite()) {
+      lo = lo.cwiseMin(b.min().head<2>());
+      hi = hi.cwiseMax(b.max().head<2>());
+    }
+  }
+  lo.array() -= o.margin;
+  hi.array() += o.margin;
+  // Bounded size (a map gone astray must not make the guide cost seconds): keep the part around
+  // the vehicle and the goal.
+  for (int k = 0; k < 2; ++k) {
+    const double extent = hi[k] - lo[k];
+    if (extent <= o.max_extent) continue;
+    const double a = std::min(position[k], goal[k]) - o.margin, c = std::max(position[k], goal[k]) + o.margin;
+    const double extra = std::max(0.0, o.max_extent - (c - a));
+    lo[k] = std::max(lo[k], a - 0.5 * extra);
+    hi[k] = std::min(hi[k], c + 0.5 * extra);
+  }
   g.origin_ = lo;
   g.nx_ = std::max(1, static_cast<int>(std::ceil((hi.x() - lo.x()) / g.res_)));
   g.ny_ = std::max(1, static_cast<int>(std::ceil((hi.y() - lo.y()) / g.res_)));
@@ -43,11 +68,15 @@ CostToGo CostToGo::compute(const MapQuery& map, const Eigen::Vector3d& position,
       const int cx = static_cast<int>(std::floor((x - lo.x()) / g.res_));
       const int cy = static_cast<int>(std::floor((y - lo.y()) / g.res_));
       if (cx < 0 || cy < 0 || cx >= g.nx_ || cy >= g.ny_ || obstacle[cy * g.nx_ + cx]) continue;
-      for (int kz = kz0; kz <= kz1; ++kz)
+      // Every second voxel layer and the top one (the scan is most of a re-plan's time; the
+      // hard checks on the ESDF keep safety, the guide only needs the walls and furniture).
+      for (int kz = kz0;; kz = std::min(kz + 2, kz1)) {
         if (map.observed_state({x, y, (kz + 0.5) * vs}) == VoxelState::Occupied) {
           obstacle[cy * g.nx_ + cx] = 1;
           break;
         }
+        if (kz == kz1) break;
+      }
     }
 
   // Inflate by the radius less half a cell: the obstacle may lie anywhere in its cell, and an
@@ -66,6 +95,39 @@ CostToGo CostToGo::compute(const MapQuery& map, const Eigen::Vector3d& position,
         }
     }
 
+  // Distance of every cell to the nearest observed obstacle cell, up to o.clearance (8-connected
+  // multi-source Dijkstra, a "brushfire"): a step into a cell closer than that costs more, so the
+  // guide runs down the middle of corridors and doorways instead of grazing the inflated walls
+  // (a path that keeps only the radius leads the vehicle to within map error of the surface).
+  std::vector<double> clearance;
+  const bool weighted = o.clearance > 0 && o.clearance_weight > 0;
+  const double diag = std::sqrt(2.0) * g.res_;
+  if (weighted) {
+    clearance.assign(n, kInf);
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+    for (int i = 0; i < n; ++i)
+      if (obstacle[i]) clearance[i] = 0.0, open.emplace(0.0, i);
+    while (!open.empty()) {
+      const auto [c, i] = open.top();
+      open.pop();
+      if (c > clearance[i] || c >= o.clearance) continue;
+      const int cx = i % g.nx_, cy = i / g.nx_;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int x = cx + dx, y = cy + dy;
+          if ((!dx && !dy) || x < 0 || y < 0 || x >= g.nx_ || y >= g.ny_) continue;
+          const int j = y * g.nx_ + x;
+          const double nc = c + (dx && dy ? diag : g.res_);
+          if (nc < clearance[j]) clearance[j] = nc, open.emplace(nc, j);
+        }
+    }
+  }
+  const auto step_factor = [&](int j) {
+    if (!weighted) return 1.0;
+    return 1.0 + o.clearance_weight * std::max(0.0, 1.0 - clearance[j] / o.clearance);
+  };
+
   // Dijkstra from the goal cell (seeded even when blocked: the goal is where we must get).
   g.cost_.assign(n, kInf);
   g.parent_.assign(n, -1);
@@ -75,7 +137,6 @@ CostToGo CostToGo::compute(const MapQuery& map, const Eigen::Vector3d& position,
   std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
   g.cost_[start] = 0.0;
   open.emplace(0.0, start);
-  const double diag = std::sqrt(2.0) * g.res_;
   while (!open.empty()) {
     const auto [c, i] = open.top();
     open.pop();
@@ -90,7 +151,7 @@ CostToGo CostToGo::compute(const MapQuery& map, const Eigen::Vector3d& position,
         if (g.blocked_[j]) continue;
         // No corner cutting past a blocked cell.
         if (dx && dy && (g.blocked_[cy * g.nx_ + x] || g.blocked_[y * g.nx_ + cx])) continue;
-        const double nc = c + (dx && dy ? diag : g.res_);
+        const double nc = c + (dx && dy ? diag : g.res_) * step_factor(j);
         if (nc < g.cost_[j]) {
           g.cost_[j] = nc;
           g.parent_[j] = i;
@@ -141,8 +202,12 @@ std::optional<Eigen::Vector3d> CostToGo::along_path(const Eigen::Vector3d& p, do
   if (i < 0) return std::nullopt;
   if (!std::isfinite(cost_[i])) i = best_reached_neighbour(i);
   if (i < 0) return std::nullopt;
-  const double target = std::max(0.0, cost_[i] - length);
-  while (parent_[i] >= 0 && cost_[i] > target) i = parent_[i];
+  // Metres along cell centres (the costs are clearance-weighted, not lengths).
+  double walked = 0.0;
+  while (parent_[i] >= 0 && walked < length) {
+    walked += (centre(parent_[i]) - centre(i)).norm();
+    i = parent_[i];
+  }
   const Eigen::Vector2d c = centre(i);
   return Eigen::Vector3d(c.x(), c.y(), p.z());
 }

@@ -101,6 +101,18 @@ Selection select_goals(const MapQuery& map, const Eigen::Vector3d& position, con
   // Also when the goal is within the horizon: behind a wall it is not reachable in a straight
   // line, and the optimistic path (through the door) is the way there.
   if (ctg) {
+    // The farthest point down the path within the horizon that is itself a valid candidate:
+    // the path usually runs into unobserved space within the horizon (it is optimistic), and the
+    // fixed fractions below then all fall outside known free space, leaving only random points.
+    const double step = 2.0 * map.resolution();
+    for (double l = o.horizon; l >= o.min_step; l -= step) {
+      const auto q = ctg->along_path(position, l);
+      if (!q) break;
+      if (clearance_at(map, *q, o.collision_radius) && segment_free(map, position, *q, o.collision_radius)) {
+        points.emplace_back(*q, CandidateKind::Path);
+        break;
+      }
+    }
     for (const double f : {1.0, 0.5, 0.25})
       if (const auto q = ctg->along_path(position, f * o.horizon)) points.emplace_back(*q, CandidateKind::Path);
   }

@@ -13,6 +13,10 @@ void require(bool ok, const char* field, const std::string& why) {
   if (!ok) throw std::invalid_argument(std::string(field) + ": " + why);
 }
 
+constexpr double kPi = 3.14159265358979323846;
+
+double wrap(double a) { return std::remainder(a, 2.0 * kPi); }
+
 }  // namespace
 
 const char* to_string(ReplanOutcome o) {
@@ -48,6 +52,9 @@ void validate(const ExplorerOptions& o) {
   require(o.safety_margin >= 0, "safety_margin", "must be >= 0 m");
   require(o.guidance.resolution > 0, "guidance_resolution", "must be > 0 m");
   require(o.guidance.margin >= 0, "guidance_margin", "must be >= 0 m");
+  require(o.guidance.max_extent > 0, "guidance_max_extent", "must be > 0 m");
+  require(o.guidance.clearance >= 0, "guidance_clearance", "must be >= 0 m");
+  require(o.guidance.clearance_weight >= 0, "guidance_clearance_weight", "must be >= 0");
   require(o.stuck_time >= 0, "stuck_time", "must be >= 0 s");
   require(o.stuck_distance >= 0, "stuck_distance", "must be >= 0 m");
   require(o.stuck_gain_scale >= 0, "stuck_gain_scale", "must be >= 0");
@@ -55,6 +62,9 @@ void validate(const ExplorerOptions& o) {
   require(s.visited_radius > 0, "visited_radius", "must be > 0 m");
   require(o.trail_spacing > 0, "trail_spacing", "must be > 0 m");
   require(o.trail_time >= 0, "trail_time", "must be >= 0 s");
+  require(o.heading_lookahead >= 0, "heading_lookahead", "must be >= 0 s");
+  require(o.heading_min_speed >= 0, "heading_min_speed", "must be >= 0 m/s");
+  require(o.scan_step >= 0 && o.scan_step <= kPi, "scan_step_deg", "must be in [0, 180] deg");
 }
 
 LocalExplorer::LocalExplorer(ExplorerOptions options, std::uint64_t seed) : options_(std::move(options)), rng_(seed) {
@@ -70,7 +80,18 @@ ReplanResult LocalExplorer::replan(const MapQuery& map, double time, const Vehic
     out.outcome = ReplanOutcome::Reached;
     return out;
   }
-  const double radius = options_.loco.collision_radius + options_.safety_margin;
+  double radius = options_.loco.collision_radius + options_.safety_margin;
+  // Closer to an obstacle than the radius (the map moved a surface closer after the plan was
+  // checked): every check from here would fail at the start point and the vehicle would never
+  // move again. Check against the distance it has (less a little), so it can back away.
+  if (const auto d = map.distance(state.position); d && d->distance <= radius) {
+    radius = std::max(0.5 * options_.loco.collision_radius, d->distance - 0.02);
+    out.escape = true;
+  }
+  GoalSelectionOptions selection = options_.selection;
+  selection.collision_radius = radius;
+  trajectory::LocoOptions loco = options_.loco;  // loco's own final check uses its radius
+  if (out.escape) loco.collision_radius = std::min(loco.collision_radius, radius);
 
   // Memory of this goal's flight: the stuck detector's window and the trail.
   if (goal_id != history_goal_) history_.clear(), trail_.clear(), history_goal_ = goal_id;
@@ -97,7 +118,7 @@ ReplanResult LocalExplorer::replan(const MapQuery& map, double time, const Vehic
     guidance.trail = &trail_points_;
     guidance.gain_scale = options_.stuck_gain_scale;
   }
-  const Selection sel = select_goals(map, state.position, goal, options_.selection, rng_, guidance);
+  const Selection sel = select_goals(map, state.position, goal, selection, rng_, guidance);
   out.n_candidates = static_cast<int>(sel.ranked.size());
 
   for (const Candidate& c : sel.ranked) {
@@ -109,7 +130,7 @@ ReplanResult LocalExplorer::replan(const MapQuery& map, double time, const Vehic
     req.start_acceleration = state.acceleration;
     req.goal_position = c.position;
     req.num_segments = 3;
-    trajectory::LocalPlanResult plan = trajectory::plan_local_trajectory(map, req, options_.loco);
+    trajectory::LocalPlanResult plan = trajectory::plan_local_trajectory(map, req, loco);
     if (plan.status != PlanStatus::Success || plan.segments.empty()) continue;
     // Loco only softens collisions; the hard check (unknown = occupied) decides.
     if (!trajectory::check_trajectory(map, plan.segments, radius, true, options_.check_dt).collision_free) continue;
@@ -124,6 +145,7 @@ ReplanResult LocalExplorer::replan(const MapQuery& map, double time, const Vehic
     out.outcome = ReplanOutcome::Planned;
     out.trajectory = std::move(traj);
     out.chosen = c;
+    out.heading = heading_for(out, state, time, ctg ? &*ctg : nullptr);
     return out;
   }
 
@@ -131,16 +153,47 @@ ReplanResult LocalExplorer::replan(const MapQuery& map, double time, const Vehic
   if (current_ && current_->status == PlanStatus::Success &&
       remaining_collision_free(map, *current_, time - current_->t_start, radius, options_.check_dt)) {
     out.outcome = ReplanOutcome::Kept;
+    out.heading = heading_for(out, state, time, ctg ? &*ctg : nullptr);
     return out;
   }
   // Fallback 2: brake to rest. A stop already being flown is not sent again.
   out.outcome = ReplanOutcome::Stopped;
+  out.heading = heading_for(out, state, time, ctg ? &*ctg : nullptr);
   if (current_ && current_->status == PlanStatus::NoPath) return out;
   auto stop = std::make_shared<Trajectory>(stop_trajectory(state, options_.loco.a_max, time));
   stop->goal_id = goal_id;
   current_ = stop;
   out.trajectory = std::move(stop);
   return out;
+}
+
+double LocalExplorer::heading_for(const ReplanResult& r, const VehicleState& state, double time,
+                                  const CostToGo* ctg) const {
+  // Moving: look where the plan goes a little ahead (the camera must see the space the next
+  // re-plans fly into; yaw lags behind a turn otherwise).
+  if (current_ && !current_->empty() && r.outcome != ReplanOutcome::Stopped) {
+    const double tau = std::min(time - current_->t_start + options_.heading_lookahead, current_->duration());
+    const Eigen::Vector3d v = current_->evaluate(tau, 1);
+    if (v.head<2>().norm() >= options_.heading_min_speed) return std::atan2(v.y(), v.x());
+  }
+  if (r.chosen) {
+    const Eigen::Vector3d d = r.chosen->position - state.position;
+    if (d.head<2>().norm() > 1e-6) return std::atan2(d.y(), d.x());
+  }
+  // Nothing to go to in view: face the guide's way out, then look around.
+  if (r.n_candidates == 0) {
+    if (ctg) {
+      if (const auto q = ctg->along_path(state.position, 1.5)) {
+        const Eigen::Vector3d d = *q - state.position;
+        if (d.head<2>().norm() > 0.3) {
+          const double toward = std::atan2(d.y(), d.x());
+          if (std::abs(wrap(toward - state.yaw)) > 0.5 * options_.scan_step) return toward;
+        }
+      }
+    }
+    return wrap(state.yaw + options_.scan_step);
+  }
+  return state.yaw;
 }
 
 bool remaining_collision_free(const MapQuery& map, const Trajectory& trajectory, double from_time,

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "augplan/explore/local_explorer.hpp"
+#include "augplan/heading_command.hpp"
 #include "augplan/messages.hpp"
 #include "augplan/stage.hpp"
 
@@ -44,6 +45,13 @@ ExplorerOptions options_from(const Params& p) {
   o.use_guidance = p.boolean("use_guidance");
   o.guidance.resolution = p.real("guidance_resolution");
   o.guidance.margin = p.real("guidance_margin");
+  o.guidance.cover_map = p.boolean("guidance_cover_map");
+  o.guidance.max_extent = p.real("guidance_max_extent");
+  o.guidance.clearance = p.real("guidance_clearance");
+  o.heading_lookahead = p.real("heading_lookahead");
+  o.heading_min_speed = p.real("heading_min_speed");
+  o.scan_step = p.real("scan_step_deg") * 3.14159265358979323846 / 180.0;
+  o.guidance.clearance_weight = p.real("guidance_clearance_weight");
   o.stuck_time = p.real("stuck_time");
   o.stuck_distance = p.real("stuck_distance");
   o.stuck_gain_scale = p.real("stuck_gain_scale");
@@ -110,6 +118,11 @@ class LocalExplorerStage final : public Stage {
     planning_ms_ += ms;
 
     if (r.trajectory) io.emit<Trajectory>("trajectory", r.trajectory);
+    if (r.heading) {
+      auto h = io.make<HeadingCommand>();
+      h->yaw = *r.heading;
+      io.emit<HeadingCommand>("heading", std::shared_ptr<const HeadingCommand>(std::move(h)));
+    }
     // One "reached" record per goal, not one per tick while hovering there.
     const bool repeat_reached = r.outcome == ReplanOutcome::Reached && reached_goal_ == goal_id;
     if (r.outcome == ReplanOutcome::Reached) reached_goal_ = goal_id;
@@ -122,6 +135,7 @@ class LocalExplorerStage final : public Stage {
     rep->set("n_candidates", r.n_candidates);
     rep->set("attempts", r.attempts);
     rep->set("stuck", r.stuck ? 1 : 0);
+    rep->set("escape", r.escape ? 1 : 0);
     rep->set("score", r.chosen ? r.chosen->score : 0.0);
     rep->set("progress", r.chosen ? r.chosen->progress : 0.0);
     rep->set("gain", r.chosen ? r.chosen->gain : 0.0);
@@ -166,7 +180,8 @@ StageSpec local_explorer_spec() {
       .latched_input<MapHandle>("map", "planning map (map.tsdf)")
       .latched_input<Goal>("goal", "navigation goal (plan.mission); overrides the goal parameter", false)
       .output<Trajectory>("trajectory", "t_start = this tick, status Success or NoPath (stop), goal_id of the goal")
-      .output<Metrics>("report", "per re-plan: status, candidate, n_candidates, attempts, stuck, score, progress, gain, distance_to_goal, replan_ms, planning_ms (total for the goal)")
+      .output<HeadingCommand>("heading", "heading to turn to (connect to sim.mav with yaw: command): along the plan when moving, toward the candidate, or turning to look around when nothing in view is free to go to")
+      .output<Metrics>("report", "per re-plan: status, candidate, n_candidates, attempts, stuck, escape, score, progress, gain, distance_to_goal, replan_ms, planning_ms (total for the goal)")
       .param(ParamSpec::reals("goal", {}).with_length(3).make_optional().in("m").describe("fixed goal [x, y, z] when no goal input is connected"))
       .param(ParamSpec::real("horizon", 2.0).range(0.1, 50).in("m").describe("farthest intermediate goal from the vehicle"))
       .param(ParamSpec::real("min_step", 0.5).range(0.01, 50).in("m").describe("nearest random / direction candidate"))
@@ -197,6 +212,13 @@ StageSpec local_explorer_spec() {
       .param(ParamSpec::boolean("use_guidance", true).describe("measure progress along the optimistic cost-to-go (unobserved = free, observed obstacles block) instead of the straight line; adds candidates down its path"))
       .param(ParamSpec::real("guidance_resolution", 0.2).range(0.02, 5).in("m").describe("cell size of the cost-to-go grid"))
       .param(ParamSpec::real("guidance_margin", 3.0).range(0, 100).in("m").describe("the cost-to-go grid extends this far beyond the vehicle-goal box"))
+      .param(ParamSpec::boolean("guidance_cover_map", true).describe("the cost-to-go grid also covers the map's bounds (detours beyond the vehicle-goal box)"))
+      .param(ParamSpec::real("guidance_max_extent", 60.0).range(1, 1000).in("m").describe("largest side of the cost-to-go grid"))
+      .param(ParamSpec::real("heading_lookahead", 0.5).range(0, 10).in("s").describe("heading output: the planned velocity this far ahead"))
+      .param(ParamSpec::real("heading_min_speed", 0.25).range(0, 10).in("m/s").describe("heading output: slower than this, look toward the chosen candidate (or scan when there is none)"))
+      .param(ParamSpec::real("scan_step_deg", 57.3).range(0, 180).in("deg").describe("heading output: turn per re-plan while nothing in view is free to go to"))
+      .param(ParamSpec::real("guidance_clearance", 1.0).range(0, 10).in("m").describe("cost-to-go steps closer than this to an observed obstacle cost more (the guide keeps to the middle of corridors and doors); 0 = plain shortest paths"))
+      .param(ParamSpec::real("guidance_clearance_weight", 2.0).range(0, 100).describe("extra cost factor of a step at an obstacle, falling linearly to 0 at guidance_clearance"))
       .param(ParamSpec::real("stuck_time", 8.0).range(0, 1e4).in("s").describe("stuck detector window (0 = off)"))
       .param(ParamSpec::real("stuck_distance", 0.75).range(0, 100).in("m").describe("stuck when the vehicle stayed this close to where it was stuck_time ago"))
       .param(ParamSpec::real("stuck_gain_scale", 3.0).range(0, 1e6).describe("w_gain multiplier while stuck"))

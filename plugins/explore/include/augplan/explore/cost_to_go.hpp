@@ -10,7 +10,8 @@
 // surfaces get observed the path bends around them toward the frontier that is still open —
 // the vehicle explores exactly where the goal might be reachable.
 //
-// Here: a horizontal 2-D grid over the box spanned by the vehicle and the goal (plus a margin),
+// Here: a horizontal 2-D grid over the box spanned by the vehicle, the goal and the map's bounds
+// (plus a margin),
 // at the flight heights (the slab between vehicle and goal height +- the collision radius). A
 // cell is blocked when any sample in it sees an observed obstacle (see observe()); blocked cells
 // are inflated by the collision radius less half a cell (optimistic: doorways stay open), and
@@ -28,8 +29,16 @@ namespace augplan::explore {
 
 struct CostToGoOptions {
   double resolution = 0.2;  // m, grid cell size
-  double margin = 3.0;      // m, grid extends this far beyond the vehicle-goal box
+  double margin = 3.0;      // m, grid extends this far beyond the vehicle-goal(-map) box
   double radius = 0.3;      // m, collision radius (inflation = radius - resolution / 2)
+  /// The box also covers the map's bounds(): detours beyond the vehicle-goal box stay on the grid.
+  bool cover_map = true;
+  double max_extent = 60.0;  // m, largest grid side (the part around vehicle and goal is kept)
+  /// Clearance preference: a step into a cell at distance c < clearance from the nearest observed
+  /// obstacle costs (1 + clearance_weight (1 - c / clearance)) times its length, so the path
+  /// keeps to the middle of corridors and doors. 0 for either = plain shortest paths.
+  double clearance = 1.0;       // m
+  double clearance_weight = 2.0;
 };
 
 class CostToGo {
@@ -39,7 +48,8 @@ class CostToGo {
   static CostToGo compute(const MapQuery& map, const Eigen::Vector3d& position, const Eigen::Vector3d& goal,
                           const CostToGoOptions& options);
 
-  /// Geodesic distance (m) from p's cell to the goal; for a blocked or unreached cell, the best
+  /// Cost-to-go from p's cell to the goal (metres, weighted by the clearance preference: equal to
+  /// the geodesic distance where every cell is at least `clearance` from obstacles); for a blocked or unreached cell, the best
   /// reached 8-neighbour plus the step to it; nullopt outside the grid or when no neighbour is
   /// reached.
   std::optional<double> at(const Eigen::Vector3d& p) const;

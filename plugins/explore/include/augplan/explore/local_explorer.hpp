@@ -44,6 +44,14 @@ struct ExplorerOptions {
   double stuck_gain_scale = 3.0;
   double trail_spacing = 0.25;     // m between remembered trail points
   double trail_time = 60.0;        // s of trail remembered
+  /// Heading command (ReplanResult::heading), for a vehicle whose yaw the planner sets: look
+  /// along the planned velocity `heading_lookahead` ahead when moving faster than
+  /// `heading_min_speed`; slower, look toward the chosen candidate, and when there is none (the
+  /// camera sees no free space to go to, e.g. facing a wall) turn toward the guide's path or,
+  /// facing it already, keep turning by `scan_step` per re-plan to look around.
+  double heading_lookahead = 0.5;  // s
+  double heading_min_speed = 0.25; // m/s
+  double scan_step = 1.0;          // rad
 };
 
 /// Throws std::invalid_argument "<name>: why", <name> being the plan.local_explorer parameter
@@ -66,6 +74,12 @@ struct ReplanResult {
   int n_candidates = 0;             // valid candidates scored
   int attempts = 0;                 // loco plans tried
   bool stuck = false;               // the stuck detector was on for this re-plan
+  /// Heading to command (rad, world frame); see ExplorerOptions::heading_lookahead. Unset when
+  /// Reached (keep the heading).
+  std::optional<double> heading;
+  /// The vehicle was closer to an obstacle than the radius (map error, a surface seen late):
+  /// this re-plan checked against the smaller distance it had, so that it can move away.
+  bool escape = false;
 };
 
 class LocalExplorer {
@@ -83,6 +97,8 @@ class LocalExplorer {
   const ExplorerOptions& options() const { return options_; }
 
  private:
+  double heading_for(const ReplanResult& r, const VehicleState& state, double time, const CostToGo* ctg) const;
+
   ExplorerOptions options_;
   Rng rng_;
   std::shared_ptr<const Trajectory> current_;
