@@ -5,14 +5,19 @@
 
 Synthetic: pipelines/depth_eval_synthetic.yaml on every layout x held-out world seed (901-903,
 never used for training), pooled pixel-weighted over all runs. Real: pipelines/depth_eval_real.yaml.
+Generated worlds (--generated validation|test): the same pipeline on the first --generated-worlds
+seeds per family of that split of configs/splits.yaml (validation for choosing a model, test for
+reporting); --no-named / --no-real skip the other parts.
 Metrics: eval.depth's end-of-run pixel.* values (pixel-weighted), RMSE [m] / REL / delta1 [%].
 """
 import argparse
 import json
 import os
 import subprocess
+import sys
 
 REPO = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+FAMILIES = ["apartment", "office", "house", "hall"]
 LAYOUTS = ["four_rooms", "industrial_hall", "office_corridor"]
 TEST_SEEDS = [901, 902, 903]
 METHODS = ["network", "nearest", "ip_basic"]
@@ -89,12 +94,38 @@ def main():
     ap.add_argument("--model", default=os.path.join(REPO, "models", "augplan_completion.onnx"))
     ap.add_argument("--out", default=os.path.join(REPO, "out", "depth_eval"))
     ap.add_argument("--views", type=int, default=20)
+    ap.add_argument("--generated", choices=["validation", "test"], default=None,
+                    help="also evaluate on generated worlds of this split")
+    ap.add_argument("--generated-worlds", type=int, default=3, help="worlds per family")
+    ap.add_argument("--no-named", action="store_true", help="skip the built-in layouts")
+    ap.add_argument("--no-real", action="store_true", help="skip the real frames")
     args = ap.parse_args()
     model = os.path.abspath(args.model)
     rows = []
     synth = {m: Pool() for m in METHODS}
     calib = {"synthetic": Calibration(), "real": Calibration()}
-    for layout in LAYOUTS:
+    if args.generated:
+        sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+        from make_dataset import split_range  # noqa: E402
+        first, last = split_range(args.generated)
+        gen = {m: Pool() for m in METHODS}
+        for family in FAMILIES:
+            per_family = {m: Pool() for m in METHODS}
+            for seed in range(first, min(last, first + args.generated_worlds - 1) + 1):
+                out = os.path.join(args.out, f"generated_{family}_{seed}")
+                s = summaries(run(args.binary, "depth_eval_synthetic.yaml", out,
+                                  [f"+views.params.generator={family}", f"vars.world_seed={seed}",
+                                   f"vars.views={args.views}", f"vars.model={model}"]))
+                calib["synthetic"].add(s["eval_network"])
+                for m in METHODS:
+                    gen[m].add(s[f"eval_{m}"])
+                    per_family[m].add(s[f"eval_{m}"])
+            for m in METHODS:
+                rows.append((m, f"generated {family} ({args.generated} seeds {first}-{first + args.generated_worlds - 1})",
+                             per_family[m]))
+        for m in METHODS:
+            rows.append((m, f"generated, all {args.generated} worlds", gen[m]))
+    for layout in ([] if args.no_named else LAYOUTS):
         per_layout = {m: Pool() for m in METHODS}
         for seed in TEST_SEEDS:
             out = os.path.join(args.out, f"synthetic_{layout}_{seed}")
@@ -107,10 +138,13 @@ def main():
                 per_layout[m].add(s[f"eval_{m}"])
         for m in METHODS:
             rows.append((m, f"synthetic {layout} (seeds 901-903)", per_layout[m]))
-    for m in METHODS:
-        rows.append((m, "synthetic, all held-out worlds", synth[m]))
-    s = summaries(run(args.binary, "depth_eval_real.yaml", os.path.join(args.out, "real"), [f"vars.model={model}"]))
-    for prefix, name in [("s7", "7-Scenes redkitchen (50 frames)"), ("tum", "TUM (1 frame)"), ("nyu", "NYU-Depth-v2 raw (1 frame)")]:
+    if not args.no_named:
+        for m in METHODS:
+            rows.append((m, "synthetic, all held-out worlds", synth[m]))
+    s = {} if args.no_real else summaries(run(args.binary, "depth_eval_real.yaml", os.path.join(args.out, "real"),
+                                              [f"vars.model={model}"]))
+    for prefix, name in ([] if args.no_real else [("s7", "7-Scenes redkitchen (50 frames)"), ("tum", "TUM (1 frame)"),
+                                                   ("nyu", "NYU-Depth-v2 raw (1 frame)")]):
         calib["real"].add(s[f"{prefix}_eval_network"])
         for m in METHODS:
             p = Pool()
