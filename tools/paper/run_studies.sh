@@ -48,4 +48,9 @@ echo "== Table II (top): online planning in four_rooms"
 sweep --sweep "sweeps/online_$profile.yaml" --out "$OUT/online_$profile"; wait_slurm "$OUT/online_$profile"
 "$augplan" collect "$OUT/online_$profile" --layout online --bar success --dist path_length --trajectories
 
+echo "== Online planning over unseen generated worlds (test seeds)"
+sweep --sweep "sweeps/online_generated_$profile.yaml" --out "$OUT/online_generated_$profile"
+wait_slurm "$OUT/online_generated_$profile"
+"$augplan" collect "$OUT/online_generated_$profile" --layout online
+
 echo "done in $(( $(date +%s) - start )) s; tables: $OUT/*/collect/table_*.md"
