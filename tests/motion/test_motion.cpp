@@ -168,18 +168,28 @@ TEST_CASE("mav: reset places the vehicle at rest and drops queued trajectories",
   CHECK(mav.active() == nullptr);
 }
 
+namespace {
+
+/// 1 m/s along +y from the origin for 5 s (one linear segment).
+std::shared_ptr<Trajectory> along_y_trajectory() {
+  auto tr = std::make_shared<Trajectory>();
+  PolynomialSegment s;
+  s.duration = 5.0;
+  s.coefficients = Eigen::MatrixXd::Zero(3, 2);
+  s.coefficients.col(1) = Eigen::Vector3d(0, 1, 0);
+  tr->segments = {s};
+  return tr;
+}
+
+}  // namespace
+
 TEST_CASE("mav: yaw follows the velocity, rate limited, kept when slow", "[motion][mav]") {
   MavParams p;
   p.start_position = Eigen::Vector3d::Zero();
   p.yaw_time_constant = 0.0;            // pure rate limit
   p.max_yaw_rate = 90.0 * kPi / 180.0;  // 9 deg per 0.1 s step
   MavSimulator mav(p);
-  auto tr = std::make_shared<Trajectory>();  // 1 m/s along +y for 5 s
-  PolynomialSegment s;
-  s.duration = 5.0;
-  s.coefficients = Eigen::MatrixXd::Zero(3, 2);
-  s.coefficients.col(1) = Eigen::Vector3d(0, 1, 0);
-  tr->segments = {s};
+  auto tr = along_y_trajectory();  // 1 m/s along +y for 5 s
   mav.step(0.0);
   mav.set_trajectory(tr);
   double prev = 0.0;
@@ -221,12 +231,7 @@ TEST_CASE("mav: commanded heading turns the vehicle at any speed, rate limited",
   p.max_yaw_rate = 90.0 * kPi / 180.0;  // 9 deg per 0.1 s step
   p.yaw_commanded = true;
   MavSimulator mav(p);
-  auto tr = std::make_shared<Trajectory>();  // 1 m/s along +y
-  PolynomialSegment s;
-  s.duration = 5.0;
-  s.coefficients = Eigen::MatrixXd::Zero(3, 2);
-  s.coefficients.col(1) = Eigen::Vector3d(0, 1, 0);
-  tr->segments = {s};
+  auto tr = along_y_trajectory();  // 1 m/s along +y for 5 s
   mav.step(0.0);
   mav.set_trajectory(tr);
   // Until the first command: the velocity heading (+y).

@@ -119,6 +119,7 @@ ReplanResult LocalExplorer::replan(const MapQuery& map, double time, const Vehic
     guidance.gain_scale = options_.stuck_gain_scale;
   }
   const Selection sel = select_goals(map, state.position, goal, selection, rng_, guidance);
+  const CostToGo* guide = ctg ? &*ctg : nullptr;
   out.n_candidates = static_cast<int>(sel.ranked.size());
 
   for (const Candidate& c : sel.ranked) {
@@ -145,7 +146,7 @@ ReplanResult LocalExplorer::replan(const MapQuery& map, double time, const Vehic
     out.outcome = ReplanOutcome::Planned;
     out.trajectory = std::move(traj);
     out.chosen = c;
-    out.heading = heading_for(out, state, time, ctg ? &*ctg : nullptr);
+    out.heading = heading_for(out, state, time, guide);
     return out;
   }
 
@@ -153,12 +154,12 @@ ReplanResult LocalExplorer::replan(const MapQuery& map, double time, const Vehic
   if (current_ && current_->status == PlanStatus::Success &&
       remaining_collision_free(map, *current_, time - current_->t_start, radius, options_.check_dt)) {
     out.outcome = ReplanOutcome::Kept;
-    out.heading = heading_for(out, state, time, ctg ? &*ctg : nullptr);
+    out.heading = heading_for(out, state, time, guide);
     return out;
   }
   // Fallback 2: brake to rest. A stop already being flown is not sent again.
   out.outcome = ReplanOutcome::Stopped;
-  out.heading = heading_for(out, state, time, ctg ? &*ctg : nullptr);
+  out.heading = heading_for(out, state, time, guide);
   if (current_ && current_->status == PlanStatus::NoPath) return out;
   auto stop = std::make_shared<Trajectory>(stop_trajectory(state, options_.loco.a_max, time));
   stop->goal_id = goal_id;
