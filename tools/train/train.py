@@ -42,12 +42,17 @@ def load_split(folder):
     if not files:
         raise SystemExit(f"no .npz files in {folder} (run tools/train/make_dataset.py)")
     keys = ["rgb", "truth"] + [k for s in INPUTS for k in (s, s + "_nearest")]
-    counts = []
+    # Shapes and dtypes from the arrays' .npy headers: nothing is decompressed twice.
+    counts, shapes, dtypes = [], {}, {}
     for f in files:
         with np.load(f) as z:
-            counts.append(z["truth"].shape[0])
-            shapes = {k: z[k].shape[1:] for k in keys}
-            dtypes = {k: z[k].dtype for k in keys}
+            for k in keys:
+                with z.zip.open(k + ".npy") as member:
+                    major, _ = np.lib.format.read_magic(member)
+                    read = np.lib.format.read_array_header_1_0 if major == 1 else np.lib.format.read_array_header_2_0
+                    shape, _, dtype = read(member)
+                shapes[k], dtypes[k] = shape[1:], dtype
+            counts.append(shape[0])
     # Preallocated, filled file by file: the set is several GB, a list + concatenate would double it.
     out = {k: np.empty((sum(counts),) + shapes[k], dtypes[k]) for k in keys}
     at = 0
