@@ -47,12 +47,14 @@ Diagnostic override_error(const Override& o, const std::string& msg) {
 
 struct IncludeContext {
   const ConfigNode* vars = nullptr;  // root vars (after overrides) for include paths
+  const std::vector<Override>* overrides = nullptr;  // the command line's, for included files' vars
   fs::path pipeline_dir;
   std::vector<fs::path> stack;  // canonical paths being loaded, for cycle detection
 };
 
 std::string substitute_text(const std::string& text, const Location& loc,
                             const IncludeContext& ctx);
+void apply_override(ConfigNode& root, const Override& o);
 
 ConfigNode load_with_includes(const fs::path& file, IncludeContext& ctx, const Location& from) {
   std::error_code ec;
@@ -95,6 +97,17 @@ ConfigNode load_with_includes(const fs::path& file, IncludeContext& ctx, const L
     const ConfigNode* own = node.find("vars");
     if (own && own->is_map()) file_vars = *own;
     if (ctx.vars) merge_into(file_vars, *ctx.vars);
+    // A command-line override of a variable this file defines steers its include paths too
+    // (e.g. vars.map=octomap on a pipeline that includes the file declaring `map`).
+    if (own && own->is_map() && ctx.overrides) {
+      ConfigNode holder = ConfigNode::map({});
+      holder.set("vars", file_vars);
+      for (const auto& o : *ctx.overrides)
+        if (o.path[0] == "vars" && o.path.size() >= 2 && o.op != Override::Op::Add && o.op != Override::Op::Delete &&
+            own->find(o.path[1]))
+          apply_override(holder, o);
+      file_vars = *holder.find("vars");
+    }
     IncludeContext file_ctx = ctx;
     file_ctx.vars = &file_vars;
     for (const ConfigNode* e : entries) {
@@ -380,6 +393,7 @@ ConfigNode load_pipeline(const fs::path& file, const std::vector<std::string>& o
     root_vars = *holder.find("vars");
   }
   ctx.vars = &root_vars;
+  ctx.overrides = &parsed;
 
   ConfigNode merged = load_with_includes(file, ctx, {});
   for (const auto& o : parsed) apply_override(merged, o);

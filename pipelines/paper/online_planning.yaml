@@ -1,5 +1,5 @@
 # Online planning in unknown space (the paper's simulation study, Table II top): the closed loop
-#   world -> camera -> sensor variant (sparsify -> complete) -> TSDF/ESDF -> plan.local_explorer -> sim.mav
+#   world -> camera -> sensor variant (sparsify -> complete) -> map (TSDF/ESDF or OctoMap) -> plan.local_explorer -> sim.mav
 # at 4 Hz on the embedded four_rooms world, with back edges from the planner into the MAV and from
 # the MAV into the mission. Nothing is known at the start. eval.planning judges the flight against the map and the world's
 # exact geometry and stops the run on success or after max_time. One run is one trial: ordered
@@ -9,11 +9,14 @@
 # (any generated world and its generated mission, configs/studies/online_generated.yaml):
 #   augplan run pipelines/paper/online_planning.yaml vars.worlds=generated vars.family=house vars.world=3001 vars.pair=5
 # sensor: ground_truth, raw, raw_10m, sparse, augmented, augmented_nearest, augmented_ip_basic.
+# map: tsdf (TSDF/ESDF, the default) or octomap, each with the same planning spheres:
+#   augplan run pipelines/paper/online_planning.yaml vars.map=octomap
 # Algorithm and parameters: docs/online-planning.md; sensor variants: configs/sensors/README.md.
 description: Table II (top) — one online trial in four_rooms, one sensor variant, one waypoint pair
 vars:
   worlds: four_rooms   # four_rooms | generated
   sensor: augmented
+  map: tsdf            # map backend: tsdf | octomap (configs/maps/online/)
   pair: 2              # waypoint 0 (room A) -> waypoint 3 (room D)
   voxel: 0.10
   radius: 0.3          # m; the four_rooms doorways are 1 m wide
@@ -21,6 +24,7 @@ vars:
 include:
   - ../../configs/studies/online_${worlds}.yaml
   - ../../configs/sensors/${sensor}.yaml
+  - ../../configs/maps/online/${map}.yaml
 clock: {dt: 0.25}
 seed: 1
 stages:
@@ -39,13 +43,6 @@ stages:
     type: sim.rgbd_camera
     inputs: {world: world.world, pose: vehicle.camera_pose}
     params: {width: 320, height: 240, hfov_deg: 69.4, max_depth: 40.0}
-  map:
-    type: map.tsdf
-    # voxblox's planning spheres: unknown space within 3 m is an obstacle, within 1 m of the
-    # camera free (the frustum is too narrow near the camera to fly otherwise); returns beyond
-    # max_ray_length still carve free space.
-    params: {voxel_size: "${voxel}", max_ray_length: 5.0, clearing_distance: 5.0,
-             occupied_sphere_radius: 3.0, clear_sphere_radius: 1.0}
   planner:
     type: plan.local_explorer
     inputs: {state: vehicle.state, map: map.map, goal: mission.goal}

@@ -93,6 +93,13 @@ TEST_CASE("variables: ${name}, whole-node lists, env, pipeline_dir, in include p
   CHECK(text_at(w, {"stages", "counter", "params", "start"}) == "6");
   CHECK_THROWS_WITH(load_pipeline(d / "wrapper.yaml", {"vars.nope=6"}),
                     Catch::Contains("no key 'vars.nope' in the config"));
+  // ... and picks the included file's own include (vars.sensor is main.yaml's variable, not the
+  // wrapper's: the main job selecting the map backend of the paper pipeline it includes).
+  CHECK(text_at(load_pipeline(d / "wrapper.yaml", {}), {"stages", "counter", "params", "step"}) == "2");
+  CHECK(text_at(load_pipeline(d / "wrapper.yaml", {"vars.sensor=sparse"}), {"stages", "counter", "params", "step"}) ==
+        "3");
+  CHECK_THROWS_WITH(load_pipeline(d / "wrapper.yaml", {"vars.sensor=lidar"}),
+                    Catch::Contains("include file not found") && Catch::Contains("sensors/lidar.yaml"));
   // The substituted number is a plain number for validation.
   const Graph g = test::build_file(d / "main.yaml");
   CHECK(g.nodes[g.node_index("counter")].params.real("start") == 4.0);

@@ -329,3 +329,61 @@ TEST_CASE("mapper options: cloud input, lazy evaluation, fixed EDT box, no EDT",
   Image<float> wrong(10, 10, 1, 1.0f);
   CHECK_THROWS_WITH(m.integrate_depth(wrong, c, Eigen::Isometry3d::Identity()), Catch::Contains("10x10"));
 }
+
+TEST_CASE("clear sphere: unknown space near the sensor is assumed free, not observed, not saved", "[maps_octomap]") {
+  OctomapParams p;
+  p.clear_sphere_radius = 1.0;
+  OctomapMapper m(p);
+  const Eigen::Isometry3d T0 = box_room::camera_pose(0, kFrames);
+  const Eigen::Vector3d c = T0.translation();
+  // Behind the camera, 0.6 m away: the frame does not see it.
+  const Eigen::Vector3d behind = c - 0.6 * T0.rotation().col(2);
+  integrate(m, 0, 1);
+  {
+    const auto s = m.snapshot();
+    CHECK(s->state(behind) == VoxelState::Unknown);
+    CHECK_FALSE(s->distance(behind));
+  }
+  const std::size_t marked = m.apply_clear_sphere(c);
+  // A 1 m ball holds about 4.19 / 0.001 voxels; the frame observed part of it.
+  CHECK(marked > 1000);
+  CHECK(marked < 4300);
+  CHECK(m.apply_clear_sphere(c + Eigen::Vector3d(0.02, 0, 0)) == 0);  // moved less than half a voxel
+  const auto s = m.snapshot();
+  CHECK(s->state(behind) == VoxelState::Free);
+  CHECK(s->observed_state(behind) == VoxelState::Unknown);
+  const auto d = s->distance(behind);
+  REQUIRE(d);
+  CHECK(d->distance > 0.3);  // the camera sits 1 m or more from every wall of the test path
+  CHECK(s->state(c - 1.3 * T0.rotation().col(2)) == VoxelState::Unknown);  // behind, outside the sphere
+  // Observed free space stays observed.
+  const Eigen::Vector3d ahead = c + 0.5 * T0.rotation().col(2);
+  CHECK(s->observed_state(ahead) == VoxelState::Free);
+  // Saved maps hold what the sensors saw only.
+  const auto observed = m.observed_tree();
+  CHECK(observed->search(behind.x(), behind.y(), behind.z()) == nullptr);
+  CHECK(observed->search(ahead.x(), ahead.y(), ahead.z()) != nullptr);
+  CHECK(observed->size() < m.tree().size());
+  // ... and exactly what the sensors saw: every observed voxel of the working tree, same value.
+  long checked = 0, same = 0;
+  for_each_voxel(0.1, [&](const Eigen::Vector3d& q) {
+    if (s->observed_state(q) == VoxelState::Unknown) return;
+    ++checked;
+    const octomap::OcTreeNode* a = observed->search(q.x(), q.y(), q.z());
+    const octomap::OcTreeNode* b = m.tree().search(q.x(), q.y(), q.z());
+    same += a && b && a->getLogOdds() == b->getLogOdds();
+  });
+  CHECK(checked > 5000);  // one frame
+  CHECK(same == checked);
+  // Once a later frame observes an assumed voxel, it is observed.
+  OctomapMapper n(p);
+  n.apply_clear_sphere(box_room::camera_pose(6, kFrames).translation());
+  integrate(n, 6, 7);
+  const Eigen::Isometry3d T6 = box_room::camera_pose(6, kFrames);
+  const auto s6 = n.snapshot();
+  CHECK(s6->observed_state(T6.translation() + 0.5 * T6.rotation().col(2)) == VoxelState::Free);
+
+  OctomapParams bad;
+  bad.clear_sphere_radius = -1;
+  CHECK_THROWS_WITH(OctomapMapper(bad), Catch::Contains("clear sphere"));
+}

@@ -38,6 +38,8 @@ OctomapParams mapper_params(const Params& p) {
   o.unknown_is_occupied = p.boolean("unknown_is_occupied");
   o.edt_box = box_param(p, "edt_bounds");
   o.edt_margin = p.real("edt_margin");
+  o.edt_growth = p.real("edt_growth");
+  o.clear_sphere_radius = p.real("clear_sphere_radius");
   if (!(o.prob_hit > 0.5)) throw ParamError("prob_hit", "must be above 0.5 (a hit must raise the occupancy)");
   if (!(o.prob_miss < 0.5)) throw ParamError("prob_miss", "must be below 0.5 (a miss must lower the occupancy)");
   if (!(o.clamping_min < o.occupancy_threshold))
@@ -78,12 +80,14 @@ class OctomapStage final : public Stage {
       } else {
         const auto pts = depth_to_world_points(depth->depth, *info, pose->T_world_body, stride_);
         st = mapper_.integrate_points(pts, pose->T_world_body.translation());
+        mapper_.apply_clear_sphere(pose->T_world_body.translation());
       }
     }
     if (cloud) {
       const IntegrationStats c = mapper_.integrate_cloud(*cloud);
       st.insert_ms += c.insert_ms;
       st.points += c.points;
+      if (!depth) mapper_.apply_clear_sphere(cloud->T_world_sensor.translation());
     }
     ++frames_;
     double edt_ms = 0.0, snap_ms = 0.0;
@@ -131,7 +135,7 @@ class OctomapStage final : public Stage {
 
  private:
   void save(const std::string& path, OctomapFormat f) {
-    save_octomap(mapper_.tree(), path, f);
+    save_octomap(*mapper_.observed_tree(), path, f);  // without the assumed-free voxels
     ctx_.log().info("wrote {} ({} nodes)", path, mapper_.num_nodes());
   }
 
@@ -181,6 +185,12 @@ StageSpec map_octomap_spec() {
           "fixed distance-field box [xmin, ymin, zmin, xmax, ymax, zmax]; default: the observed bounds plus edt_margin, "
           "re-initialised when the map outgrows it"))
       .param(ParamSpec::real("edt_margin", 0.5).range(0.0, 100.0).in("m").describe("margin around the observed bounds (automatic box)"))
+      .param(ParamSpec::real("edt_growth", 2.0).range(0.0, 100.0).in("m").describe(
+          "automatic box: a face the map outgrew moves this far beyond the margin, so that re-initialisations "
+          "of the distance field happen every few metres of new space, not every frame"))
+      .param(ParamSpec::real("clear_sphere_radius", 0.0).range(0.0, 100.0).in("m").describe(
+          "unknown voxels this close to the sensor are assumed free, sticky until observed (voxblox's clear sphere, "
+          "as map.tsdf's parameter); state() reports them Free, observed_state() Unknown; not saved (0: off)"))
       .param(ParamSpec::integer("edt_every", 1).at_least(1).describe(
           "update the distance field every n-th frame (snapshots always bring it up to date)"))
       .param(ParamSpec::integer("snapshot_every", 1).at_least(1).describe(

@@ -87,6 +87,13 @@ void OctomapParams::validate() const {
   if (edt && !(max_distance > 0)) bad("max_distance must be positive");
   if (edt_box && edt_box->isEmpty()) bad("edt box is empty (min must be below max)");
   if (edt_margin < 0) bad("edt margin must not be negative");
+  if (!(edt_growth >= 0)) bad("edt growth must not be negative");
+  if (!(clear_sphere_radius >= 0)) bad("clear sphere radius must not be negative");
+}
+
+float OctomapParams::assumed_free_logodds() const {
+  const double lo = octomap::logodds(clamping_min), thr = octomap::logodds(occupancy_threshold);
+  return static_cast<float>(0.5 * (lo + thr) + 1.234567e-4);
 }
 
 struct OctomapMapper::Impl {
@@ -112,6 +119,42 @@ OctomapMapper::OctomapMapper(const OctomapParams& params) : params_(params) {
 OctomapMapper::~OctomapMapper() = default;
 
 const octomap::OcTree& OctomapMapper::tree() const { return impl_->tree; }
+std::shared_ptr<octomap::OcTree> OctomapMapper::observed_tree() const {
+  const auto& tree = impl_->tree;
+  if (!(params_.clear_sphere_radius > 0)) {
+    auto copy = std::make_shared<octomap::OcTree>(tree);
+    copy->enableChangeDetection(false);
+    return copy;
+  }
+  // Rebuilt leaf by leaf rather than copied and pruned with deleteNode: OctoMap's deleteNode
+  // leaves an empty child array behind when it removes a node's last child.
+  auto out = std::make_shared<octomap::OcTree>(params_.resolution);
+  out->setProbHit(params_.prob_hit);
+  out->setProbMiss(params_.prob_miss);
+  out->setClampingThresMin(params_.clamping_min);
+  out->setClampingThresMax(params_.clamping_max);
+  out->setOccupancyThres(params_.occupancy_threshold);
+  const float tag = params_.assumed_free_logodds();
+  const unsigned depth_max = tree.getTreeDepth();
+  for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
+    const float v = it->getLogOdds();
+    if (v == tag) continue;
+    const octomap::OcTreeKey k = it.getIndexKey();  // the lowest key of a pruned leaf's voxels
+    const int n = 1 << (depth_max - it.getDepth());  // voxels per axis
+    const int lo[3] = {k[0], k[1], k[2]};
+    for (int dz = 0; dz < n; ++dz)
+      for (int dy = 0; dy < n; ++dy)
+        for (int dx = 0; dx < n; ++dx)
+          out->setNodeValue(octomap::OcTreeKey(static_cast<octomap::key_type>(lo[0] + dx),
+                                               static_cast<octomap::key_type>(lo[1] + dy),
+                                               static_cast<octomap::key_type>(lo[2] + dz)),
+                            v, true);
+  }
+  out->updateInnerOccupancy();
+  out->prune();
+  return out;
+}
+
 std::size_t OctomapMapper::num_nodes() const { return impl_->tree.size(); }
 
 double OctomapMapper::memory_mb() const {
@@ -168,6 +211,54 @@ IntegrationStats OctomapMapper::integrate_cloud(const PointCloud& cloud) {
   return integrate_points(pts, cloud.T_world_sensor.translation());
 }
 
+std::size_t OctomapMapper::apply_clear_sphere(const Eigen::Vector3d& c) {
+  const double r = params_.clear_sphere_radius, res = params_.resolution;
+  if (!(r > 0) || !c.allFinite()) return 0;
+  if (last_sphere_centre_ && (c - *last_sphere_centre_).norm() < 0.5 * res) return 0;
+  last_sphere_centre_ = c;
+  auto& tree = impl_->tree;
+  const float tag = params_.assumed_free_logodds();
+  const int n = static_cast<int>(std::ceil(r / res)) + 1;
+  octomap::OcTreeKey k0;
+  if (!tree.coordToKeyChecked(to_octo(c), k0)) return 0;
+  std::size_t marked = 0;
+  const double r2 = r * r;
+  for (int dz = -n; dz <= n; ++dz)
+    for (int dy = -n; dy <= n; ++dy)
+      for (int dx = -n; dx <= n; ++dx) {
+        const int kx = k0[0] + dx, ky = k0[1] + dy, kz = k0[2] + dz;
+        if (kx < 0 || ky < 0 || kz < 0 || kx > 65535 || ky > 65535 || kz > 65535) continue;
+        const octomap::OcTreeKey key(static_cast<octomap::key_type>(kx), static_cast<octomap::key_type>(ky),
+                                     static_cast<octomap::key_type>(kz));
+        const octomap::point3d q = tree.keyToCoord(key);
+        const double ex = q.x() - c.x(), ey = q.y() - c.y(), ez = q.z() - c.z();
+        if (ex * ex + ey * ey + ez * ez > r2) continue;
+        if (tree.search(key) != nullptr) continue;  // observed (or already assumed)
+        tree.setNodeValue(key, tag, params_.lazy_eval);
+        ++marked;
+      }
+  if (marked > 0) {
+    const Eigen::Vector3d lo = ((c.array() - r) / res).floor() * res, hi = (((c.array() + r) / res).floor() + 1.0) * res;
+    observed_.extend(Eigen::AlignedBox3d(lo, hi));  // allocated: the distance-field box must hold it
+    edt_stale_ = params_.edt;
+    impl_->grid.reset();
+  }
+  return marked;
+}
+
+Eigen::AlignedBox3d OctomapMapper::grown_box(const Eigen::AlignedBox3d& old) const {
+  const double m = params_.edt_margin;
+  Eigen::AlignedBox3d box(observed_.min().array() - m, observed_.max().array() + m);
+  if (old.isEmpty()) return box;
+  // Each face the map crossed moves edt_growth beyond the margin, so that a vehicle flying into
+  // new space pays a full re-initialisation every few metres rather than every frame.
+  for (int a = 0; a < 3; ++a) {
+    box.min()[a] = observed_.min()[a] < old.min()[a] ? box.min()[a] - params_.edt_growth : old.min()[a];
+    box.max()[a] = observed_.max()[a] > old.max()[a] ? box.max()[a] + params_.edt_growth : old.max()[a];
+  }
+  return box;
+}
+
 double OctomapMapper::update_edt() {
   if (!params_.edt || observed_.isEmpty()) return 0.0;
   const auto t0 = Clock::now();
@@ -175,9 +266,7 @@ double OctomapMapper::update_edt() {
   if (params_.lazy_eval) im.tree.updateInnerOccupancy();
   const bool grow = !params_.edt_box && !im.box.box.contains(observed_);
   if (!im.edt || grow) {
-    Eigen::AlignedBox3d box = params_.edt_box ? *params_.edt_box
-                                              : Eigen::AlignedBox3d(observed_.min().array() - params_.edt_margin,
-                                                                    observed_.max().array() + params_.edt_margin);
+    Eigen::AlignedBox3d box = params_.edt_box ? *params_.edt_box : grown_box(im.edt ? im.box.box : Eigen::AlignedBox3d());
     check_box(box, params_.resolution);
     im.edt.reset();
     im.box = edt_box_of(im.tree, box);
@@ -200,7 +289,9 @@ std::shared_ptr<const OctomapSnapshot> OctomapMapper::snapshot() {
   copy->enableChangeDetection(false);
   copy->resetChangeDetection();
   if (im.edt && !im.grid) im.grid = extract_grid(*im.edt, im.box, params_.resolution, params_.max_distance);
-  return std::make_shared<const OctomapSnapshot>(std::move(copy), im.grid, observed_);
+  const std::optional<float> tag =
+      params_.clear_sphere_radius > 0 ? std::optional<float>(params_.assumed_free_logodds()) : std::nullopt;
+  return std::make_shared<const OctomapSnapshot>(std::move(copy), im.grid, observed_, tag);
 }
 
 std::shared_ptr<const DistanceGrid> compute_distance_grid(octomap::OcTree& tree, const Eigen::AlignedBox3d& box,

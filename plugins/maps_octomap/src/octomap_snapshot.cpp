@@ -26,8 +26,9 @@ Eigen::AlignedBox3d tree_bounds(const octomap::OcTree& tree) {
 }  // namespace
 
 OctomapSnapshot::OctomapSnapshot(std::shared_ptr<const octomap::OcTree> tree,
-                                 std::shared_ptr<const DistanceGrid> grid, Eigen::AlignedBox3d observed_bounds)
-    : tree_(std::move(tree)), grid_(std::move(grid)) {
+                                 std::shared_ptr<const DistanceGrid> grid, Eigen::AlignedBox3d observed_bounds,
+                                 std::optional<float> assumed_free_logodds)
+    : tree_(std::move(tree)), grid_(std::move(grid)), assumed_free_logodds_(assumed_free_logodds) {
   bounds_ = observed_bounds.isEmpty() ? tree_bounds(*tree_) : observed_bounds;
 }
 
@@ -40,6 +41,14 @@ VoxelState OctomapSnapshot::state(const Eigen::Vector3d& p) const {
   if (!tree_->coordToKeyChecked(to_octo(p), key)) return VoxelState::Unknown;
   const octomap::OcTreeNode* node = tree_->search(key);
   if (!node) return VoxelState::Unknown;
+  return tree_->isNodeOccupied(node) ? VoxelState::Occupied : VoxelState::Free;
+}
+
+VoxelState OctomapSnapshot::observed_state(const Eigen::Vector3d& p) const {
+  octomap::OcTreeKey key;
+  if (!tree_->coordToKeyChecked(to_octo(p), key)) return VoxelState::Unknown;
+  const octomap::OcTreeNode* node = tree_->search(key);
+  if (!node || (assumed_free_logodds_ && node->getLogOdds() == *assumed_free_logodds_)) return VoxelState::Unknown;
   return tree_->isNodeOccupied(node) ? VoxelState::Occupied : VoxelState::Free;
 }
 

@@ -28,9 +28,19 @@ struct OctomapParams {
   bool unknown_is_occupied = true;        // EDT treats unknown voxels as obstacles
   std::optional<Eigen::AlignedBox3d> edt_box;  // fixed EDT box; none = observed bounds + margin
   double edt_margin = 0.5;                // m, added around the observed bounds (auto box)
+  double edt_growth = 2.0;                // m, extra step of a face the map outgrew (auto box)
+  /// m; unknown voxels this close to the robot are assumed free (voxblox's clear sphere, the same
+  /// meaning as map.tsdf's clear_sphere_radius): the camera frustum is too narrow near the camera
+  /// to fly otherwise. Sticky until observed; observed_state() keeps reporting them Unknown.
+  /// 0 = off.
+  double clear_sphere_radius = 0.0;
 
   /// Throws std::invalid_argument naming the inconsistent value.
   void validate() const;
+  /// Log-odds an assumed-free voxel is stored with: halfway between the lower clamp and the
+  /// occupancy threshold plus an odd offset, a value hit and miss updates never produce exactly,
+  /// so that a snapshot can tell assumed from observed free space without a second structure.
+  float assumed_free_logodds() const;
 };
 
 /// Per-call timings (ms) and sizes.
@@ -59,6 +69,11 @@ class OctomapMapper {
   /// Inserts a point cloud given in its sensor frame (cloud.T_world_sensor).
   IntegrationStats integrate_cloud(const PointCloud& cloud);
 
+  /// Marks the unknown voxels within clear_sphere_radius of `centre_world` as assumed free
+  /// (no-op when the radius is 0 or the centre moved less than half a voxel since the last call).
+  /// Returns the number of voxels marked.
+  std::size_t apply_clear_sphere(const Eigen::Vector3d& centre_world);
+
   /// Brings the distance field up to date (incremental; rebuilt when the automatic box must
   /// grow). Returns the time taken (ms); 0 when the EDT is disabled or nothing changed.
   double update_edt();
@@ -70,8 +85,11 @@ class OctomapMapper {
   /// first when it is stale.
   std::shared_ptr<const OctomapSnapshot> snapshot();
 
-  /// The working tree (for saving and inspection; do not modify).
+  /// The working tree (for inspection; do not modify). Holds the assumed-free voxels too.
   const octomap::OcTree& tree() const;
+  /// A copy of the working tree without the assumed-free voxels: what the sensors observed
+  /// (for saving).
+  std::shared_ptr<octomap::OcTree> observed_tree() const;
   /// Bounds of everything observed so far (sensor origins and clipped ray endpoints,
   /// widened to whole voxels).
   Eigen::AlignedBox3d observed_bounds() const { return observed_; }
@@ -86,6 +104,10 @@ class OctomapMapper {
   Eigen::AlignedBox3d observed_;
   bool edt_stale_ = false;
   int edt_rebuilds_ = 0;
+  std::optional<Eigen::Vector3d> last_sphere_centre_;
+
+  /// The automatic distance-field box after the map outgrew `old` (empty: the first box).
+  Eigen::AlignedBox3d grown_box(const Eigen::AlignedBox3d& old) const;
 };
 
 }  // namespace augplan::octo

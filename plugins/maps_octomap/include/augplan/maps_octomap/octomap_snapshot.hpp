@@ -2,6 +2,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 
 #include "augplan/map_query.hpp"
 #include "augplan/maps_octomap/distance_grid.hpp"
@@ -29,18 +30,24 @@ namespace augplan::octo {
 ///    gradient: central differences of the voxel values around the containing voxel (one-sided
 ///    at the grid border), normalised; zero where flat (e.g. beyond max_distance).
 ///  * raycast(): OcTree::castRay; returns the ray's entry point into the first blocking voxel.
+///  * observed_state(): as state(), except that voxels the mapper assumed free (its clear sphere,
+///    stored with the log-odds `assumed_free_logodds`) are Unknown.
 class OctomapSnapshot final : public MapQuery {
  public:
   /// `observed_bounds`: bounds() of this map (e.g. accumulated by the mapper); when empty, the
   /// tree's metric bounds are used. `grid` may be empty (no distances).
+  /// `assumed_free_logodds`: the value OctomapParams::assumed_free_logodds() marks assumed-free
+  /// leaves with (none: every node was observed).
   OctomapSnapshot(std::shared_ptr<const octomap::OcTree> tree, std::shared_ptr<const DistanceGrid> grid,
-                  Eigen::AlignedBox3d observed_bounds = {});
+                  Eigen::AlignedBox3d observed_bounds = {},
+                  std::optional<float> assumed_free_logodds = std::nullopt);
   ~OctomapSnapshot() override;
 
   std::string backend() const override { return "octomap"; }
   double resolution() const override;
   Eigen::AlignedBox3d bounds() const override { return bounds_; }
   VoxelState state(const Eigen::Vector3d& p_world) const override;
+  VoxelState observed_state(const Eigen::Vector3d& p_world) const override;
   std::optional<DistanceSample> distance(const Eigen::Vector3d& p_world) const override;
   std::optional<Eigen::Vector3d> raycast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
                                          double max_range, bool unknown_blocks = true) const override;
@@ -52,6 +59,7 @@ class OctomapSnapshot final : public MapQuery {
   std::shared_ptr<const octomap::OcTree> tree_;
   std::shared_ptr<const DistanceGrid> grid_;
   Eigen::AlignedBox3d bounds_;
+  std::optional<float> assumed_free_logodds_;
 };
 
 }  // namespace augplan::octo
