@@ -10,24 +10,21 @@
 #   augplan sweep --sweep sweeps/global_maps.yaml --out out/global_maps   # the maps, once
 #   augplan run pipelines/paper/global_planning.yaml vars.sensor=augmented vars.pair=B \
 #     vars.planner=plan.loco vars.radius=0.4 vars.map_dir=$PWD/out/global_maps/maps
+# vars.map=octomap loads the .bt maps of `hall_map.yaml vars.map=octomap` instead.
 # One run is one trial; the seed (--seed / sweep trials) draws RRT*'s random tree. rrt_time is the
 # wall-clock budget (the paper: 5 s); rrt_iterations > 0 with a generous rrt_time makes the
 # iteration count bind instead, so results do not depend on the CPU (the quick profile).
 description: Table II (bottom) — RRT* + Richter or loco on a saved hall map, judged against the lidar map and the world
-vars: {sensor: lidar, gt_sensor: lidar, pair: A, planner: plan.richter, radius: 0.4,
-       map_dir: ../../out/global_maps/maps, rrt_time: 5.0, rrt_iterations: 0}
-include: ../../configs/missions/hall_pair_${pair}.yaml
+vars: {sensor: lidar, gt_sensor: lidar, map: tsdf, pair: A, planner: plan.richter, radius: 0.4,
+       map_dir: "${pipeline_dir}/../../out/global_maps/maps", rrt_time: 5.0, rrt_iterations: 0}
+include:
+  - ../../configs/missions/hall_pair_${pair}.yaml
+  - ../../configs/maps/global/${map}.yaml   # map + gt_map: tsdf (.augmap) | octomap (.bt)
 seed: 1
 stages:
   world:
     type: sim.indoor_world
     params: {layout: industrial_hall, seed: 0}
-  map:
-    type: map.load
-    params: {file: "${map_dir}/hall_${sensor}.augmap"}
-  gt_map:
-    type: map.load
-    params: {file: "${map_dir}/hall_${gt_sensor}.augmap"}
   mission:
     type: plan.mission
     params: {start: "${start}", goal: "${goal}", tolerance: 1.0}

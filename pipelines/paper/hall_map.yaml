@@ -6,10 +6,11 @@
 #   augplan sweep --sweep sweeps/global_maps.yaml --out out/global_maps   # -> out/global_maps/maps/
 # The lidar map is the study's "ground truth" map (the paper used a VLP-16 scan).
 description: industrial_hall mapping flight -> TSDF/ESDF map file, one sensor variant
-vars: {sensor: lidar, voxel: 0.1, max_ray: 20.0, map_dir: "."}
+vars: {sensor: lidar, map: tsdf, voxel: 0.1, max_ray: 20.0, map_dir: "."}
 include:
   - ../../configs/flights/industrial_hall_flights.yaml
   - ../../configs/sensors/${sensor}.yaml
+  - ../../configs/maps/hall/${map}.yaml   # tsdf (.augmap) | octomap (.bt)
 clock: {dt: 0.25}
 seed: 5
 stages:
@@ -23,14 +24,6 @@ stages:
     type: sim.rgbd_camera
     inputs: {world: world.world, pose: vehicle.camera_pose}
     params: {width: 320, height: 240, hfov_deg: 69.4, max_depth: 40.0}
-  map:
-    type: map.tsdf
-    # The hall is 30 m long: with a 10 m ray limit a camera carves almost nothing along the
-    # flight (its walls are farther away). Returns up to 20 m add surface and carve free space.
-    params: {voxel_size: "${voxel}", max_ray_length: "${max_ray}", clearing_distance: "${max_ray}",
-             occupied_sphere_radius: 0.0,
-             esdf_max_distance: 2.0, update_esdf_every: 8,
-             save: "${map_dir}/hall_${sensor}.augmap", slice_png: "${map_dir}/hall_${sensor}_slice.png", slice_height: 1.5}
   quality:
     type: eval.map
     inputs: {map: map.map, world: world.world}

@@ -1,14 +1,16 @@
 # Map quality (the paper's Table III): fly the four_rooms tour at 4 Hz, integrate the selected
-# sensor variant into a 10 cm TSDF/ESDF and, side by side from the same frames, the ideal depth
+# sensor variant into a 10 cm map (TSDF/ESDF or OctoMap) and, side by side from the same frames, the ideal depth
 # into a reference map (the paper's "map obtained from ground truth"). eval.map labels voxels
 # with the reference map (free / occupied / unobserved) and compares the two maps' TSDF
 # distances: false positives, false negatives, coverage, RMSE.
 #   augplan run pipelines/paper/map_quality.yaml vars.sensor=augmented
+# The map backend (both maps) by vars.map: tsdf (default) or octomap (configs/maps/map_quality/).
 description: Table III — map from one sensor variant vs the map from ground-truth depth
-vars: {sensor: sparse, layout: four_rooms, voxel: 0.1}
+vars: {sensor: sparse, map: tsdf, layout: four_rooms, voxel: 0.1}
 include:
   - ../../configs/flights/four_rooms_tour.yaml
   - ../../configs/sensors/${sensor}.yaml
+  - ../../configs/maps/map_quality/${map}.yaml   # both maps: tsdf | octomap
 clock: {dt: 0.25}
 seed: 11
 stages:
@@ -22,15 +24,8 @@ stages:
     type: sim.rgbd_camera
     inputs: {world: world.world, pose: vehicle.camera_pose}
     params: {width: 320, height: 240, hfov_deg: 69.4, max_depth: 40.0}
-  map:
-    type: map.tsdf
-    params: {voxel_size: "${voxel}", max_ray_length: 6.0, occupied_sphere_radius: 0.0,
-             update_esdf_every: 4, save: "map_${sensor}.augmap", slice_png: "slice_${sensor}.png"}
   reference_map:
-    type: map.tsdf
     inputs: {depth: camera.depth, info: camera.info, pose: camera.pose}
-    params: {voxel_size: "${voxel}", max_ray_length: 6.0, occupied_sphere_radius: 0.0,
-             update_esdf_every: 4}
   quality:
     type: eval.map
     # No world here: labels and RMSE distances both come from the reference map (TSDF vs TSDF,

@@ -5,3 +5,8 @@ augplan_add_test(test_explore LABEL explore
   LIBS augplan_explore_lib)
 augplan_add_test(test_explore_closed_loop LABEL explore SOURCES test_closed_loop.cpp)
 add_dependencies(test_explore_closed_loop augplan_explore augplan_sim augplan_motion augplan_maps)
+if(TARGET augplan_maps_octomap)
+  # The same loop flies with the OctoMap backend swapped in.
+  add_dependencies(test_explore_closed_loop augplan_maps_octomap)
+  target_compile_definitions(test_explore_closed_loop PRIVATE AUGPLAN_TEST_OCTOMAP=1)
+endif()

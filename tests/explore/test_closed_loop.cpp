@@ -40,7 +40,18 @@ walls:
   - {from: [3.5, -2], to: [3.5, 2], thickness: 0.15, appearance: noise, openings: [{at: 2.5, width: 1.6}]}
 )";
 
-std::string pipeline(const std::string& planner_params) {
+// The map backends the loop must fly with, as map-stage YAML with the online study's planning
+// spheres (configs/maps/online/): the swap the MapQuery contract promises.
+constexpr const char* kTsdfMap =
+    "{type: map.tsdf, inputs: {depth: camera.depth, info: camera.info, pose: camera.pose}, "
+    "params: {voxel_size: 0.1, max_ray_length: 5.0, clearing_distance: 5.0, occupied_sphere_radius: 3.0, "
+    "clear_sphere_radius: 1.0}}";
+constexpr const char* kOctomapMap =
+    "{type: map.octomap, inputs: {depth: camera.depth, info: camera.info, pose: camera.pose}, "
+    "params: {resolution: 0.1, max_range: 5.0, max_distance: 2.0, unknown_is_occupied: true, "
+    "clear_sphere_radius: 1.0}}";
+
+std::string pipeline(const std::string& planner_params, const std::string& map = kTsdfMap) {
   return R"(
 clock: {dt: 0.25, duration: 30.0}
 seed: 3
@@ -55,10 +66,7 @@ stages:
     type: sim.rgbd_camera
     inputs: {world: world.world, pose: mav.camera_pose}
     params: {width: 160, height: 120, hfov_deg: 69.4}
-  map:
-    type: map.tsdf
-    inputs: {depth: camera.depth, info: camera.info, pose: camera.pose}
-    params: {voxel_size: 0.1, max_ray_length: 5.0, clearing_distance: 5.0, occupied_sphere_radius: 3.0, clear_sphere_radius: 1.0}
+  map: )" + map + R"(
   planner:
     type: plan.local_explorer
     inputs: {state: mav.state, map: map.map}
@@ -97,7 +105,15 @@ std::string error_of(const std::string& yaml) {
 
 TEST_CASE("closed loop: the explorer flies through unknown space and a doorway to the goal", "[explore][pipeline]") {
   const Eigen::Vector3d goal(6.0, -1.0, 1.2);
-  const RunResult r = run(pipeline("goal: [6.0, -1.0, 1.2], collision_radius: 0.35, goal_tolerance: 0.3"), "loop");
+#ifdef AUGPLAN_TEST_OCTOMAP
+  const std::string backend = GENERATE(as<std::string>{}, "tsdf", "octomap");
+#else
+  const std::string backend = "tsdf";
+#endif
+  INFO("map backend " << backend);
+  const RunResult r = run(pipeline("goal: [6.0, -1.0, 1.2], collision_radius: 0.35, goal_tolerance: 0.3",
+                                   backend == "tsdf" ? kTsdfMap : kOctomapMap),
+                          "loop_" + backend);
   INFO(r.error);
   REQUIRE(r.ok);
   auto& got = test::collected().packets;

@@ -13,4 +13,8 @@ if(TARGET augplan_maps_lib)
   augplan_add_test(test_backends_agree LABEL maps_octomap
     SOURCES test_backends_agree.cpp
     LIBS augplan_maps_octomap_lib augplan_maps_lib)
+  # The MapQuery contract, checked against every backend on the analytic box room.
+  augplan_add_test(test_map_conformance LABEL maps_octomap
+    SOURCES test_map_conformance.cpp
+    LIBS augplan_maps_octomap_lib augplan_maps_lib)
 endif()

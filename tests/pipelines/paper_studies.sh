@@ -50,5 +50,34 @@ expect "$t/mq/collect/table_map_quality.md" "| augmented |"
   vars.map_dir="$t/maps" --out "$t/global" --jobs 2 --progress-interval 60 > "$t/global.log" 2>&1 || { cat "$t/global.log"; fail "global sweep"; }
 "$augplan" collect "$t/global" --layout global --stage judge > /dev/null
 expect "$t/global/collect/table_global.md" "plan.richter"
-expect "$t/global/collect/table_global.md" "100.0 / 0.0 /"   # Richter on the open leg, lidar map
+expect "$t/global/collect/table_global.md" "100.0 [21–100] / 0.0 [0–79] /"   # Richter on the open leg, lidar map
+
+# The same studies with the OctoMap backend swapped in by one override (configs/maps/*/octomap.yaml):
+# every paper pipeline with a map validates with each backend, and each runs in a tiny configuration.
+validate() {  # validate PIPELINE OVERRIDES...
+  "$augplan" validate "pipelines/paper/$1.yaml" "${@:2}" > "$t/validate.log" 2>&1 \
+    || { cat "$t/validate.log"; fail "$1 does not validate with ${*:2}"; }
+}
+for p in online_planning map_quality hall_map; do
+  for m in tsdf octomap; do validate $p vars.map=$m; done
+done
+"$augplan" sweep pipelines/paper/online_planning.yaml -m vars.map=octomap vars.sensor=ground_truth,sparse vars.pair=2 \
+  vars.max_time=12.0 --out "$t/online_oct" --jobs 2 --progress-interval 60 > "$t/online_oct.log" 2>&1 \
+  || { cat "$t/online_oct.log"; fail "online sweep, octomap"; }
+"$augplan" collect "$t/online_oct" --layout online > /dev/null
+expect "$t/online_oct/collect/table_online.md" "| ground_truth |"
+grep -q '"backend": "octomap"' "$t"/online_oct/0/metrics.json || fail "the online trial did not map with octomap"
+"$augplan" sweep pipelines/paper/map_quality.yaml -m vars.map=octomap vars.sensor=sparse --ticks 20 \
+  --out "$t/mq_oct" --progress-interval 60 > "$t/mq_oct.log" 2>&1 || { cat "$t/mq_oct.log"; fail "map-quality sweep, octomap"; }
+"$augplan" collect "$t/mq_oct" --layout map_quality > /dev/null
+expect "$t/mq_oct/collect/table_map_quality.md" "| sparse |"
+"$augplan" sweep pipelines/paper/hall_map.yaml -m vars.map=octomap vars.sensor=lidar "vars.hall_flight=[[2.0, 2.0, 1.5], [10.0, 2.5, 1.5]]" \
+  vars.map_dir="$t/maps" --out "$t/maps_oct" --progress-interval 60 > "$t/maps_oct.log" 2>&1 || { cat "$t/maps_oct.log"; fail "map sweep, octomap"; }
+[[ -f "$t/maps/hall_lidar.bt" ]] || fail "no hall_lidar.bt"
+for m in tsdf octomap; do validate global_planning vars.map=$m vars.map_dir="$t/maps"; done
+"$augplan" sweep pipelines/paper/global_planning.yaml -m vars.map=octomap vars.planner=plan.richter vars.radius=0.4 \
+  "vars.start=[2.0, 2.0, 1.5]" "vars.goal=[10.0, 2.5, 1.5]" vars.rrt_iterations=500 vars.rrt_time=60.0 \
+  vars.map_dir="$t/maps" --out "$t/global_oct" --progress-interval 60 > "$t/global_oct.log" 2>&1 || { cat "$t/global_oct.log"; fail "global sweep, octomap"; }
+"$augplan" collect "$t/global_oct" --layout global --stage judge > /dev/null
+expect "$t/global_oct/collect/table_global.md" "100.0 [21–100] / 0.0 [0–79] /"   # Richter on the open leg, lidar .bt map
 echo "paper studies: all tables produced"

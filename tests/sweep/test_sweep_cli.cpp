@@ -104,7 +104,8 @@ TEST_CASE("a local sweep runs every cell in its own folder with the cell's overr
   CHECK(events(d, "start").size() == 8);
 }
 
-TEST_CASE("kill -9 of the sweep loses nothing finished - the rerun completes every cell exactly once", "[sweep][cli]") {
+TEST_CASE("kill -9 of the sweep loses nothing finished - the rerun completes every cell exactly once, and a second "
+          "sweep on a running folder is refused", "[sweep][cli]") {
   const fs::path d = test::temp_dir("sweep_resume") / "s";
   const std::string args = "sweep " + kSlow +
                            " -m scale.params.factor=1,2,3,4,5,6,7,8 clock.max_ticks=1500000 --jobs 2 --out " + d.string() +
@@ -121,6 +122,11 @@ TEST_CASE("kill -9 of the sweep loses nothing finished - the rerun completes eve
     REQUIRE(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(30));
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
+  // A second sweep on the same folder while the first runs is refused, naming the holder.
+  const Result second = sh(args);
+  CHECK(second.code == 2);
+  CHECK_THAT(second.out, Catch::Contains("is locked by a running sweep (host ") &&
+                             Catch::Contains(", pid " + std::to_string(pid) + ", since "));
   kill(pid, SIGKILL);
   int status = 0;
   waitpid(pid, &status, 0);

@@ -4,6 +4,7 @@
 #include "augplan_test_support.hpp"
 #include "grid.hpp"
 #include "sweep_dir.hpp"
+#include "sweep_functions.hpp"
 
 using namespace augplan;
 using namespace augplan::sweep;
@@ -149,4 +150,87 @@ TEST_CASE("sweep.json round trip - same_cells ignores the run settings but not t
   SweepSpec d = b;
   d.run.max_ticks = 11;  // changes the results
   CHECK_FALSE(same_cells(a, d));
+}
+
+namespace {
+const fs::path kOnline = AUGPLAN_SOURCE_DIR "/pipelines/paper/online_planning.yaml";
+
+std::vector<std::string> axis_values(const std::vector<std::string>& args, const fs::path& pipeline = kTiny) {
+  Grid g;
+  g.pipeline = pipeline;
+  add_cli_arguments(g, args, true, 2);
+  REQUIRE(g.axes.size() == 1);
+  return g.axes[0].values;
+}
+
+std::string function_error(const std::vector<std::string>& args, const fs::path& pipeline = kOnline,
+                           bool multirun = true) {
+  Grid g;
+  g.pipeline = pipeline;
+  try {
+    add_cli_arguments(g, args, multirun, 2);
+  } catch (const GridError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST_CASE("Hydra's sweep functions: range, choice, glob over a variable's include files", "[sweep][grid]") {
+  using V = std::vector<std::string>;
+  // range: Python's semantics, integers and floats (start + k * step, no accumulated rounding).
+  CHECK(axis_values({"a=range(0, 4)"}) == V{"0", "1", "2", "3"});
+  CHECK(axis_values({"a=range(3)"}) == V{"0", "1", "2"});
+  CHECK(axis_values({"a=range(10, 0, -3)"}) == V{"10", "7", "4", "1"});
+  CHECK(axis_values({"a=range(0.1, 0.5, 0.1)"}) == V{"0.1", "0.2", "0.3", "0.4"});
+  CHECK(axis_values({"a=range(0, 1, 0.25)"}) == V{"0.0", "0.25", "0.5", "0.75"});
+  CHECK(axis_values({"a=range(start=2, stop=5)"}) == V{"2", "3", "4"});
+  CHECK(axis_values({"vars.pair=range(0, 42)"}).size() == 42);
+  // choice: the listed values; functions and plain values mix in one argument.
+  CHECK(axis_values({"a=choice(x, [1, 2], 'y,z')"}) == V{"x", "[1, 2]", "'y,z'"});
+  CHECK(axis_values({"a=range(0, 2),7"}) == V{"0", "1", "7"});
+  // glob: the files a pipeline include names ${sensor} in (configs/sensors/*.yaml), sorted.
+  CHECK(axis_values({"vars.sensor=glob(augmented*)"}, kOnline) ==
+        V{"augmented", "augmented_ip_basic", "augmented_nearest"});
+  CHECK(axis_values({"vars.sensor=glob([raw*, sparse])"}, kOnline) == V{"raw", "raw_10m", "sparse"});
+  CHECK(axis_values({"vars.sensor=glob(*, exclude=[augmented*, lidar, raw*])"}, kOnline) == V{"ground_truth", "sparse"});
+  CHECK(axis_values({"vars.map=glob(*)"}, kOnline) == V{"octomap", "tsdf"});
+  CHECK(declared_choices("vars.worlds", kOnline).size() >= 2);
+
+  // Bad forms name the argument and what was expected.
+  CHECK(function_error({"a=range(0, 3, 0)"}) == "argument 2 'a=range(0, 3, 0)': range(...): step must not be 0");
+  CHECK(function_error({"a=range(5, 1)"}) == "argument 2 'a=range(5, 1)': range(5, 1, 1) is empty");
+  CHECK(function_error({"a=range(0, x)"}) ==
+        "argument 2 'a=range(0, x)': range(...): stop must be a finite number, not 'x'");
+  CHECK(function_error({"a=range(1, 2, 3, 4)"}) ==
+        "argument 2 'a=range(1, 2, 3, 4)': range(start, stop[, step]) takes 1 to 3 arguments, got 4");
+  CHECK(function_error({"a=range(0, 2, size=3)"}) ==
+        "argument 2 'a=range(0, 2, size=3)': range(...) has no argument 'size' (start, stop, step)");
+  CHECK(function_error({"a=choice()"}) == "argument 2 'a=choice()': choice(a, b, ...) takes one or more values");
+  CHECK(function_error({"a=choice(1, 1)"}) == "argument 2 'a=choice(1, 1)': a value is listed twice");
+  CHECK(function_error({"a=shuffle(1, 2)"}) ==
+        "argument 2 'a=shuffle(1, 2)': Hydra's shuffle(...) is not offered by augplan sweep (range, choice, glob are)");
+  CHECK(function_error({"a=range(0, 2)"}, kOnline, false) ==
+        "argument 2 'a=range(0, 2)': sweep functions (range, choice, glob) need -m (multirun)");
+  CHECK_THAT(function_error({"vars.sensor=glob(nothing*)"}),
+             Catch::StartsWith("argument 2 'vars.sensor=glob(nothing*)': glob(...) matches none of vars.sensor's "
+                               "choices (augmented, augmented_ip_basic"));
+  CHECK_THAT(function_error({"vars.radius=glob(*)"}),
+             Catch::Contains("vars.radius has no declared choices: no include of ") && Catch::Contains("names ${radius}"));
+  CHECK_THAT(function_error({"stages.map.type=glob(*)"}),
+             Catch::Contains("glob(...) applies to a pipeline variable vars.NAME"));
+  // A quoted value is plain text, not a call.
+  CHECK(function_error({"a=\"range(0, 2)\""}).empty());
+
+  // Sweep files take the same functions, with file:line:col in errors.
+  const fs::path dir = test::temp_dir("sweep_functions");
+  const auto file = test::write_file(dir / "s.yaml", "pipeline: " + kOnline.string() +
+                                                         "\ngrid:\n  vars.pair: range(0, 42, 7)\n"
+                                                         "  vars.sensor: [glob(aug*_*), sparse]\n");
+  const Grid g = load_sweep_file(file);
+  REQUIRE(g.axes.size() == 2);
+  CHECK(g.axes[0].values == V{"0", "7", "14", "21", "28", "35"});
+  CHECK(g.axes[1].values == V{"augmented_ip_basic", "augmented_nearest", "sparse"});
+  const auto bad = test::write_file(dir / "bad.yaml", "pipeline: " + kOnline.string() + "\ngrid:\n  vars.pair: range(0, 0)\n");
+  CHECK_THROWS_WITH(load_sweep_file(bad), Catch::Contains("bad.yaml:3:14: grid key 'vars.pair': range(0, 0, 1) is empty"));
 }

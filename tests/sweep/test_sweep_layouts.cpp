@@ -225,11 +225,11 @@ TEST_CASE("global layout: a table per pair, rows sensor x planner, columns radiu
   REQUIRE(bpos != std::string::npos);
   const std::string ta = md.substr(a, bpos - a), tb = md.substr(bpos);
   CHECK(table_line(ta, "| sensor") == "| sensor | planner | radius = 0.25 (S / C / L) | radius = 0.4 (S / C / L) |");
-  CHECK(table_line(ta, "| lidar | plan.richter") == "| lidar | plan.richter | 100.0 / 0.0 / 10.5 | 100.0 / 0.0 / 10.5 |");
-  CHECK(table_line(ta, "| augmented | plan.richter") == "| augmented | plan.richter | 50.0 / 50.0 / 10.0 | 50.0 / 0.0 / 10.0 |");
-  CHECK(table_line(ta, "| augmented | plan.loco") == "| augmented | plan.loco | 50.0 / 50.0 / 10.0 | 50.0 / 0.0 / 10.0 |");
-  CHECK(table_line(tb, "| lidar | plan.loco") == "| lidar | plan.loco | 100.0 / 0.0 / 20.5 | 100.0 / 0.0 / 20.5 |");
-  CHECK(table_line(tb, "| augmented | plan.loco") == "| augmented | plan.loco | — | 100.0 / 0.0 / 20.0 |");
+  CHECK(table_line(ta, "| lidar | plan.richter") == "| lidar | plan.richter | 100.0 [34–100] / 0.0 [0–66] / 10.5 | 100.0 [34–100] / 0.0 [0–66] / 10.5 |");
+  CHECK(table_line(ta, "| augmented | plan.richter") == "| augmented | plan.richter | 50.0 [9–91] / 50.0 [9–91] / 10.0 | 50.0 [9–91] / 0.0 [0–66] / 10.0 |");
+  CHECK(table_line(ta, "| augmented | plan.loco") == "| augmented | plan.loco | 50.0 [9–91] / 50.0 [9–91] / 10.0 | 50.0 [9–91] / 0.0 [0–66] / 10.0 |");
+  CHECK(table_line(tb, "| lidar | plan.loco") == "| lidar | plan.loco | 100.0 [34–100] / 0.0 [0–66] / 20.5 | 100.0 [34–100] / 0.0 [0–66] / 20.5 |");
+  CHECK(table_line(tb, "| augmented | plan.loco") == "| augmented | plan.loco | — | 100.0 [21–100] / 0.0 [0–79] / 20.0 |");
   CHECK_THAT(md, Contains("Trials per entry: 1–2."));
   CHECK_THAT(md, Contains("29 done, 0 failed, 3 missing"));
 }

@@ -7,6 +7,7 @@
 #include "augplan/runtime/config_node.hpp"
 #include "augplan/runtime/diagnostics.hpp"
 #include "augplan/runtime/pipeline_loader.hpp"
+#include "sweep_functions.hpp"
 
 namespace augplan::sweep {
 namespace fs = std::filesystem;
@@ -108,9 +109,26 @@ void add_cli_arguments(Grid& grid, const std::vector<std::string>& args, bool mu
     } catch (const std::invalid_argument& e) {
       throw GridError(what + ": " + e.what());
     }
+    bool swept_by_function = false;
+    std::vector<std::string> expanded;
+    for (const auto& v : values) {
+      if (auto f = expand_sweep_function(key, v, grid.pipeline, what)) {
+        swept_by_function = true;
+        expanded.insert(expanded.end(), f->begin(), f->end());
+      } else {
+        expanded.push_back(v);
+      }
+    }
+    values = std::move(expanded);
+    if (swept_by_function && !multirun)
+      throw GridError(what + ": sweep functions (range, choice, glob) need -m (multirun)");
     for (const auto& v : values) check_override(key + "=" + v, pos, what);
-    if (values.size() == 1) {
+    if (values.size() == 1 && !swept_by_function) {
       grid.fixed.push_back(arg);
+      continue;
+    }
+    if (values.size() == 1) {
+      grid.fixed.push_back(key + "=" + values[0]);
       continue;
     }
     if (!multirun)
@@ -211,11 +229,19 @@ Grid load_sweep_file(const fs::path& file) {
       ++i;
       const std::string what = e.key_location.str() + ": grid key '" + e.key + "'";
       std::vector<std::string> values;
+      auto add_value = [&](const ConfigNode& v) {
+        const std::string text = flow(v);
+        const auto f = v.is_scalar() && !v.quoted()
+                           ? expand_sweep_function(e.key, text, g.pipeline, v.location().str() + ": grid key '" + e.key + "'")
+                           : std::nullopt;
+        if (f) values.insert(values.end(), f->begin(), f->end());
+        else values.push_back(text);
+      };
       if (e.value.is_sequence()) {
         if (e.value.items().empty()) throw GridError(what + ": no values");
-        for (const auto& v : e.value.items()) values.push_back(flow(v));
+        for (const auto& v : e.value.items()) add_value(v);
       } else {
-        values.push_back(flow(e.value));
+        add_value(e.value);
       }
       for (const auto& v : values) check_override(e.key + "=" + v, i, what);
       if (std::set<std::string>(values.begin(), values.end()).size() != values.size())

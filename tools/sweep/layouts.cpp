@@ -174,6 +174,12 @@ std::string success_entry(int ok, int n) {
          fmt("%.0f", 100.0 * w.lo) + "–" + fmt("%.0f", 100.0 * w.hi) + " %]";
 }
 
+// "rate [lo–hi]": a rate in percent with its 95 % Wilson score interval (rounded to whole points).
+std::string rate_with_interval(std::size_t k, std::size_t n) {
+  const Interval w = wilson_interval(static_cast<int>(k), static_cast<int>(n));
+  return fmt("%.1f", 100.0 * k / n) + " [" + fmt("%.0f", 100.0 * w.lo) + "–" + fmt("%.0f", 100.0 * w.hi) + "]";
+}
+
 // The leading Markdown cells of a table row: one per row key of a key_of() string.
 std::string row_cells(const std::string& row) {
   std::string out = "|";
@@ -355,8 +361,8 @@ std::string global_table(const Collected& c, const LayoutOptions& o) {
   std::ostringstream out;
   out << header(c, "Global planning (Table II, real world experiment)", stage);
   out << "S: success [%], C: failure due to collision with the ground truth (collision_world; "
-         "collision_map for a judge that has only the ground-truth map) [%], "
-         "L: mean path length of the successes [m].\n";
+         "collision_map for a judge that has only the ground-truth map) [%], each with its 95 % Wilson score "
+         "interval [lo–hi %], L: mean path length of the successes [m].\n";
   std::size_t min_n = SIZE_MAX, max_n = 0;
   for (const auto& table : tables) {
     std::vector<std::string> metrics;
@@ -384,7 +390,7 @@ std::string global_table(const Collected& c, const LayoutOptions& o) {
         }
         min_n = std::min(min_n, n);
         max_n = std::max(max_n, n);
-        out << " " << fmt("%.1f", 100.0 * ok / n) << " / " << (any_collision ? fmt("%.1f", 100.0 * hit / n) : kNone)
+        out << " " << rate_with_interval(ok, n) << " / " << (any_collision ? rate_with_interval(hit, n) : kNone)
             << " / " << (len.empty() ? kNone : fmt("%.1f", mean(len))) << " |";
       }
       out << "\n";

@@ -152,6 +152,24 @@ int submit_slurm(const fs::path& dir, const SweepSpec& spec, const std::vector<C
   return 0;
 }
 
+std::string active_slurm_jobs(const fs::path& dir) {
+  const std::vector<std::string> jobs = recorded_jobs(dir);
+  if (jobs.empty() || !have_program("squeue")) return "";
+  std::string out;
+  for (const auto& j : jobs) {
+    const auto [code, text] = capture("squeue -h -r -j " + j + " -o %T 2>/dev/null");
+    if (code != 0) continue;
+    std::map<std::string, int> states;
+    std::stringstream ss(text);
+    for (std::string st; ss >> st;) ++states[st];
+    if (states.empty()) continue;
+    std::string s;
+    for (const auto& [st, k] : states) s += (s.empty() ? "" : ", ") + std::to_string(k) + " " + st;
+    out += (out.empty() ? "" : "; ") + j + " (" + s + ")";
+  }
+  return out;
+}
+
 int sweep_status(const fs::path& dir_in, double wait_s) {
   const fs::path dir = fs::absolute(dir_in);
   const auto folder = read_sweep_folder_or_report(dir);

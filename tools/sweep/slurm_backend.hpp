@@ -27,6 +27,10 @@ std::string array_ranges(const std::vector<int>& ids);
 int submit_slurm(const std::filesystem::path& dir, const SweepSpec& spec, const std::vector<Cell>& cells,
                  const SlurmOptions& options);
 
+/// The recorded Slurm jobs of DIR with tasks still queued or running ("123 (4 PENDING, 2 RUNNING)"),
+/// empty when none is or squeue is not available.
+std::string active_slurm_jobs(const std::filesystem::path& dir);
+
 /// `augplan sweep --status DIR`: counts from DONE/FAILED files, the failed cells' reasons, and
 /// the recorded jobs' task states from squeue when it is available. With wait_s > 0, polls until
 /// nothing is left to run (or squeue shows the jobs gone) or wait_s passed.

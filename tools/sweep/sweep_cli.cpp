@@ -14,6 +14,7 @@
 #include "run_cell.hpp"
 #include "slurm_backend.hpp"
 #include "sweep_dir.hpp"
+#include "sweep_lock.hpp"
 
 namespace augplan::sweep {
 namespace fs = std::filesystem;
@@ -147,6 +148,26 @@ int cmd_sweep(const SweepCommands& o, int argc, char** argv) {
   spec.run.timeout_s = o.timeout_s;
   for (const auto& p : *o.plugin_paths) spec.run.plugin_paths.push_back(fs::absolute(p));
 
+  // One sweep per folder at a time: the lock is held until this process exits (local runs)
+  // or has submitted (Slurm), and a folder whose Slurm jobs still run is refused too.
+  std::string holder;
+  try {
+    fs::create_directories(dir);
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  }
+  const std::optional<SweepLock> lock = SweepLock::acquire(dir, holder);
+  if (!lock) {
+    std::cerr << "error: " << dir.string() << " is locked by a running sweep (" << holder
+              << "); wait for it (augplan sweep --status " << dir.string() << ") or stop it first\n";
+    return 2;
+  }
+  if (const std::string active = active_slurm_jobs(dir); !active.empty()) {
+    std::cerr << "error: " << dir.string() << " has Slurm jobs still queued or running: " << active
+              << "; wait for them (augplan sweep --status " << dir.string() << ") or scancel them first\n";
+    return 2;
+  }
   if (fs::exists(dir / "sweep.json")) {
     SweepSpec old;
     try {
@@ -163,7 +184,6 @@ int cmd_sweep(const SweepCommands& o, int argc, char** argv) {
   }
   if (!validate_cells(spec, cells, dir)) return 2;
   try {
-    fs::create_directories(dir);
     write_sweep(dir, spec, cells);  // same cells: rewriting keeps them, updates timeout/threads
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
