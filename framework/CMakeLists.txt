@@ -11,7 +11,8 @@ add_library(augplan SHARED
   src/graph.cpp
   src/runner.cpp
   src/thread_pool.cpp
-  src/atomic_file.cpp)
+  src/atomic_file.cpp
+  src/resource_cache.cpp)
 add_library(augplan::augplan ALIAS augplan)
 target_include_directories(augplan PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

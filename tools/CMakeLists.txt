@@ -1,9 +1,9 @@
 find_package(CLI11 REQUIRED)
 add_subdirectory(sweep)
-add_executable(augplan_cli augplan/main.cpp augplan/commands.cpp)
+add_executable(augplan_cli augplan/main.cpp augplan/commands.cpp augplan/episodes.cpp)
 set_target_properties(augplan_cli PROPERTIES OUTPUT_NAME augplan
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
-target_link_libraries(augplan_cli PRIVATE augplan augplan_sweep CLI11::CLI11)
+target_link_libraries(augplan_cli PRIVATE augplan augplan_sweep CLI11::CLI11 nlohmann_json::nlohmann_json)
 install(TARGETS augplan_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 if(NOT AUGPLAN_CORE_ONLY)

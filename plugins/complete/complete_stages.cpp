@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "augplan/messages.hpp"
+#include "augplan/resource_cache.hpp"
 #include "ip_basic.hpp"
 #include "nearest_fill.hpp"
 #include "network_completer.hpp"
@@ -112,9 +113,13 @@ ModelCard network_card(const Params& p) {
   return c;
 }
 
-std::unique_ptr<NetworkCompleter> load_network(const Params& p) {
+// A network session for one stage at a time, from the process's pool: loading and the dry
+// forward pass are paid once per process and model (validation, then every episode), not per
+// run. A session's results do not depend on what it computed before.
+std::shared_ptr<NetworkCompleter> load_network(const Params& p) {
   try {
-    return std::make_unique<NetworkCompleter>(network_card(p));
+    return ResourceCache::process().exclusive<NetworkCompleter>(
+        "complete.network", resource_key(p), [&] { return std::make_shared<NetworkCompleter>(network_card(p)); });
   } catch (const ModelError& e) {
     throw ParamError("model", e.what());
   }
@@ -135,7 +140,7 @@ class Network final : public Stage {
   }
 
  private:
-  std::unique_ptr<NetworkCompleter> net_;
+  std::shared_ptr<NetworkCompleter> net_;
   bool keep_measured_;
   bool report_ms_;
 };

@@ -10,6 +10,7 @@ add_dependencies(test_loader augplan_testkit augplan_core augplan_bad_not_a_plug
 augplan_add_test(test_scheduler LABEL core SOURCES test_scheduler.cpp)
 add_dependencies(test_scheduler augplan_testkit augplan_core)
 augplan_add_test(test_codec LABEL core SOURCES test_codec.cpp)
+augplan_add_test(test_resource_cache LABEL core SOURCES test_resource_cache.cpp)
 augplan_add_test(test_core_plugins LABEL core SOURCES test_core_plugins.cpp)
 add_dependencies(test_core_plugins augplan_testkit augplan_core)
 if(NOT AUGPLAN_SANITIZE)

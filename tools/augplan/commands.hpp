@@ -33,9 +33,17 @@ struct RunCliOptions {
   int threads = 1;
   std::optional<long long> max_ticks;
   bool quiet = false;
+  long long episodes = 0;              // > 0: run that many episodes (seeds base..base+N-1)
+  std::optional<long long> seed;       // base seed (default: the pipeline's)
 };
 
 int cmd_run(const CommonOptions&, const PipelineOptions&, const RunCliOptions&);
+/// `run --episodes N`: N trials in this process (tools/augplan/episodes.cpp).
+int cmd_run_episodes(const CommonOptions&, const PipelineOptions&, const RunCliOptions&);
+/// `metrics` (metrics_json) with "episode": k after "seed".
+std::string with_episode_field(const std::string& metrics, long long episode);
+/// "episode_0007".
+std::string episode_dir_name(long long k);
 int cmd_validate(const CommonOptions&, const PipelineOptions&);
 int cmd_plugins(const CommonOptions&);
 int cmd_inspect(const CommonOptions&, const std::string& type);

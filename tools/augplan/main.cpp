@@ -44,6 +44,12 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 256));
   run->add_option("--ticks", run_opts.max_ticks, "stop after this many ticks")->check(CLI::PositiveNumber);
   run->add_flag("--quiet", run_opts.quiet, "do not print the timing table");
+  run->add_option("--episodes", run_opts.episodes,
+                  "run N episodes in this process, seeds base..base+N-1, each into <output-dir>/episode_<k>/; "
+                  "worlds, saved maps and network sessions are built once")
+      ->check(CLI::Range(1LL, 100000000LL));
+  run->add_option("--seed", run_opts.seed, "the run's seed (with --episodes: the first episode's); default: the pipeline's")
+      ->check(CLI::NonNegativeNumber);
 
   auto* validate = app.add_subcommand("validate", "check a pipeline without running it");
   add_common(validate);
@@ -76,7 +82,11 @@ int main(int argc, char** argv) {
   }
   spdlog::set_level(spdlog::level::from_str(common.log_level));
 
-  if (run->parsed()) return cmd_run(common, pipe, run_opts);
+  if (run->parsed()) {
+    if (run_opts.episodes > 0) return cmd_run_episodes(common, pipe, run_opts);
+    if (run_opts.seed) pipe.overrides.push_back("++seed=" + std::to_string(*run_opts.seed));
+    return cmd_run(common, pipe, run_opts);
+  }
   if (validate->parsed()) return cmd_validate(common, pipe);
   if (plugins->parsed()) return cmd_plugins(common);
   if (inspect->parsed()) return cmd_inspect(common, type);

@@ -7,6 +7,7 @@
 #include "augplan/maps/map_io.hpp"
 #include "augplan/maps/tsdf_esdf_mapper.hpp"
 #include "augplan/messages.hpp"
+#include "augplan/resource_cache.hpp"
 #include "map_stages.hpp"
 
 namespace augplan::maps {
@@ -160,15 +161,18 @@ class TsdfStage final : public Stage {
   int warned_ = 0, warned_conf_ = 0;
 };
 
+// The file's map, loaded once per process and file version (validation, then every episode).
+std::shared_ptr<const MapSnapshot> cached_map(const Params& p) {
+  try {
+    return ResourceCache::process().shared<MapSnapshot>("map.load", resource_key(p), [&] { return load_map(p.str("file")); });
+  } catch (const MapFileError& e) {
+    throw ParamError("file", e.what());
+  }
+}
+
 class LoadStage final : public Stage {
  public:
-  explicit LoadStage(StageContext& ctx) {
-    try {
-      map_ = load_map(ctx.params().str("file"));
-    } catch (const MapFileError& e) {
-      throw ParamError("file", e.what());
-    }
-  }
+  explicit LoadStage(StageContext& ctx) : map_(cached_map(ctx.params())) {}
   void process(Io& io) override {
     if (emitted_) {
       io.end_of_stream();
@@ -241,13 +245,7 @@ StageSpec load_stage_spec() {
   return StageSpec::of<LoadStage>("map.load", "Loads a map file written by map.tsdf (save) and emits it once.")
       .output<MapHandle>("map", "the loaded TSDF + ESDF map")
       .param(ParamSpec::path("file").describe("map file (.apmap)"))
-      .checked_by([](const Params& p, PortTypes&) {
-        try {
-          load_map(p.str("file"));
-        } catch (const MapFileError& e) {
-          throw ParamError("file", e.what());
-        }
-      });
+      .checked_by([](const Params& p, PortTypes&) { (void)cached_map(p); });
 }
 
 }  // namespace augplan::maps

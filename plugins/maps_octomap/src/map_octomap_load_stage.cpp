@@ -5,6 +5,7 @@
 #include "augplan/maps_octomap/octomap_io.hpp"
 #include "augplan/maps_octomap/octomap_mapper.hpp"
 #include "augplan/messages.hpp"
+#include "augplan/resource_cache.hpp"
 #include "octomap_stages.hpp"
 
 namespace augplan::octo {
@@ -45,7 +46,11 @@ std::shared_ptr<const OctomapSnapshot> load_snapshot(const Params& p, spdlog::lo
 
 class OctomapLoad final : public Stage {
  public:
-  explicit OctomapLoad(StageContext& ctx) : map_(load_snapshot(ctx.params(), ctx.log())) {}
+  // Loaded (and its distance field computed) once per process and file version: the episodes
+  // of `augplan run --episodes` share it.
+  explicit OctomapLoad(StageContext& ctx)
+      : map_(ResourceCache::process().shared<OctomapSnapshot>(
+            "map.octomap_load", resource_key(ctx.params()), [&] { return load_snapshot(ctx.params(), ctx.log()); })) {}
 
   void process(Io& io) override {
     auto msg = io.make<MapHandle>();

@@ -101,9 +101,6 @@ class OctomapStage final : public Stage {
       msg->map = std::move(snap);
       io.emit<MapHandle>("map", std::move(msg));
     }
-    sum_insert_ += st.insert_ms;
-    sum_edt_ += edt_ms;
-    sum_snap_ += snap_ms;
     auto m = io.make<Metrics>();
     m->set("insert_ms", st.insert_ms)
         .set("edt_ms", edt_ms)
@@ -121,12 +118,8 @@ class OctomapStage final : public Stage {
       if (p.has("save_ot")) save(p.str("save_ot"), OctomapFormat::Full);
     }
     Metrics m;
-    const double n = std::max<std::int64_t>(frames_, 1);
     m.set("frames", static_cast<double>(frames_))
         .set("frames_skipped", static_cast<double>(skipped_))
-        .set("insert_ms_mean", sum_insert_ / n)
-        .set("edt_ms_mean", sum_edt_ / n)
-        .set("snapshot_ms_mean", sum_snap_ / n)
         .set("nodes", static_cast<double>(mapper_.num_nodes()))
         .set("memory_mb", mapper_.memory_mb())
         .label("backend", "octomap");
@@ -144,7 +137,6 @@ class OctomapStage final : public Stage {
   std::int64_t edt_every_, snapshot_every_;
   int stride_;
   std::int64_t frames_ = 0, skipped_ = 0;
-  double sum_insert_ = 0, sum_edt_ = 0, sum_snap_ = 0;
 };
 
 }  // namespace

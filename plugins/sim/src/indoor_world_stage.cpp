@@ -2,6 +2,7 @@
 #include <spdlog/logger.h>
 
 #include "augplan/messages.hpp"
+#include "augplan/resource_cache.hpp"
 #include "augplan/sim/layout.hpp"
 #include "augplan/sim/mesh_io.hpp"
 #include "augplan/sim/sim_world.hpp"
@@ -14,8 +15,11 @@ namespace {
 class IndoorWorld final : public Stage {
  public:
   explicit IndoorWorld(StageContext& ctx) {
-    Scene scene = world_scene_from(ctx.params());
-    world_ = std::make_shared<const SimWorld>(std::move(scene));
+    // Built once per process and parameters (the episodes of `augplan run --episodes` share it;
+    // the world depends on its own `seed` parameter, never on the run's seed).
+    world_ = ResourceCache::process().shared<SimWorld>("sim.indoor_world", resource_key(ctx.params()), [&] {
+      return std::make_shared<const SimWorld>(world_scene_from(ctx.params()));
+    });
     const auto b = world_->bounds();
     ctx.log().info("world '{}': {} objects, bounds [{:.2f} {:.2f} {:.2f}] - [{:.2f} {:.2f} {:.2f}]",
                    world_->name(), world_->scene().objects.size(), b.min().x(), b.min().y(), b.min().z(),
