@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdio>
 #include <map>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -108,7 +109,7 @@ TEST_CASE("kill -9 of the sweep loses nothing finished - the rerun completes eve
           "sweep on a running folder is refused", "[sweep][cli]") {
   const fs::path d = test::temp_dir("sweep_resume") / "s";
   const std::string args = "sweep " + kSlow +
-                           " -m scale.params.factor=1,2,3,4,5,6,7,8 clock.max_ticks=1500000 --jobs 2 --out " + d.string() +
+                           " -m scale.params.factor=1,2,3,4,5,6,7,8 clock.max_ticks=1500000 --jobs 2 --trials-per-process 4 --out " + d.string() +
                            kPlugins;
   const pid_t pid = fork();
   REQUIRE(pid >= 0);
@@ -181,6 +182,50 @@ TEST_CASE("a crashing cell is recorded FAILED with its log while the others fini
   const Result st = sh("sweep --status " + d.string());
   CHECK(st.code == 1);
   CHECK_THAT(st.out, Catch::Contains("4 cells: 2 done, 2 failed"));
+}
+
+TEST_CASE("one worker runs many trials; a crashing trial is FAILED and a fresh worker runs the rest", "[sweep][cli]") {
+  const fs::path d = test::temp_dir("sweep_batch") / "s";
+  // 12 trials of one grid point; the trials whose last noisy value exceeds 3.3 abort (SIGABRT).
+  const std::string args = "sweep " + kTiny + " fail.params.when_above=3.3 fail.params.crash=true --trials 12 --jobs 1 "
+                           "--trials-per-process 12 --out " + d.string() + kPlugins;
+  const Result r = sh(args);
+  INFO(r.out);
+  CHECK(r.code == 1);
+  CHECK_THAT(r.out, Catch::Contains("up to 12 consecutive cells per worker"));
+  int done = 0, crashed = 0;
+  for (int i = 0; i < 12; ++i) {
+    const fs::path c = d / std::to_string(i);
+    if (fs::exists(c / "DONE")) {
+      ++done;
+      // Each trial's records are those of a fresh run with its seed (cells.jsonl: seed 5 + trial).
+      const fs::path fresh = test::temp_dir("sweep_batch_fresh" + std::to_string(i));
+      REQUIRE(sh("run " + kTiny + " fail.params.when_above=3.3 fail.params.crash=true --seed " + std::to_string(5 + i) +
+                 " --output-dir " + fresh.string() + " --quiet" + kPlugins).code == 0);
+      CHECK(test::read_file(c / "metrics.json") == test::read_file(fresh / "metrics.json"));
+    } else {
+      ++crashed;
+      CHECK_THAT(test::read_file(c / "FAILED"), Catch::Contains("\"reason\": \"signal 6 (Aborted)\""));
+      CHECK(fs::exists(c / "log.txt"));
+    }
+  }
+  REQUIRE(crashed >= 1);
+  REQUIRE(done >= 1);
+  // Worker processes (the pid of each "start" event): one, plus one after each crash that
+  // was not the last trial.
+  std::set<std::string> pids;
+  std::istringstream in(test::read_file(d / "events.log"));
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream ls(line);
+    std::string t, kind, index, host, pid;
+    if (ls >> t >> kind >> index >> host >> pid && kind == "start") pids.insert(pid);
+  }
+  CHECK(pids.size() <= static_cast<std::size_t>(crashed) + 1);
+  CHECK(pids.size() < 12);
+  // The rerun runs only the failed trials.
+  const Result again = sh(args);
+  CHECK_THAT(again.out, Catch::Contains(std::to_string(done) + " already done"));
+  for (const auto& [cell, n] : events(d, "done")) CHECK(n == 1);
 }
 
 TEST_CASE("a hanging cell is killed by --timeout and recorded FAILED", "[sweep][cli]") {

@@ -12,7 +12,9 @@
 #include <cstring>
 #include <deque>
 #include <iostream>
+#include <algorithm>
 #include <map>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -39,8 +41,15 @@ std::string format_duration(double s) {
   return buf;
 }
 
-pid_t spawn_cell(const fs::path& exe, const fs::path& dir, int index) {
-  const std::string dir_s = dir.string(), index_s = std::to_string(index), exe_s = exe.string();
+pid_t spawn_cells(const fs::path& exe, const fs::path& dir, const std::vector<int>& batch) {
+  std::string list;
+  for (std::size_t i = 0; i < batch.size();) {  // "3-9,12"
+    std::size_t j = i;
+    while (j + 1 < batch.size() && batch[j + 1] == batch[j] + 1) ++j;
+    list += (list.empty() ? "" : ",") + std::to_string(batch[i]) + (j > i ? "-" + std::to_string(batch[j]) : "");
+    i = j + 1;
+  }
+  const std::string dir_s = dir.string(), exe_s = exe.string();
   const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
   if (pid != 0) return pid;
@@ -56,7 +65,7 @@ pid_t spawn_cell(const fs::path& exe, const fs::path& dir, int index) {
     ::dup2(null_fd, STDOUT_FILENO);
     ::close(null_fd);
   }
-  ::execl(exe_s.c_str(), "augplan", "run-cell", dir_s.c_str(), "--cell", index_s.c_str(), "--quiet",
+  ::execl(exe_s.c_str(), "augplan", "run-cell", dir_s.c_str(), "--cells", list.c_str(), "--quiet",
           static_cast<char*>(nullptr));
   std::fprintf(stderr, "error: cannot run %s: %s\n", exe_s.c_str(), std::strerror(errno));
   ::_exit(127);
@@ -101,9 +110,21 @@ int run_local(const fs::path& dir, const SweepSpec& /*spec*/, const std::vector<
     else
       todo.push_back(c.index);
   }
+  // Batches of consecutive cells (trials of one grid point are consecutive), each run by one
+  // worker process: about 4 batches per job keeps the pool busy to the end.
+  const std::size_t per = opt.cells_per_process > 0
+                              ? static_cast<std::size_t>(opt.cells_per_process)
+                              : std::clamp<std::size_t>(todo.size() / (4 * static_cast<std::size_t>(jobs)), 1, 64);
+  std::deque<std::vector<int>> batches;
+  for (const int index : todo) {
+    if (batches.empty() || batches.back().size() >= per || batches.back().back() + 1 != index) batches.emplace_back();
+    batches.back().push_back(index);
+  }
   std::cerr << "sweep " << dir.string() << ": " << cells.size() << " cells, " << already_done << " already done";
   if (kept_failed) std::cerr << ", " << kept_failed << " failed earlier (not retried)";
-  std::cerr << "; running " << todo.size() << " on " << jobs << (jobs == 1 ? " process" : " processes") << "\n";
+  std::cerr << "; running " << todo.size() << " on " << jobs << (jobs == 1 ? " process" : " processes");
+  if (per > 1) std::cerr << ", up to " << per << " consecutive cells per worker";
+  std::cerr << "\n";
 
   struct sigaction sa {}, old_int {}, old_term {};
   sa.sa_handler = on_interrupt;
@@ -113,7 +134,7 @@ int run_local(const fs::path& dir, const SweepSpec& /*spec*/, const std::vector<
   ::sigaction(SIGTERM, &sa, &old_term);
 
   const bool tty = ::isatty(STDERR_FILENO);
-  std::map<pid_t, int> running;  // pid -> cell
+  std::map<pid_t, std::vector<int>> running;  // pid -> its cells
   int done = 0, failed = 0;
   const std::size_t total = todo.size();
   const auto t0 = std::chrono::steady_clock::now();
@@ -124,55 +145,82 @@ int run_local(const fs::path& dir, const SweepSpec& /*spec*/, const std::vector<
     const double remaining = static_cast<double>(total - static_cast<std::size_t>(finished));
     const double eta = finished > 0 ? elapsed / finished * remaining : NAN;
     std::ostringstream o;
-    o << "[" << finished << "/" << total << "] " << done << " done, " << failed << " failed, " << running.size()
-      << " running, elapsed " << format_duration(elapsed) << ", ETA " << (remaining == 0 ? "0s" : format_duration(eta));
+    o << "[" << finished << "/" << total << "] " << done << " done, " << failed << " failed, "
+      << std::min(running.size(), total - static_cast<std::size_t>(finished)) << " running, elapsed " << format_duration(elapsed) << ", ETA " << (remaining == 0 ? "0s" : format_duration(eta));
     if (tty)
       std::cerr << "\r\033[K" << o.str() << (final_line ? "\n" : "") << std::flush;
     else
       std::cerr << o.str() << "\n";
   };
 
-  while ((!todo.empty() || !running.empty())) {
-    while (!g_interrupted && !todo.empty() && static_cast<int>(running.size()) < jobs) {
-      const int index = todo.front();
-      todo.pop_front();
-      const pid_t pid = spawn_cell(opt.self_exe, dir, index);
+  // Cells of running batches already finished (counted once, while the batch still runs).
+  std::set<int> counted;
+  auto count_finished = [&](const std::vector<int>& batch) {
+    for (const int index : batch) {
+      if (counted.count(index)) continue;
+      const CellState s = cell_state(dir, index);
+      if (s == CellState::Done) ++done;
+      else if (s == CellState::Failed) ++failed;
+      else continue;
+      counted.insert(index);
+      if (!tty && s == CellState::Failed) std::cerr << "cell " << index << " failed\n";
+    }
+  };
+  while (!batches.empty() || !running.empty()) {
+    while (!g_interrupted && !batches.empty() && static_cast<int>(running.size()) < jobs) {
+      std::vector<int> batch = std::move(batches.front());
+      batches.pop_front();
+      const pid_t pid = spawn_cells(opt.self_exe, dir, batch);
       if (pid < 0) {
         std::cerr << "error: fork failed: " << std::strerror(errno) << "\n";
-        todo.push_front(index);
+        batches.push_front(std::move(batch));
         break;
       }
-      running[pid] = index;
+      running[pid] = std::move(batch);
     }
     if (g_interrupted) {
-      for (const auto& [pid, index] : running) ::kill(pid, SIGTERM);  // supervisors stop their workers
-      todo.clear();
+      for (const auto& [pid, batch] : running) ::kill(pid, SIGTERM);  // supervisors stop their workers
+      batches.clear();
     }
     int status = 0;
     const pid_t pid = ::waitpid(-1, &status, WNOHANG);
     if (pid > 0 && running.count(pid)) {
-      const int index = running[pid];
+      const std::vector<int> batch = running[pid];
       running.erase(pid);
-      const CellState s = cell_state(dir, index);
-      if (s == CellState::Done) {
-        ++done;
-      } else if (s == CellState::Failed) {
-        ++failed;
-      } else if (!g_interrupted) {  // the supervisor itself died without a record
-        nlohmann::json rec = {{"index", index}, {"status", "failed"}};
-        rec["reason"] = WIFSIGNALED(status) ? "run-cell killed by signal " + std::to_string(WTERMSIG(status))
-                                            : "run-cell exited with " + describe_exit_code(WEXITSTATUS(status)) +
-                                                  " without a record";
-        write_file_atomically(cell_dir(dir, index) / "FAILED", rec.dump(2) + "\n");
-        ++failed;
+      if (!g_interrupted) {
+        // A supervisor that died without a record: the cell it was running (log.txt.part) is
+        // FAILED; the ones it had not started go back into the queue.
+        std::vector<int> again;
+        for (const int index : batch) {
+          const CellState s = cell_state(dir, index);
+          if (s == CellState::Running) {
+            nlohmann::json rec = {{"index", index}, {"status", "failed"}};
+            rec["reason"] = WIFSIGNALED(status) ? "run-cell killed by signal " + std::to_string(WTERMSIG(status))
+                                                : "run-cell exited with " + describe_exit_code(WEXITSTATUS(status)) +
+                                                      " without a record";
+            write_file_atomically(cell_dir(dir, index) / "FAILED", rec.dump(2) + "\n");
+          } else if (s == CellState::Pending) {
+            again.push_back(index);
+          }
+        }
+        if (!again.empty() && again.size() < batch.size()) batches.push_back(std::move(again));
+        else if (!again.empty()) {  // nothing of the batch ran: it cannot start; record why
+          for (const int index : again) {
+            nlohmann::json rec = {{"index", index}, {"status", "failed"},
+                                  {"reason", "run-cell exited with " + describe_exit_code(WEXITSTATUS(status)) +
+                                                 " before running the cell"}};
+            write_file_atomically(cell_dir(dir, index) / "FAILED", rec.dump(2) + "\n");
+          }
+        }
       }
-      if (!tty && failed && s == CellState::Failed) std::cerr << "cell " << index << " failed\n";
+      count_finished(batch);
     } else if (pid <= 0) {
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
     const auto now = std::chrono::steady_clock::now();
     const double since = std::chrono::duration<double>(now - last_print).count();
     if ((tty && since >= 0.25) || (!tty && since >= opt.progress_interval_s)) {
+      for (const auto& [p, batch] : running) count_finished(batch);
       progress(false);
       last_print = now;
     }

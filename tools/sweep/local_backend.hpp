@@ -14,10 +14,12 @@ struct LocalOptions {
   bool retry_failed = true;      // run FAILED cells again
   double progress_interval_s = 10;  // plain progress lines when stderr is not a terminal
   std::filesystem::path self_exe;   // the augplan binary (run-cell)
+  int cells_per_process = 0;        // consecutive pending cells per run-cell process; 0 = automatic
 };
 
 /// Runs every cell that is not DONE (nor FAILED, without retry_failed); DONE cells are skipped,
-/// so rerunning resumes. Each cell runs in its own process; the supervisors die with the sweep
+/// so rerunning resumes. Batches of consecutive pending cells run in one run-cell process each
+/// (run_cells: one worker, per-cell records and timeouts); the supervisors die with the sweep
 /// (kill -9 loses only the cells in flight, which stay pending). Prints a summary; returns 0
 /// when every cell is done, 1 when any failed, 130 when interrupted (SIGINT/SIGTERM).
 int run_local(const std::filesystem::path& dir, const SweepSpec& spec, const std::vector<Cell>& cells,

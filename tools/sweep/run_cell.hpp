@@ -1,4 +1,5 @@
-// augplan sweep — `augplan run-cell DIR --cell I`: runs one cell of a sweep in its own folder.
+// augplan sweep — `augplan run-cell DIR --cell I` / `--cells A-B,...`: runs cells of a sweep,
+// each in its own folder.
 //
 // The calling process supervises: it forks a worker (its own process group, killed when the
 // supervisor dies) that resolves the pipeline with the cell's overrides and seed, writes
@@ -11,6 +12,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace augplan::sweep {
 
@@ -24,6 +26,16 @@ struct RunCellOptions {
 /// Exit status: 0 done (or skipped), 1 failed, 2 bad sweep folder or cell index, 128+N when
 /// interrupted by signal N.
 int run_cell(const std::filesystem::path& dir, int index, const RunCellOptions& options);
+
+/// `run-cell DIR --cells 3-9,12`: the cells in order in ONE worker process (plugins loaded once,
+/// worlds, maps and network sessions shared through the process's ResourceCache), each with its
+/// own folder, log, DONE/FAILED and per-cell timeout exactly as run_cell. When the worker dies in
+/// a cell (crash, timeout), that cell is FAILED and a fresh worker runs the rest, so no finished
+/// cell is lost and a rerun runs only what is missing. Exit status as run_cell (1: any failed).
+int run_cells(const std::filesystem::path& dir, const std::vector<int>& indices, const RunCellOptions& options);
+
+/// "3-9,12" -> {3, ..., 9, 12}. Throws std::invalid_argument naming the bad part.
+std::vector<int> parse_cell_list(const std::string& text);
 
 /// Exit codes of the worker, as `augplan run` uses them.
 std::string describe_exit_code(int code);

@@ -111,14 +111,11 @@ int submit_slurm(const fs::path& dir, const SweepSpec& spec, const std::vector<C
   if (cpt == 1) {
     s << "exec " << exe << " run-cell " << d << " --cell \"$SLURM_ARRAY_TASK_ID\"" << flags << "\n";
   } else {
+    // The task's cells run in one worker process (plugins, worlds, maps loaded once).
     s << "first=$((SLURM_ARRAY_TASK_ID * " << cpt << "))\n"
       << "last=$((first + " << cpt - 1 << "))\n"
       << "(( last > " << cells.size() - 1 << " )) && last=" << cells.size() - 1 << "\n"
-      << "rc=0\n"
-      << "for ((i = first; i <= last; i++)); do\n"
-      << "  " << exe << " run-cell " << d << " --cell \"$i\"" << flags << " || rc=1\n"
-      << "done\n"
-      << "exit $rc\n";
+      << "exec " << exe << " run-cell " << d << " --cells \"$first-$last\"" << flags << "\n";
   }
   const fs::path script = sdir / "sweep.sbatch";
   write_file_atomically(script, s.str());

@@ -39,6 +39,7 @@ struct SweepCommands {
   int threads = 1;
   bool no_retry_failed = false;
   int cells_per_task = 1;
+  int trials_per_process = 0;  // local: consecutive cells one worker runs; 0 = automatic
   std::vector<std::string> slurm_args;
   bool dry_run = false;
   std::optional<fs::path> status_dir;
@@ -47,6 +48,7 @@ struct SweepCommands {
   // run-cell
   fs::path cell_dir_arg;
   int cell = -1;
+  std::string cell_list;
   RunCellOptions cell_opts;
 };
 
@@ -207,6 +209,7 @@ int cmd_sweep(const SweepCommands& o, int argc, char** argv) {
   lo.jobs = o.jobs;
   lo.retry_failed = !o.no_retry_failed;
   lo.progress_interval_s = o.progress_interval_s;
+  lo.cells_per_process = o.trials_per_process;
   lo.self_exe = self_exe();
   return run_local(dir, spec, cells, lo);
 }
@@ -258,6 +261,10 @@ std::shared_ptr<SweepCommands> add_sweep_commands(CLI::App& app, std::vector<fs:
   s->add_option("--ticks", c->ticks, "stop each run after this many ticks")->check(CLI::PositiveNumber);
   s->add_option("--threads", c->threads, "worker threads per cell (augplan run --threads)")->check(CLI::Range(1, 256));
   s->add_flag("--no-retry-failed", c->no_retry_failed, "on resume, leave FAILED cells as they are");
+  s->add_option("--trials-per-process,--trials-per-cell", c->trials_per_process,
+                "local: consecutive cells (trials) one worker process runs, sharing plugins, worlds, maps and "
+                "network sessions (default 0: automatic, about 4 batches per job, at most 64 cells each)")
+      ->check(CLI::NonNegativeNumber);
   s->add_option("--cells-per-task", c->cells_per_task, "slurm: cells run one after another by each array task")
       ->check(CLI::PositiveNumber);
   s->add_option("--slurm-arg", c->slurm_args,
@@ -273,7 +280,10 @@ std::shared_ptr<SweepCommands> add_sweep_commands(CLI::App& app, std::vector<fs:
   c->run_cell = r;
   add_common(r);
   r->add_option("dir", c->cell_dir_arg, "sweep folder")->required();
-  r->add_option("--cell", c->cell, "cell index (cells.jsonl)")->required()->check(CLI::NonNegativeNumber);
+  auto* one = r->add_option("--cell", c->cell, "cell index (cells.jsonl)")->check(CLI::NonNegativeNumber);
+  auto* many = r->add_option("--cells", c->cell_list, "cells A-B,C,... run in order by one worker process");
+  one->excludes(many);
+  many->excludes(one);
   r->add_flag("--force", c->cell_opts.force, "run even when the cell is DONE");
   r->add_flag("--skip-failed", c->cell_opts.skip_failed, "leave a FAILED cell as it is");
   r->add_flag("--quiet", c->cell_opts.quiet, "print nothing on success");
@@ -291,7 +301,19 @@ int run_sweep_commands(const SweepCommands& c, int argc, char** argv, bool& hand
   if (c.run_cell->parsed()) {
     RunCellOptions opts = c.cell_opts;
     opts.log_level = *c.log_level;
-    return run_cell(c.cell_dir_arg, c.cell, opts);
+    if (c.cell_list.empty()) {
+      if (c.cell < 0) {
+        std::cerr << "error: run-cell needs --cell I or --cells A-B,...\n";
+        return 2;
+      }
+      return run_cell(c.cell_dir_arg, c.cell, opts);
+    }
+    try {
+      return run_cells(c.cell_dir_arg, parse_cell_list(c.cell_list), opts);
+    } catch (const std::invalid_argument& e) {
+      std::cerr << "error: --cells " << e.what() << "\n";
+      return 2;
+    }
   }
   if (c.collect->parsed()) return cmd_collect(c);
   handled = false;

@@ -107,19 +107,24 @@ class ToMetrics final : public Stage {
 class Fail final : public Stage {
  public:
   explicit Fail(StageContext& ctx)
-      : at_(ctx.params().integer("at_tick")), above_(ctx.params().real("when_above")) {
+      : at_(ctx.params().integer("at_tick")), above_(ctx.params().real("when_above")),
+        crash_(ctx.params().boolean("crash")) {
     if (ctx.params().boolean("fail_on_start")) throw std::runtime_error("refusing to start (fail_on_start)");
   }
   void process(Io& io) override {
     if (io.tick() >= at_) throw std::runtime_error("deliberate failure");
     const auto in = io.input<TestNumber>("in");
-    if (in && in->value > above_) throw std::runtime_error("deliberate failure: value above when_above");
+    if (in && in->value > above_) {
+      if (crash_) std::abort();  // a real crash (SIGABRT), not an exception the runtime catches
+      throw std::runtime_error("deliberate failure: value above when_above");
+    }
     io.emit<TestNumber>("out", in);
   }
 
  private:
   std::int64_t at_;
   double above_;
+  bool crash_;
 };
 
 class Stopper final : public Stage {
@@ -223,6 +228,7 @@ AUGPLAN_PLUGIN("augplan_testkit", "0.1.0") {
                    .output<TestNumber>("out", "value")
                    .param(ParamSpec::integer("at_tick", 3).describe("tick at which to throw"))
                    .param(ParamSpec::real("when_above", 1e300).describe("also throw at the first input value above this"))
+                   .param(ParamSpec::boolean("crash", false).describe("when_above aborts the process instead of throwing"))
                    .param(ParamSpec::boolean("fail_on_start", false).describe("throw in the constructor")));
   registry.add(StageSpec::of<Stopper>("test.stopper", "Requests the end of the run at a tick")
                    .param(ParamSpec::integer("at_tick", 5).at_least(0).describe("tick")));
