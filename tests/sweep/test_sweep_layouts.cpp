@@ -10,6 +10,7 @@
 #include "augplan_test_support.hpp"
 #include "collect.hpp"
 #include "layouts.hpp"
+#include "plots.hpp"
 #include "trajectory_plot.hpp"
 
 #ifdef AUGPLAN_COLLECT_HAS_MAPS
@@ -230,6 +231,13 @@ TEST_CASE("global layout: a table per pair, rows sensor x planner, columns radiu
   CHECK(table_line(ta, "| augmented | plan.loco") == "| augmented | plan.loco | 50.0 [9–91] / 50.0 [9–91] / 10.0 | 50.0 [9–91] / 0.0 [0–66] / 10.0 |");
   CHECK(table_line(tb, "| lidar | plan.loco") == "| lidar | plan.loco | 100.0 [34–100] / 0.0 [0–66] / 20.5 | 100.0 [34–100] / 0.0 [0–66] / 20.5 |");
   CHECK(table_line(tb, "| augmented | plan.loco") == "| augmented | plan.loco | — | 100.0 [21–100] / 0.0 [0–79] / 20.0 |");
+  // Paired with lidar (the first sensor) on the same trials: augmented loses trial 1.
+  const auto paired = md.find("## Paired with lidar");
+  REQUIRE(paired != std::string::npos);
+  const std::string pa = md.substr(paired, md.find("### pair B", paired) - paired), pb = md.substr(md.find("### pair B", paired));
+  CHECK(table_line(pa, "| augmented | plan.richter") == "| augmented | plan.richter | -50.0 (p 1; 2) | -50.0 (p 1; 2) |");
+  CHECK(table_line(pb, "| augmented | plan.loco") == "| augmented | plan.loco | — | +0.0 (p 1; 1) |");
+  CHECK(pa.find("| lidar |") == std::string::npos);
   CHECK_THAT(md, Contains("Trials per entry: 1–2."));
   CHECK_THAT(md, Contains("29 done, 0 failed, 3 missing"));
 }
@@ -343,3 +351,16 @@ TEST_CASE("trajectories are drawn over the lightened ESDF slice of a map file", 
   CHECK(at(0.5, 0.1) == jet.at<cv::Vec3b>(0, 0));
 }
 #endif
+
+TEST_CASE("bar plots: 0/1 metrics get 95 % Wilson intervals, others mean +- 1 std", "[sweep][collect]") {
+  // 8 of 10: Wilson [0.490, 0.943] (hand-computed: centre 0.7167, half-width 0.2266).
+  const Bar r = bar_of({1, 1, 1, 0, 1, 1, 1, 0, 1, 1});
+  CHECK(r.rate);
+  CHECK(r.value == Approx(0.8));
+  CHECK(r.lo == Approx(0.4902).margin(1e-3));
+  CHECK(r.hi == Approx(0.9433).margin(1e-3));
+  const Bar m = bar_of({1.0, 2.0, 3.0});
+  CHECK_FALSE(m.rate);
+  CHECK(m.value == Approx(2.0));
+  CHECK(m.hi - m.lo == Approx(2.0));  // +-1 sample std
+}

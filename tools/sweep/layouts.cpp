@@ -396,6 +396,56 @@ std::string global_table(const Collected& c, const LayoutOptions& o) {
       out << "\n";
     }
   }
+  // Paired with the first sensor (the study's ground truth, e.g. lidar): every sensor of an entry
+  // is judged on the same random trials (common seeds), so its difference to the reference is
+  // measured on trial pairs — the McNemar test on the discordant ones.
+  const auto sensor_axis = std::find_if(c.spec.grid.axes.begin(), c.spec.grid.axes.end(),
+                                        [](const Axis& a) { return normalised(a.key) == "sensor"; });
+  if (sensor_axis != c.spec.grid.axes.end() && sensor_axis->values.size() > 1 && !trials.empty()) {
+    const std::string sensor_key = sensor_axis->key, reference = sensor_axis->values.front();
+    // success by (table, col, row with the sensor replaced, trial index, goal) per sensor
+    std::map<std::string, std::map<std::string, bool>> by_sensor;
+    for (const auto& t : trials) {
+      std::string id = cell_value(c, *t.cell, o.table_key).value_or("(all)") + '\x1f' +
+                       cell_value(c, *t.cell, o.col_key).value_or("(all)") + '\x1f';
+      for (const auto& k : rk)
+        if (k != sensor_key) id += cell_value(c, *t.cell, k).value_or("(all)") + '\x1f';
+      id += std::to_string(t.cell->trial) + '\x1f' + t.goal;
+      by_sensor[cell_value(c, *t.cell, sensor_key).value_or("(all)")][id] = t.success;
+    }
+    out << "\n## Paired with " << reference << "\n\nSuccess of the row minus that of " << reference
+        << " on the same trials, in points (two-sided exact McNemar p; common trials).\n";
+    for (const auto& table : tables) {
+      std::vector<std::string> metrics;
+      for (const auto& col : cols) metrics.push_back(short_key(o.col_key) + " = " + col);
+      out << "\n### " << short_key(o.table_key) << " " << table << "\n\n" << table_head(rk, metrics);
+      for (const Cell* rcell : row_cells) {
+        const std::string sensor = cell_value(c, *rcell, sensor_key).value_or("(all)");
+        if (sensor == reference) continue;
+        out << "|";
+        for (const auto& k : rk) out << " " << cell_value(c, *rcell, k).value_or("(all)") << " |";
+        for (const auto& col : cols) {
+          std::string prefix = table + '\x1f' + col + '\x1f';
+          for (const auto& k : rk)
+            if (k != sensor_key) prefix += cell_value(c, *rcell, k).value_or("(all)") + '\x1f';
+          int n = 0, only_ref = 0, only_row = 0;
+          for (const auto& [id, ok] : by_sensor[sensor]) {
+            if (id.compare(0, prefix.size(), prefix) != 0) continue;
+            const auto ref = by_sensor[reference].find(id);
+            if (ref == by_sensor[reference].end()) continue;
+            ++n;
+            only_ref += ref->second && !ok;
+            only_row += !ref->second && ok;
+          }
+          if (!n) out << " " << kNone << " |";
+          else
+            out << " " << fmt("%+.1f", 100.0 * (only_row - only_ref) / n) << " (p " << fmt("%.2g", mcnemar_exact_p(only_ref, only_row))
+                << "; " << n << ") |";
+        }
+        out << "\n";
+      }
+    }
+  }
   out << "\n";
   if (max_n) out << "Trials per entry: " << (min_n == max_n ? std::to_string(min_n) : std::to_string(min_n) + "–" + std::to_string(max_n)) << ".";
   else out << "No trials yet.";

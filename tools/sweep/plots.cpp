@@ -7,6 +7,8 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
+#include "statistics.hpp"
+
 namespace augplan::sweep {
 
 namespace {
@@ -99,36 +101,59 @@ double quantile(const std::vector<double>& sorted, double q) {
 
 }  // namespace
 
+Bar bar_of(const std::vector<double>& v) {
+  Bar b;
+  b.n = v.size();
+  b.rate = std::all_of(v.begin(), v.end(), [](double x) { return x == 0.0 || x == 1.0; });
+  if (b.rate) {
+    const int k = static_cast<int>(std::count(v.begin(), v.end(), 1.0));
+    const Interval w = wilson_interval(k, static_cast<int>(v.size()));
+    b.value = static_cast<double>(k) / static_cast<double>(v.size());
+    b.lo = w.lo;
+    b.hi = w.hi;
+  } else {
+    const Stats s = stats_of(v);
+    b.value = s.mean;
+    b.lo = s.n > 1 ? s.mean - s.std : s.mean;
+    b.hi = s.n > 1 ? s.mean + s.std : s.mean;
+  }
+  return b;
+}
+
 bool plot_bars(const Collected& c, const std::string& metric, const std::filesystem::path& png) {
   const std::vector<Group> groups = group_rows(c);
   double lo = 0, hi = 0;
-  bool any = false;
+  bool any = false, all_rates = true;
   for (const auto& g : groups) {
     const auto it = g.samples.find(metric);
     if (it == g.samples.end() || it->second.empty()) continue;
-    const Stats s = stats_of(it->second);
-    lo = std::min(lo, s.mean - s.std);
-    hi = std::max(hi, s.mean + s.std);
+    const Bar b = bar_of(it->second);
+    lo = std::min(lo, b.lo);
+    hi = std::max(hi, b.hi);
+    all_rates = all_rates && b.rate;
     any = true;
   }
   if (!any) return false;
-  Frame f = make_frame(c, groups, lo, hi, "mean " + metric + " per group (error bars: +-1 std)", metric);
+  Frame f = make_frame(c, groups, lo, hi,
+                       all_rates ? metric + " rate per group (error bars: 95 % Wilson score interval)"
+                                 : "mean " + metric + " per group (error bars: +-1 std; 0/1 metrics: 95 % Wilson)",
+                       metric);
   for (std::size_t g = 0; g < groups.size(); ++g) {
     const auto it = groups[g].samples.find(metric);
     if (it == groups[g].samples.end() || it->second.empty()) {
       text(f.img, "n/a", {f.x_center(g), f.y_px(0) - 4}, 0.4, true);
       continue;
     }
-    const Stats s = stats_of(it->second);
+    const Bar b = bar_of(it->second);
     const int x = f.x_center(g), half = f.slot * 3 / 10;
-    cv::rectangle(f.img, {x - half, f.y_px(std::max(0.0, s.mean))}, {x + half, f.y_px(std::min(0.0, s.mean))}, kBar,
+    cv::rectangle(f.img, {x - half, f.y_px(std::max(0.0, b.value))}, {x + half, f.y_px(std::min(0.0, b.value))}, kBar,
                   cv::FILLED);
-    if (s.n > 1) {
-      cv::line(f.img, {x, f.y_px(s.mean - s.std)}, {x, f.y_px(s.mean + s.std)}, kBlack, 1);
-      for (double y : {s.mean - s.std, s.mean + s.std}) cv::line(f.img, {x - 6, f.y_px(y)}, {x + 6, f.y_px(y)}, kBlack, 1);
+    if (b.hi > b.lo) {
+      cv::line(f.img, {x, f.y_px(b.lo)}, {x, f.y_px(b.hi)}, kBlack, 1);
+      for (double y : {b.lo, b.hi}) cv::line(f.img, {x - 6, f.y_px(y)}, {x + 6, f.y_px(y)}, kBlack, 1);
     }
-    text(f.img, fmt(s.mean) + " (n=" + std::to_string(s.n) + ")", {x, f.y_px(std::max(s.mean, s.mean + s.std)) - 6},
-         0.35, true);
+    text(f.img, fmt(b.value) + " (n=" + std::to_string(b.n) + ")", {x, f.y_px(std::max(b.value, b.hi)) - 6}, 0.35,
+         true);
   }
   write_png(f.img, png);
   return true;
