@@ -285,6 +285,12 @@ RunResult run_graph(const Graph& graph, const RunOptions& options) {
       ++tick;
       break;
     }
+    if (options.interrupt && options.interrupt->load() != 0) {
+      result.interrupted = options.interrupt->load();
+      result.stop_reason = "interrupted by signal " + std::to_string(result.interrupted);
+      ++tick;
+      break;
+    }
     // Stages fed only by latched or back-edge inputs (a vehicle, an evaluator) run every tick
     // but do not keep the run alive; the input-less sources and the stages whose spec says
     // drives_run (a mission waiting for its vehicle) do.
@@ -398,7 +404,7 @@ std::string metrics_json(const Graph& graph, const RunResult& r) {
   j["augplan_version"] = kFrameworkVersion;
   j["pipeline"] = graph.file.filename().string();
   j["seed"] = graph.seed;
-  j["status"] = r.ok ? "ok" : "failed";
+  j["status"] = r.interrupted ? "interrupted" : r.ok ? "ok" : "failed";
   if (!r.ok) j["error"] = r.error;
   j["ticks"] = r.ticks;
   j["sim_time"] = r.sim_time;

@@ -1,8 +1,12 @@
 // The augplan command line, run as a separate process.
+#include <signal.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <catch2/catch.hpp>
+#include <chrono>
 #include <cstdio>
+#include <thread>
 
 #include "augplan_test_support.hpp"
 
@@ -125,4 +129,41 @@ TEST_CASE("plugins, inspect, graph, config and help", "[cli]") {
     CHECK_THAT(r.out, Catch::Contains("--plugin-path"));
   }
   CHECK(augplan_cli("--version").out.find("augplan 0.1.0") != std::string::npos);
+}
+
+TEST_CASE("SIGTERM / SIGINT during augplan run keep the results: metrics.json says interrupted", "[cli]") {
+  const fs::path d = test::temp_dir("cli_interrupt");
+  // A source that never ends (about 1 us per tick), as the sweep tests' slow pipeline.
+  const fs::path p = test::write_file(d / "p.yaml", R"(
+clock: {dt: 0.001, max_ticks: 1000000000000}
+seed: 1
+stages:
+  counter: {type: test.counter, params: {count: 0}}
+  m: {type: test.to_metrics, inputs: {in: counter.value}, rate: 10}
+)");
+  for (int sig : {SIGTERM, SIGINT}) {
+    const fs::path out = d / ("out" + std::to_string(sig));
+    const pid_t pid = fork();
+    REQUIRE(pid >= 0);
+    if (pid == 0) {
+      freopen("/dev/null", "w", stdout);
+      freopen("/dev/null", "w", stderr);
+      execl(AUGPLAN_BINARY_DIR "/bin/augplan", "augplan", "run", p.c_str(), "--output-dir", out.c_str(), "--timing",
+            (out / "timing.json").c_str(), "--ticks", "50000000", "--plugin-path", AUGPLAN_BINARY_DIR "/test_plugins/good",
+            static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(700));  // plugins loaded, ticking
+    kill(pid, sig);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    REQUIRE(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == 128 + sig);  // 143 / 130
+    const std::string m = test::read_file(out / "metrics.json");
+    CHECK_THAT(m, Catch::Contains("\"status\": \"interrupted\""));
+    CHECK_THAT(m, Catch::Contains("\"stop_reason\": \"interrupted by signal " + std::to_string(sig) + "\""));
+    CHECK_THAT(m, Catch::Contains("\"stage\": \"m\""));  // the records of the ticks that ran
+    CHECK(m.find("\"ticks\": 0,") == std::string::npos);
+    CHECK(fs::exists(out / "timing.json"));
+  }
 }

@@ -2,6 +2,9 @@
 
 #include <spdlog/spdlog.h>
 
+#include <signal.h>
+#include <unistd.h>
+
 #include <iomanip>
 #include <iostream>
 
@@ -55,7 +58,21 @@ bool load_graph(const CommonOptions& common, const PipelineOptions& pipe, Plugin
   }
 }
 
+std::atomic<int> g_interrupt{0};
+
+extern "C" void on_interrupt(int sig) {
+  if (g_interrupt.exchange(sig) != 0) ::_exit(128 + sig);  // the second signal: now
+}
+
 }  // namespace
+
+const std::atomic<int>& install_interrupt_handlers() {
+  struct sigaction sa {};
+  sa.sa_handler = on_interrupt;
+  sigemptyset(&sa.sa_mask);
+  for (int sig : {SIGINT, SIGTERM}) ::sigaction(sig, &sa, nullptr);
+  return g_interrupt;
+}
 
 int cmd_run(const CommonOptions& common, const PipelineOptions& pipe, const RunCliOptions& opts) {
   PluginRegistry registry;
@@ -65,6 +82,7 @@ int cmd_run(const CommonOptions& common, const PipelineOptions& pipe, const RunC
   RunOptions run_opts;
   run_opts.threads = opts.threads;
   if (opts.max_ticks) run_opts.max_ticks = *opts.max_ticks;
+  run_opts.interrupt = &install_interrupt_handlers();
   RunResult result;
   try {
     result = run_graph(graph, run_opts);
@@ -85,6 +103,11 @@ int cmd_run(const CommonOptions& common, const PipelineOptions& pipe, const RunC
               << std::fixed << std::setprecision(2) << result.wall_s << " s: "
               << (result.ok ? result.stop_reason : "FAILED") << "\n"
               << format_timing_table(result) << "metrics: " << metrics.string() << "\n";
+  }
+  if (result.interrupted) {
+    std::cerr << "interrupted by signal " << result.interrupted << " after " << result.ticks
+              << " ticks; results so far: " << metrics.string() << "\n";
+    return 128 + result.interrupted;
   }
   if (!result.ok) {
     std::cerr << "error: " << result.error << "\n";

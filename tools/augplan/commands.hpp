@@ -2,6 +2,7 @@
 // 3 plugin could not be loaded, 4 unknown stage type.
 #pragma once
 
+#include <atomic>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -38,6 +39,10 @@ struct RunCliOptions {
 };
 
 int cmd_run(const CommonOptions&, const PipelineOptions&, const RunCliOptions&);
+/// SIGINT/SIGTERM handlers for runs: the first signal is stored (the run ends after its current
+/// tick and writes its results), a second one exits at once with 128 + signal.
+const std::atomic<int>& install_interrupt_handlers();
+
 /// `run --episodes N`: N trials in this process (tools/augplan/episodes.cpp).
 int cmd_run_episodes(const CommonOptions&, const PipelineOptions&, const RunCliOptions&);
 /// `metrics` (metrics_json) with "episode": k after "seed".

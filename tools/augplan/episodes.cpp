@@ -76,11 +76,14 @@ int cmd_run_episodes(const CommonOptions& common, const PipelineOptions& pipe, c
   RunOptions run_opts;
   run_opts.threads = opts.threads;
   if (opts.max_ticks) run_opts.max_ticks = *opts.max_ticks;
+  const std::atomic<int>& interrupt = install_interrupt_handlers();
+  run_opts.interrupt = &interrupt;
 
   int failed = 0;
   std::vector<double> overhead_ms;
   const auto all0 = std::chrono::steady_clock::now();
-  for (long long k = 0; k < opts.episodes; ++k) {
+  long long k = 0;
+  for (; k < opts.episodes && interrupt.load() == 0; ++k) {
     const auto t0 = std::chrono::steady_clock::now();
     const long long seed = base + k;
     const fs::path dir = fs::absolute(pipe.output_dir) / episode_dir_name(k);
@@ -128,6 +131,11 @@ int cmd_run_episodes(const CommonOptions& common, const PipelineOptions& pipe, c
     }
   }
   const double total = seconds_since(all0);
+  if (const int sig = interrupt.load()) {
+    std::cerr << "interrupted by signal " << sig << " in " << episode_dir_name(k - 1) << " (its results so far are "
+              << "written); episodes " << k << ".." << opts.episodes - 1 << " did not run\n";
+    return 128 + sig;
+  }
   if (!opts.quiet) {
     std::vector<double> sorted = overhead_ms;
     std::sort(sorted.begin(), sorted.end());

@@ -14,6 +14,7 @@
 //    inputs run every tick but do not keep the run alive).
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -28,6 +29,9 @@ namespace augplan {
 struct RunOptions {
   int threads = 1;                      // >1: run independent stages of a level in parallel
   std::optional<std::int64_t> max_ticks;  // overrides clock.max_ticks when smaller
+  /// When set and non-zero (e.g. by a SIGINT/SIGTERM handler storing the signal number), the run
+  /// ends after the current tick: finish() runs for every stage and the result is `interrupted`.
+  const std::atomic<int>* interrupt = nullptr;
 };
 
 struct StageTiming {
@@ -47,6 +51,7 @@ struct MetricsRecord {
 
 struct RunResult {
   bool ok = true;
+  int interrupted = 0;  // the signal (RunOptions::interrupt) that ended the run early; 0 = none
   std::string error;  // set when !ok: which stage failed, at which tick, and why
   std::int64_t ticks = 0;
   double sim_time = 0.0;
