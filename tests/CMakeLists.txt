@@ -38,3 +38,7 @@ foreach(_dir IN LISTS _test_dirs)
     add_subdirectory(${_dir})
   endif()
 endforeach()
+
+# Every Catch2 test case must reach ctest under its own name (see the script).
+add_test(NAME test_case_names COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/support/check_test_names.sh ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(test_case_names PROPERTIES LABELS core)

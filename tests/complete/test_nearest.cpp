@@ -41,7 +41,7 @@ TEST_CASE("nearest: the distance equals the brute-force nearest valid pixel", "[
   }
 }
 
-TEST_CASE("nearest: all-invalid input gives all-invalid output; one pixel fills everything", "[complete][nearest]") {
+TEST_CASE("nearest: all-invalid input gives all-invalid output, one pixel fills everything", "[complete][nearest]") {
   Image<float> sparse(20, 10);
   NearestFillResult r = nearest_fill(sparse);
   CHECK(r.valid == 0);

@@ -103,7 +103,7 @@ TEST_CASE("network: a prior-copy model reproduces the nearest fill, Laplace scal
   }
 }
 
-TEST_CASE("network: residual output adds to the prior; colour channels are normalised as the card says", "[complete][network]") {
+TEST_CASE("network: residual output adds to the prior, colour channels are normalised as the card says", "[complete][network]") {
   const test::Frame f = small_frame(32, 32);
   const Image<float> nn = nearest_fill(f.depth).depth;
   {

@@ -52,7 +52,7 @@ std::string check7(const fs::path& dir, std::map<std::string, ParamValue> extra 
 
 }  // namespace
 
-TEST_CASE("7-Scenes: CRLF pose files parse; valid folders pass validation", "[datasets][errors]") {
+TEST_CASE("7-Scenes: CRLF pose files parse, valid folders pass validation", "[datasets][errors]") {
   TempDir tmp("err_ok");
   make_seven_scenes(tmp.path(), 3);
   CHECK(check7(tmp.path()) == "");

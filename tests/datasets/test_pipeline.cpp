@@ -176,7 +176,7 @@ stages:
   std::printf("dataset.7scenes with resize to 256x192: %.2f ms/frame\n", mean_ms(r, "src"));
 }
 
-TEST_CASE("pipeline: validation errors name the stage and key; run-time errors fail or skip", "[datasets][pipeline]") {
+TEST_CASE("pipeline: validation errors name the stage and key, run-time errors fail or skip", "[datasets][pipeline]") {
   PluginRegistry reg;
   registry_with_plugins(reg);
   TempDir tmp("pipe_err");

@@ -61,7 +61,7 @@ TEST_CASE("straight trajectory: length, time, straight-line ratio", "[eval_plann
   CHECK(r.success());
 }
 
-TEST_CASE("a trajectory through the wall is a world collision; through the door it is not", "[eval_planning]") {
+TEST_CASE("a trajectory through the wall is a world collision, through the door it is not", "[eval_planning]") {
   const BoxRoomWorld world;
   PlanningEvalOptions o;
   o.collision_radius = 0.3;

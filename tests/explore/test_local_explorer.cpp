@@ -57,7 +57,7 @@ TEST_CASE("explorer plans a collision-free loco trajectory toward the best candi
   CHECK(ex.current() == r.trajectory);
 }
 
-TEST_CASE("explorer goes straight for a known free goal within the horizon; reached stops planning", "[explore]") {
+TEST_CASE("explorer goes straight for a known free goal within the horizon, reached stops planning", "[explore]") {
   const AnalyticMap map = open_side_room();
   ExplorerOptions o;
   o.selection.w_gain = 10.0;

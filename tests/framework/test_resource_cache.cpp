@@ -38,7 +38,7 @@ TEST_CASE("shared resources are built once per key and handed to every caller", 
   CHECK(*a == 7);  // handles given out stay valid
 }
 
-TEST_CASE("exclusive resources go back to the pool and are reused; concurrent users get their own", "[core][resources]") {
+TEST_CASE("exclusive resources go back to the pool and are reused, concurrent users get their own", "[core][resources]") {
   ResourceCache cache;
   std::atomic<int> made{0};
   auto make = [&] { ++made; return std::make_shared<std::vector<int>>(); };

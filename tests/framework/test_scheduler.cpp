@@ -62,7 +62,7 @@ stages:
   for (std::size_t k = 0; k < x.size(); ++k) REQUIRE(x[k] == Approx(2.0 - std::pow(0.5, k)).epsilon(1e-12));
 }
 
-TEST_CASE("serial and parallel runs give byte-identical metrics; the seed matters", "[scheduler][determinism]") {
+TEST_CASE("serial and parallel runs give byte-identical metrics, the seed matters", "[scheduler][determinism]") {
   const std::string yaml = R"(
 seed: 42
 stages:
@@ -119,7 +119,7 @@ stages:
   CHECK(values_of(r, "out", "value") == std::vector<double>{100, 101, 102, 103, 104, 105});
 }
 
-TEST_CASE("request_stop ends the run after the tick; --ticks limits it", "[scheduler]") {
+TEST_CASE("request_stop ends the run after the tick, --ticks limits it", "[scheduler]") {
   const Graph g = test::build_text(R"(
 stages:
   counter: {type: test.counter, params: {count: 0}}
@@ -196,7 +196,7 @@ stages:
   CHECK(timing_json(r).find("\"calls\": 20") != std::string::npos);
 }
 
-TEST_CASE("graph order is topological with file order for ties; levels mark parallel stages", "[scheduler]") {
+TEST_CASE("graph order is topological with file order for ties, levels mark parallel stages", "[scheduler]") {
   const Graph g = test::build_text(R"(
 stages:
   m: {type: test.to_metrics, inputs: {in: b.out}}

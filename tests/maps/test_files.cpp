@@ -58,7 +58,7 @@ TEST_CASE("map files round-trip and bad files give clear errors", "[maps][files]
   CHECK_THROWS_WITH(load_map(dir / "missing.apmap"), Contains("cannot open"));
 }
 
-TEST_CASE("mesh vertices lie on the surface; slice PNG shows distances", "[maps][mesh]") {
+TEST_CASE("mesh vertices lie on the surface, slice PNG shows distances", "[maps][mesh]") {
   const auto dir = test::temp_dir("maps_mesh");
   const auto map = sphere_map(0.05);
   const TriangleMesh mesh = extract_mesh(*map);

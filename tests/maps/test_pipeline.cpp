@@ -67,7 +67,7 @@ PluginRegistry& registry() {
 
 }  // namespace
 
-TEST_CASE("map.tsdf in a pipeline emits snapshots and writes map, mesh and slice; map.load reads it", "[maps][pipeline]") {
+TEST_CASE("map.tsdf in a pipeline emits snapshots and writes map, mesh and slice, map.load reads it", "[maps][pipeline]") {
   const auto dir = test::temp_dir("maps_pipeline");
   const auto file = test::write_file(dir / "p.yaml", R"(
 description: map pipeline test

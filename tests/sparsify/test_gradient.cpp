@@ -144,7 +144,7 @@ TEST_CASE("gradient: z_max hard cut, z_min, dilation switch and edge values of p
   CHECK(gradient_sparsify(img, depth, p).kept_fraction == Approx(1.0 - 1.0 / (160 * 120)));
 }
 
-TEST_CASE("gradient: colour at another resolution is resized; bad inputs are refused", "[sparsify][gradient]") {
+TEST_CASE("gradient: colour at another resolution is resized, bad inputs are refused", "[sparsify][gradient]") {
   Image<std::uint8_t> big = test::checker_noise(320, 240, 9);
   Image<float> depth(160, 120, 1, 2.0f);
   const GradientSparsifyResult r = gradient_sparsify(big, depth, GradientSparsifyParams{});

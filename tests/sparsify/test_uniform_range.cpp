@@ -41,7 +41,7 @@ TEST_CASE("uniform: N distinct valid samples, deterministic by seed", "[sparsify
     }
 }
 
-TEST_CASE("uniform: fewer candidates than samples keeps them all; range limits candidates", "[sparsify][uniform]") {
+TEST_CASE("uniform: fewer candidates than samples keeps them all, range limits candidates", "[sparsify][uniform]") {
   Image<float> depth(10, 10);
   depth.at(1, 1) = 1.0f;
   depth.at(2, 2) = 5.0f;

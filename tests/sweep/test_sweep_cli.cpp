@@ -184,7 +184,7 @@ TEST_CASE("a crashing cell is recorded FAILED with its log while the others fini
   CHECK_THAT(st.out, Catch::Contains("4 cells: 2 done, 2 failed"));
 }
 
-TEST_CASE("one worker runs many trials; a crashing trial is FAILED and a fresh worker runs the rest", "[sweep][cli]") {
+TEST_CASE("one worker runs many trials, a crashing trial is FAILED and a fresh worker runs the rest", "[sweep][cli]") {
   const fs::path d = test::temp_dir("sweep_batch") / "s";
   // 12 trials of one grid point; the trials whose last noisy value exceeds 3.3 abort (SIGABRT).
   const std::string args = "sweep " + kTiny + " fail.params.when_above=3.3 fail.params.crash=true --trials 12 --jobs 1 "

@@ -158,7 +158,7 @@ TEST_CASE("plan.richter and plan.loco stages: trajectories, failed paths, report
   CHECK(*loco->value("cost_after") <= *loco->value("cost_before"));
 }
 
-TEST_CASE("plan.loco pushes a straight path out of a sphere; plan.richter reports the collision",
+TEST_CASE("plan.loco pushes a straight path out of a sphere, plan.richter reports the collision",
           "[trajectory][pipeline]") {
   const RunResult r = run_graph(build({"src.params.waypoints=[[0, 0, 1], [2, 0, 1], [4, 0, 1], [6, 0, 1]]",
                                        "src.params.sphere=[3, 0.15, 1, 0.6]", "src.params.fail_second=false",
