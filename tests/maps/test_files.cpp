@@ -56,6 +56,21 @@ TEST_CASE("map files round-trip and bad files give clear errors", "[maps][files]
   test::write_file(dir / "v7.apmap", v2);
   CHECK_THROWS_WITH(load_map(dir / "v7.apmap"), Contains("version 7"));
   CHECK_THROWS_WITH(load_map(dir / "missing.apmap"), Contains("cannot open"));
+  // The structure check of validation says the same without loading the voxels.
+  CHECK_NOTHROW(check_map_file(dir / "m.apmap"));
+  CHECK_THROWS_WITH(check_map_file(dir / "trunc.apmap"), Contains("trunc.apmap: truncated map file (block "));
+  CHECK_THROWS_WITH(check_map_file(dir / "junk.apmap"), Contains("bad magic"));
+  CHECK_THROWS_WITH(check_map_file(dir / "v7.apmap"), Contains("version 7"));
+  CHECK_THROWS_WITH(check_map_file(dir / "missing.apmap"), Contains("cannot open"));
+  CHECK_THROWS_WITH(check_map_file(dir), Contains("is a folder, not a map file"));
+  CHECK_THROWS_WITH(load_map(dir), Contains("is a folder, not a map file"));
+  test::write_file(dir / "tail.apmap", bytes + "xyz");
+  CHECK_THROWS_WITH(check_map_file(dir / "tail.apmap"), Contains("3 unexpected bytes after the last block"));
+  CHECK_THROWS_WITH(load_map(dir / "tail.apmap"), Contains("3 unexpected bytes after the last block"));
+  std::string flags = bytes;
+  flags[48 + 12] = 5;  // the first block's has_tsdf flag
+  test::write_file(dir / "flags.apmap", flags);
+  CHECK_THROWS_WITH(check_map_file(dir / "flags.apmap"), Contains("corrupt block record 0"));
 }
 
 TEST_CASE("mesh vertices lie on the surface, slice PNG shows distances", "[maps][mesh]") {

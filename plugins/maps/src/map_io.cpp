@@ -1,6 +1,10 @@
 // augplan maps — binary map file reader/writer (format in map_io.hpp).
 #include "augplan/maps/map_io.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cstring>
 #include <tuple>
@@ -150,11 +154,73 @@ std::shared_ptr<const MapSnapshot> deserialize_map(const std::string& bytes, con
   return std::make_shared<MapSnapshot>(info, std::move(blocks));
 }
 
-std::shared_ptr<const MapSnapshot> load_map(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
+namespace {
+std::string read_whole_file(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) throw MapFileError(file.string() + ": is a folder, not a map file");
+  std::ifstream in(file, std::ios::binary | std::ios::ate);
   if (!in) throw MapFileError(file.string() + ": cannot open map file");
-  const std::string bytes((std::istreambuf_iterator<char>(in)), {});
-  return deserialize_map(bytes, file.string());
+  const std::streamoff size = in.tellg();
+  std::string bytes(static_cast<std::size_t>(std::max<std::streamoff>(size, 0)), '\0');
+  in.seekg(0);
+  if (!in.read(bytes.data(), static_cast<std::streamsize>(bytes.size())))
+    throw MapFileError(file.string() + ": cannot read map file");
+  return bytes;
+}
+}  // namespace
+
+std::shared_ptr<const MapSnapshot> load_map(const std::filesystem::path& file) {
+  return deserialize_map(read_whole_file(file), file.string());
+}
+
+void check_map_file(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) throw MapFileError(file.string() + ": is a folder, not a map file");
+  const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw MapFileError(file.string() + ": cannot open map file");
+  struct FdCloser {
+    int fd;
+    ~FdCloser() { ::close(fd); }
+  } closer{fd};
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) throw MapFileError(file.string() + ": cannot read map file");
+  const std::uint64_t size = static_cast<std::uint64_t>(st.st_size);
+  // Exactly `n` bytes at `pos` (pread: no stream buffer refilled for 14-byte reads).
+  auto read_at = [&](void* buf, std::size_t n, std::uint64_t pos) {
+    return ::pread(fd, buf, n, static_cast<off_t>(pos)) == static_cast<ssize_t>(n);
+  };
+  // The header, parsed (and its errors worded) as deserialize_map does.
+  constexpr std::size_t kHeader = 8 + 4 + 4 + 8 + 4 + 4 + 4 + 4 + 8;
+  std::string head(static_cast<std::size_t>(std::min<std::uint64_t>(size, kHeader)), '\0');
+  if (!read_at(head.data(), head.size(), 0)) throw MapFileError(file.string() + ": cannot read map file");
+  if (head.size() < kHeader) {
+    (void)deserialize_map(head, file.string());  // throws: truncated header / bad magic
+    throw MapFileError(file.string() + ": truncated map file (header)");
+  }
+  std::uint64_t n = 0;
+  std::memcpy(&n, head.data() + kHeader - 8, 8);
+  {
+    std::string probe = head.substr(0, kHeader - 8);
+    const std::uint64_t zero = 0;
+    probe.append(reinterpret_cast<const char*>(&zero), 8);
+    (void)deserialize_map(probe, file.string());  // magic, version, block size, voxel size
+  }
+  // Block records: 14 bytes of index and flags, then the payload their flags announce.
+  std::uint64_t pos = kHeader;
+  for (std::uint64_t k = 0; k < n; ++k) {
+    unsigned char rec[14];
+    if (size - pos < 14 || !read_at(rec, 14, pos))
+      throw MapFileError(file.string() + ": truncated map file (block " + std::to_string(k) + " of " + std::to_string(n) + ")");
+    const unsigned has_tsdf = rec[12], has_esdf = rec[13];
+    if (has_tsdf > 1 || has_esdf > 1) throw MapFileError(file.string() + ": corrupt block record " + std::to_string(k));
+    const std::uint64_t payload = (has_tsdf ? kTsdfBytes : 0) + (has_esdf ? kEsdfBytes : 0);
+    pos += 14;
+    if (size - pos < payload)
+      throw MapFileError(file.string() + ": truncated map file (block " + std::to_string(k) + " of " + std::to_string(n) + ")");
+    pos += payload;
+  }
+  if (pos != size)
+    throw MapFileError(file.string() + ": " + std::to_string(size - pos) + " unexpected bytes after the last block");
 }
 
 }  // namespace augplan::maps

@@ -245,7 +245,18 @@ StageSpec load_stage_spec() {
   return StageSpec::of<LoadStage>("map.load", "Loads a map file written by map.tsdf (save) and emits it once.")
       .output<MapHandle>("map", "the loaded TSDF + ESDF map")
       .param(ParamSpec::path("file").describe("map file (.apmap)"))
-      .checked_by([](const Params& p, PortTypes&) { (void)cached_map(p); });
+      .checked_by([](const Params& p, PortTypes&) {
+        // The structure only (maps are large), once per file version and process: a sweep
+        // validates every grid point.
+        try {
+          (void)ResourceCache::process().shared<bool>("map.load.check", resource_key(p), [&] {
+            check_map_file(p.str("file"));
+            return std::make_shared<const bool>(true);
+          });
+        } catch (const MapFileError& e) {
+          throw ParamError("file", e.what());
+        }
+      });
 }
 
 }  // namespace augplan::maps

@@ -18,7 +18,7 @@ class IndoorWorld final : public Stage {
     // Built once per process and parameters (the episodes of `augplan run --episodes` share it;
     // the world depends on its own `seed` parameter, never on the run's seed).
     world_ = ResourceCache::process().shared<SimWorld>("sim.indoor_world", resource_key(ctx.params()), [&] {
-      return std::make_shared<const SimWorld>(world_scene_from(ctx.params()));
+      return std::make_shared<const SimWorld>(Scene(*cached_world_scene(ctx.params())));
     });
     const auto b = world_->bounds();
     ctx.log().info("world '{}': {} objects, bounds [{:.2f} {:.2f} {:.2f}] - [{:.2f} {:.2f} {:.2f}]",
@@ -47,7 +47,7 @@ StageSpec indoor_world_spec() {
       "layout; other seeds re-draw placements, appearances, lights and clutter. With 'generator', the "
       "seed picks the generated world. See docs/worlds.md.");
   spec.output<WorldHandle>("world", "the world (emitted once, at tick 0)");
-  add_world_params(spec).checked_by([](const Params& p, PortTypes&) { (void)world_scene_from(p); });
+  add_world_params(spec).checked_by([](const Params& p, PortTypes&) { (void)cached_world_scene(p); });
   return spec;
 }
 

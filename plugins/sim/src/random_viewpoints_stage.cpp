@@ -124,7 +124,7 @@ StageSpec random_viewpoints_spec() {
       .param(ParamSpec::integer("max_attempts", 20000).at_least(1).describe("rejection-sampling attempts per pose"))
       .checked_by([](const Params& p, PortTypes&) {
         (void)view_params(p);
-        (void)world_scene_from(p);
+        (void)cached_world_scene(p);
       });
   return spec;
 }

@@ -3,6 +3,7 @@
 
 #include <filesystem>
 
+#include "augplan/resource_cache.hpp"
 #include "augplan/sim/layout.hpp"
 #include "augplan/sim/mesh_io.hpp"
 #include "augplan/sim/world_generator.hpp"
@@ -104,6 +105,11 @@ Scene world_scene_from(const Params& p) {
   } catch (const MeshError& e) {
     throw ParamError(key, e.what());
   }
+}
+
+std::shared_ptr<const Scene> cached_world_scene(const Params& p) {
+  return ResourceCache::process().shared<Scene>("sim.scene", resource_key(p),
+                                                [&] { return std::make_shared<const Scene>(world_scene_from(p)); });
 }
 
 }  // namespace augplan::sim

@@ -2,6 +2,8 @@
 // sim.random_viewpoints): a built-in layout, a layout or mesh file, or a generated world.
 #pragma once
 
+#include <memory>
+
 #include "augplan/sim/scene.hpp"
 #include "augplan/stage.hpp"
 
@@ -15,5 +17,8 @@ StageSpec& add_world_params(StageSpec& spec);
 /// The scene those parameters describe. Precedence: generator, then file, then layout. Errors
 /// are ParamError naming the parameter (a layout's own file:line:column inside the message).
 Scene world_scene_from(const Params& p);
+/// The same, built once per process and parameters (validation of every grid point of a sweep,
+/// every episode): ResourceCache kind "sim.scene".
+std::shared_ptr<const Scene> cached_world_scene(const Params& p);
 
 }  // namespace augplan::sim

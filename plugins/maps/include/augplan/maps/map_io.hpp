@@ -39,6 +39,10 @@ void save_map(const MapSnapshot& map, const std::filesystem::path& file);
 std::string serialize_map(const MapSnapshot& map);
 /// Throws MapFileError.
 std::shared_ptr<const MapSnapshot> load_map(const std::filesystem::path& file);
+/// The file's structure without loading it (header, every block record's size, no trailing
+/// bytes): what validation checks before anything runs; voxel values are checked by load_map.
+/// Throws MapFileError naming the file.
+void check_map_file(const std::filesystem::path& file);
 std::shared_ptr<const MapSnapshot> deserialize_map(const std::string& bytes, const std::string& name);
 
 struct TriangleMesh {
