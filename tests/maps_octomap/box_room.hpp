@@ -8,6 +8,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -151,6 +152,24 @@ inline augplan::Image<float> render_depth(const World& w, const augplan::CameraI
         img.at(u, v) = static_cast<float>(h->distance / d_w.norm());  // t along d_c: z-depth
     }
   return img;
+}
+
+/// The analytic room, built once per process.
+inline const World& world() {
+  static const World w;
+  return w;
+}
+
+/// Depth frames of the n-camera test path (camera_pose(k, n), 320 x 240), rendered once per
+/// process and n.
+inline const std::vector<augplan::Image<float>>& path_frames(int n) {
+  static std::map<int, std::vector<augplan::Image<float>>> cache;
+  auto& f = cache[n];
+  if (f.empty()) {
+    const augplan::CameraInfo c = camera_info();
+    for (int k = 0; k < n; ++k) f.push_back(render_depth(world(), c, camera_pose(k, n)));
+  }
+  return f;
 }
 
 /// Dataset helpers (../shared/data/box_room_320x240); empty when absent.

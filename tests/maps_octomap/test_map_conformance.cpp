@@ -26,20 +26,10 @@ constexpr int kFrames = 16;
 constexpr double kRes = 0.10;
 constexpr double kRange = 5.0;
 
-const box_room::World& world() {
-  static const box_room::World w;
-  return w;
-}
+const box_room::World& world() { return box_room::world(); }
 
-const std::vector<Image<float>>& frames() {
-  static const std::vector<Image<float>> f = [] {
-    std::vector<Image<float>> out;
-    const CameraInfo c = box_room::camera_info();
-    for (int k = 0; k < kFrames; ++k) out.push_back(box_room::render_depth(world(), c, box_room::camera_pose(k, kFrames)));
-    return out;
-  }();
-  return f;
-}
+/// Depth frames of the test path (rendered once per process).
+const std::vector<Image<float>>& frames() { return box_room::path_frames(kFrames); }
 
 /// What a backend must offer the suite: integrate a frame, apply the planning spheres around the
 /// robot (the backend's own mechanism), and hand out an immutable snapshot.

@@ -18,21 +18,10 @@ namespace {
 
 constexpr int kFrames = 12;
 
-const box_room::World& world() {
-  static const box_room::World w;
-  return w;
-}
+const box_room::World& world() { return box_room::world(); }
 
 /// Depth frames of the test path (rendered once per process).
-const std::vector<Image<float>>& frames() {
-  static const std::vector<Image<float>> f = [] {
-    std::vector<Image<float>> out;
-    const CameraInfo c = box_room::camera_info();
-    for (int k = 0; k < kFrames; ++k) out.push_back(box_room::render_depth(world(), c, box_room::camera_pose(k, kFrames)));
-    return out;
-  }();
-  return f;
-}
+const std::vector<Image<float>>& frames() { return box_room::path_frames(kFrames); }
 
 void integrate(OctomapMapper& m, int from, int to) {
   const CameraInfo c = box_room::camera_info();

@@ -13,8 +13,9 @@ namespace fs = std::filesystem;
 namespace {
 const fs::path kTiny = AUGPLAN_SOURCE_DIR "/tests/sweep/pipelines/tiny.yaml";
 
-std::string grid_error(const std::vector<std::string>& args, bool multirun = true) {
+std::string grid_error(const std::vector<std::string>& args, bool multirun = true, const fs::path& pipeline = {}) {
   Grid g;
+  g.pipeline = pipeline;
   try {
     add_cli_arguments(g, args, multirun, 2);
   } catch (const GridError& e) {
@@ -165,14 +166,7 @@ std::vector<std::string> axis_values(const std::vector<std::string>& args, const
 
 std::string function_error(const std::vector<std::string>& args, const fs::path& pipeline = kOnline,
                            bool multirun = true) {
-  Grid g;
-  g.pipeline = pipeline;
-  try {
-    add_cli_arguments(g, args, multirun, 2);
-  } catch (const GridError& e) {
-    return e.what();
-  }
-  return "";
+  return grid_error(args, multirun, pipeline);
 }
 }  // namespace
 

@@ -19,6 +19,7 @@
 #include <thread>
 
 #include "augplan/runtime/runner.hpp"
+#include "slurm_backend.hpp"
 
 namespace augplan::sweep {
 namespace fs = std::filesystem;
@@ -42,13 +43,7 @@ std::string format_duration(double s) {
 }
 
 pid_t spawn_cells(const fs::path& exe, const fs::path& dir, const std::vector<int>& batch) {
-  std::string list;
-  for (std::size_t i = 0; i < batch.size();) {  // "3-9,12"
-    std::size_t j = i;
-    while (j + 1 < batch.size() && batch[j + 1] == batch[j] + 1) ++j;
-    list += (list.empty() ? "" : ",") + std::to_string(batch[i]) + (j > i ? "-" + std::to_string(batch[j]) : "");
-    i = j + 1;
-  }
+  const std::string list = array_ranges(batch);  // "3-9,12", as run-cell --cells reads it
   const std::string dir_s = dir.string(), exe_s = exe.string();
   const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
