@@ -6,6 +6,7 @@
 #include <cctype>
 #include <fstream>
 #include <sstream>
+#include <unordered_map>
 
 namespace augplan {
 
@@ -96,34 +97,76 @@ Location at(const YAML::Mark& m, const std::string& file) {
   return {file, m.line + 1, m.column + 1};
 }
 
-ConfigNode convert(const YAML::Node& y, const std::string& file) {
+// Bounds on what one YAML text may expand to. yaml-cpp shares an aliased node instead of copying
+// it, so a 400-byte "billion laughs" text or a self-referencing alias (`&a [*a]`) parses fine and
+// only explodes - or recurses forever - when it is walked. The walk below is the one place every
+// YAML text of the framework (pipelines, includes, overrides, layouts, sweep files) is expanded,
+// so the limits live here (docs/robustness.md, "YAML limits").
+constexpr int kMaxYamlDepth = 64;
+constexpr std::size_t kMaxYamlNodes = 1'000'000;
+constexpr std::size_t kMaxYamlScalarBytes = 64u << 20;
+
+struct ConvertBudget {
+  const std::string& file;
+  std::vector<YAML::Node> path;  // ancestors of the node being converted, for alias cycles
+  std::size_t nodes = 0;
+  std::size_t scalar_bytes = 0;
+};
+
+[[noreturn]] void too_big(const Location& loc, const std::string& what) {
+  throw ConfigError(Diagnostic{loc, "", "", what});
+}
+
+ConfigNode convert(const YAML::Node& y, ConvertBudget& budget) {
+  const std::string& file = budget.file;
   const Location loc = at(y.Mark(), file);
+  if (++budget.nodes > kMaxYamlNodes)
+    too_big(loc, "YAML expands to more than " + std::to_string(kMaxYamlNodes) +
+                     " nodes (aliases are expanded where they are used; an alias bomb?)");
+  if (y.IsSequence() || y.IsMap()) {
+    for (const auto& ancestor : budget.path)
+      if (ancestor.is(y)) too_big(loc, "alias cycle: an alias refers to a node that contains it");
+    if (static_cast<int>(budget.path.size()) >= kMaxYamlDepth)
+      too_big(loc, "YAML nested deeper than " + std::to_string(kMaxYamlDepth) + " levels");
+  }
   switch (y.Type()) {
     case YAML::NodeType::Undefined:
     case YAML::NodeType::Null:
       return ConfigNode::null(loc);
     case YAML::NodeType::Scalar:
+      budget.scalar_bytes += y.Scalar().size();
+      if (budget.scalar_bytes > kMaxYamlScalarBytes)
+        too_big(loc, "YAML expands to more than " + std::to_string(kMaxYamlScalarBytes >> 20) +
+                         " MiB of text (aliases are expanded where they are used; an alias bomb?)");
       // yaml-cpp tags quoted scalars "!" and plain ones "?".
       return ConfigNode::scalar(y.Scalar(), loc, y.Tag() == "!");
     case YAML::NodeType::Sequence: {
       ConfigNode n = ConfigNode::sequence(loc);
-      for (const auto& item : y) n.items().push_back(convert(item, file));
+      budget.path.push_back(y);
+      for (const auto& item : y) n.items().push_back(convert(item, budget));
+      budget.path.pop_back();
       return n;
     }
     case YAML::NodeType::Map: {
       ConfigNode n = ConfigNode::map(loc);
+      budget.path.push_back(y);
+      std::unordered_map<std::string, std::size_t> seen;  // key -> entry; a linear scan is O(n^2)
       for (const auto& kv : y) {
         const Location key_loc = at(kv.first.Mark(), file);
         if (!kv.first.IsScalar())
           throw ConfigError(Diagnostic{key_loc, "", "", "mapping keys must be plain names"});
         const std::string key = kv.first.Scalar();
-        if (const auto* prev = n.find_entry(key))
+        if (const auto it = seen.find(key); it != seen.end()) {
+          const auto* prev = &n.entries()[it->second];
           throw ConfigError(Diagnostic{key_loc, "", key,
                                        "duplicate key (first set at line " +
                                            std::to_string(prev->key_location.line) + ", column " +
                                            std::to_string(prev->key_location.column) + ")"});
-        n.entries().push_back({key, key_loc, convert(kv.second, file)});
+        }
+        seen.emplace(key, n.entries().size());
+        n.entries().push_back({key, key_loc, convert(kv.second, budget)});
       }
+      budget.path.pop_back();
       return n;
     }
   }
@@ -196,7 +239,8 @@ ConfigNode parse_yaml(const std::string& text, const std::string& file) {
   if (const int line = second_document_line(text))
     throw ConfigError(Diagnostic{{file, line, 1}, "", "", "more than one YAML document ('---') in one file"});
   try {
-    return convert(YAML::Load(text), file);
+    ConvertBudget budget{file, {}, 0, 0};
+    return convert(YAML::Load(text), budget);
   } catch (const YAML::Exception& e) {
     throw ConfigError(Diagnostic{at(e.mark, file), "", "", "malformed YAML: " + e.msg});
   }
