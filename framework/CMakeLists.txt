@@ -12,7 +12,8 @@ add_library(augplan SHARED
   src/runner.cpp
   src/thread_pool.cpp
   src/atomic_file.cpp
-  src/resource_cache.cpp)
+  src/resource_cache.cpp
+  src/input_checks.cpp)
 add_library(augplan::augplan ALIAS augplan)
 target_include_directories(augplan PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -103,6 +103,11 @@ std::string fmt(double v) {
 
 void check_range(const ParamSpec& spec, double v, const ConfigNode& n, const std::string& stage,
                  const std::string& key) {
+  // Infinity only where the spec's range names it (range(0, inf)): an unbounded spec means
+  // "any number", and .inf positions or sizes have crashed Embree and hung loops.
+  const bool inf_declared = (v > 0 && spec.max && std::isinf(*spec.max)) || (v < 0 && spec.min && std::isinf(*spec.min));
+  if (std::isinf(v) && !inf_declared)
+    fail(n, stage, key, "expected a finite number, got " + fmt(v));
   if ((spec.min && v < *spec.min) || (spec.max && v > *spec.max)) {
     std::string range = "[" + (spec.min ? fmt(*spec.min) : std::string("-inf")) + ", " +
                         (spec.max ? fmt(*spec.max) : std::string("inf")) + "]";

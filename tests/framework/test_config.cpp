@@ -207,3 +207,35 @@ TEST_CASE("inputs that make yaml-cpp's LoadAll loop forever are handled", "[conf
   CHECK(parse_yaml("# c\n---\na: 1\n...\n# end\n", "f.yaml").find("a") != nullptr);
   CHECK(parse_yaml("a: |\n  ---x\n", "f.yaml").find("a")->text() == "---x\n");
 }
+
+TEST_CASE("YAML limits: alias cycles, alias bombs and deep nesting are located errors", "[config]") {
+  auto message = [](const std::string& text) {
+    try {
+      parse_yaml(text, "mem.yaml");
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  CHECK_THAT(message("vars: {x: &a [*a]}\n"), Catch::Contains("mem.yaml:1:11") && Catch::Contains("alias cycle"));
+  CHECK_THAT(message("x: &a {y: [1, *a]}\n"), Catch::Contains("alias cycle"));
+  // Nine levels of nine aliases: 9^9 = 387 million nodes from 400 bytes.
+  std::string bomb = "a: &a [l, l, l, l, l, l, l, l, l]\n";
+  std::string prev = "a";
+  for (const char* n : {"b", "c", "d", "e", "f", "g", "h", "i"}) {
+    bomb += std::string(n) + ": &" + n + " [";
+    for (int k = 0; k < 9; ++k) bomb += (k ? ", *" : "*") + prev;
+    bomb += "]\n";
+    prev = n;
+  }
+  CHECK_THAT(message(bomb), Catch::Contains("more than 1000000 nodes"));
+  CHECK_THAT(message("x: " + std::string(65, '[') + std::string(65, ']') + "\n"), Catch::Contains("deeper than 64 levels"));
+  // Shared, acyclic aliases within the limits are fine, and so are 63 levels.
+  CHECK(message("a: &a [1, 2]\nb: [*a, *a]\n") == "accepted");
+  CHECK(message("x: " + std::string(63, '[') + std::string(63, ']') + "\n") == "accepted");
+  // 100 000 keys in one mapping: duplicates are found by hash, not by an O(n^2) scan.
+  std::string wide;
+  for (int k = 0; k < 100000; ++k) wide += "k" + std::to_string(k) + ": 1\n";
+  CHECK(message(wide) == "accepted");
+  CHECK_THAT(message(wide + "k17: 2\n"), Catch::Contains("mem.yaml:100001:1") && Catch::Contains("duplicate key (first set at line 18"));
+}
