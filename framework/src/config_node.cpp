@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <fstream>
+#include <mutex>
 #include <sstream>
 #include <unordered_map>
 
@@ -246,17 +247,47 @@ ConfigNode parse_yaml(const std::string& text, const std::string& file) {
   }
 }
 
+namespace {
+
+// Parsed files by (path, size, mtime): a sweep validates thousands of grid points of one pipeline
+// and its includes, and re-parsing the same text dominated that time. Only small files are kept.
+struct ParsedFile {
+  std::uintmax_t size = 0;
+  std::filesystem::file_time_type mtime;
+  ConfigNode node;
+};
+constexpr std::uintmax_t kMaxCachedFileBytes = 1u << 20;
+constexpr std::size_t kMaxCachedFiles = 256;
+std::mutex parsed_mutex;
+std::unordered_map<std::string, ParsedFile> parsed_files;
+
+}  // namespace
+
 ConfigNode load_yaml_file(const std::filesystem::path& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec))
     throw ConfigError(Diagnostic{{path.string(), 0, 0}, "", "", "file not found"});
   if (std::filesystem::is_directory(path, ec))
     throw ConfigError(Diagnostic{{path.string(), 0, 0}, "", "", "is a directory, not a YAML file"});
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  const auto mtime = std::filesystem::last_write_time(path, ec);
+  const std::string key = path.string();
+  if (!ec && size <= kMaxCachedFileBytes) {
+    std::lock_guard<std::mutex> lock(parsed_mutex);
+    const auto it = parsed_files.find(key);
+    if (it != parsed_files.end() && it->second.size == size && it->second.mtime == mtime) return it->second.node;
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(Diagnostic{{path.string(), 0, 0}, "", "", "cannot be read"});
   std::ostringstream s;
   s << in.rdbuf();
-  return parse_yaml(s.str(), path.string());
+  ConfigNode node = parse_yaml(s.str(), path.string());
+  if (!ec && size <= kMaxCachedFileBytes && s.str().size() == size) {
+    std::lock_guard<std::mutex> lock(parsed_mutex);
+    if (parsed_files.size() >= kMaxCachedFiles) parsed_files.clear();
+    parsed_files[key] = ParsedFile{size, mtime, node};
+  }
+  return node;
 }
 
 void merge_into(ConfigNode& base, const ConfigNode& overlay) {

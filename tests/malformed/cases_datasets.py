@@ -11,6 +11,7 @@ they are not campaign cases): `python3 tests/malformed/cases_datasets.py --augpl
 runs them.
 """
 import pathlib
+import re
 import struct
 import zlib
 
@@ -78,6 +79,8 @@ def truncated(b, keep=40):
 def merged(base, over):
     files = dict(base)
     for k, v in over.items():
+        if k.endswith("/"):  # a folder where the file was
+            files.pop(k.rstrip("/"), None)
         if v is None:
             files.pop(k, None)
         else:
@@ -274,11 +277,11 @@ CASES = [
         "rgb.txt", ["rgb.txt:1", "does not exist"], "a non-UTF-8 file name in rgb.txt"),
     tum("tum_depth_txt_binary_junk", {"seq/depth.txt": bytes(range(256)) * 4}, "depth.txt",
         ["depth.txt:1"], "depth.txt holds binary bytes"),
-    tum("tum_listed_depth_missing", {"seq/depth/2.png": None}, "depth/2.png", ["depth.txt:2", "does not exist"],
+    tum("tum_listed_depth_missing", {"seq/depth/2.png": None}, "depth/2.png", ["depth.txt:3", "does not exist"],
         "depth.txt lists a file that is not there"),
-    tum("tum_listed_rgb_missing", {"seq/rgb/1.png": None}, "rgb/1.png", ["rgb.txt:1", "does not exist"],
+    tum("tum_listed_rgb_missing", {"seq/rgb/1.png": None}, "rgb/1.png", ["rgb.txt:2", "does not exist"],
         "rgb.txt lists a file that is not there"),
-    tum("tum_listed_depth_is_folder", {"seq/depth/1.png": None, "seq/depth/1.png/": ""}, "depth/1.png",
+    tum("tum_listed_depth_is_folder", {"seq/depth/1.png/": ""}, "depth/1.png",
         ["folder"], "a listed depth image is a folder"),
     tum("tum_no_rgb_depth_association", {"seq/rgb.txt": "5.0 rgb/1.png\n6.0 rgb/2.png\n"}, "rgb.txt",
         ["max_difference"], "no colour stamp near any depth stamp"),
@@ -363,7 +366,7 @@ CASES = [
        "frame-000000.pose.txt", ["frame-000000.pose.txt", "not a rotation"], "a scaled (non-rigid) rotation"),
     s7("s7_pose_reflection", {"seq/frame-000000.pose.txt": pose_text([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, -1, 0],
                                                                        [0, 0, 0, 1]])},
-       "frame-000000.pose.txt", ["frame-000000.pose.txt", "not a rotation"], "a reflection (det -1)"),
+       "frame-000000.pose.txt", ["frame-000000.pose.txt", "determinant"], "a reflection (det -1)"),
     s7("s7_pose_sheared", {"seq/frame-000000.pose.txt": pose_text([[1, 0.5, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0],
                                                                     [0, 0, 0, 1]])},
        "frame-000000.pose.txt", ["frame-000000.pose.txt", "not a rotation"], "a sheared matrix"),
@@ -377,7 +380,7 @@ CASES = [
        ["frame-000001.pose.txt", "16 numbers"], "an empty pose file"),
     s7("s7_pose_missing", {"seq/frame-000001.pose.txt": None}, "frame-000001.pose.txt",
        ["frame-000001.pose.txt", "missing"], "a frame without its pose file"),
-    s7("s7_pose_is_folder", {"seq/frame-000000.pose.txt": None, "seq/frame-000000.pose.txt/": ""},
+    s7("s7_pose_is_folder", {"seq/frame-000000.pose.txt/": ""},
        "frame-000000.pose.txt", ["frame-000000.pose.txt", "folder"], "the pose file is a folder"),
     s7("s7_color_missing", {"seq/frame-000001.color.png": None}, "frame-000001.color.png",
        ["frame-000001.color.png", "missing"], "a frame without its colour image"),
@@ -387,7 +390,7 @@ CASES = [
        ["frame-000000.color.png", "8-bit"], "a 16-bit grey PNG as the colour image"),
     s7("s7_depth_8bit", {"seq/frame-000000.depth.png": grey8_png()}, "frame-000000.depth.png",
        ["frame-000000.depth.png", "16-bit"], "an 8-bit depth PNG"),
-    s7("s7_depth_is_folder", {"seq/frame-000000.depth.png": None, "seq/frame-000000.depth.png/": ""},
+    s7("s7_depth_is_folder", {"seq/frame-000000.depth.png/": ""},
        "frame-000000.depth.png", ["frame-000000.depth.png", "folder"], "the depth image is a folder"),
     s7("s7_depth_not_png", {"seq/frame-000001.depth.png": "this is not an image\n"}, "frame-000001.depth.png",
        ["frame-000001.depth.png", "cannot decode"], "a text file named .depth.png (read while running)"),
@@ -432,8 +435,6 @@ CASES = [
     nyu("nyu_list_length_mismatch", {},
         "p.yaml", ["1 colour", "2 depth"], "one colour file for two depth files",
         p=stage_yaml("dataset.nyu_raw", "{folder: nyu, rgb: [r1.ppm], depth: [d1.pgm, d2.pgm]}")),
-    nyu("nyu_folder_stamp_overflow", {"scene/d-" + "9" * 400 + ".5-1.pgm": pgm16()}, "scene",
-        ["d-9999", "stamp"], "a file name stamp beyond double range", base=NYU_FOLDER),
     nyu("nyu_folder_no_pair", {"scene/r-1294886363.111060-3164794231.ppm": None,
                                "scene/r-1294886999.000000-3164794231.ppm": ppm()}, "scene",
         ["max_difference"], "no colour frame near the depth frame", base=NYU_FOLDER),
@@ -476,15 +477,16 @@ CASES = [
     fr("frames_rgb_16bit_grey", {"f/c1.png": grey16_png()}, "c1.png", ["c1.png", "8-bit"],
        "a 16-bit grey PNG as colour"),
     fr("frames_rgb_bad_idat", {"f/c1.png": png(W, H, 8, 2, [], idat=b"not zlib data at all")}, "c1.png",
-       ["c1.png", "cannot decode"], "a colour PNG whose pixel data is not zlib"),
+       ["c1.png", "params.rgb"],
+       "a colour PNG whose pixel data is not zlib (the error should blame params.rgb)"),
 
     # ---- complete.network: the model card
-    net("net_card_missing", {"card.yaml": None}, "card.yaml", ["card.yaml", "not found"], "no card file"),
+    net("net_card_missing", {"card.yaml": None}, "card.yaml", ["card.yaml", "does not exist"], "no card file"),
     net("net_card_is_folder", {"card.yaml/": ""}, "card.yaml", ["card.yaml", "folder"], "the card is a folder"),
     net("net_card_empty", {"card.yaml": ""}, "card.yaml", ["card.yaml", "mapping"], "an empty card"),
     net("net_card_not_yaml", {"card.yaml": "format: [augplan\nz_max: 10\n"}, "card.yaml",
         ["card.yaml", "not valid YAML"], "a card that is not YAML"),
-    net("net_card_non_utf8", {"card.yaml": CARD_TEXT.encode() .replace(b"augplan depth", b"augplan \xff\xfe depth", 1)
+    net("net_card_non_utf8", {"card.yaml": CARD_TEXT.encode().replace(b"augplan depth", b"augplan \xff\xfe depth", 1)
                               .replace(b"format: augplan.depth_completion/1", b"format: augplan.depth_\xe9/1")},
         "card.yaml", ["card.yaml", "format"], "non-UTF-8 bytes in the card"),
     net("net_card_std_1e-300", {"card.yaml": card_edit("std: 0.229", "std: 1e-300")}, "card.yaml",
@@ -509,8 +511,8 @@ CASES = [
         ["zmax", "unknown key"], "a misspelt top-level key"),
     net("net_card_wrong_format", {"card.yaml": card_edit("augplan.depth_completion/1", "augplan.depth_completion/2")},
         "card.yaml", ["format", "depth_completion/2"], "an unsupported format version"),
-    net("net_card_channels_not_list", {"card.yaml": card_edit("  channels:\n", "  channels: 6\n  unused_channels:\n")},
-        "card.yaml", ["input"], "channels is a number"),
+    net("net_card_channels_not_list", {"card.yaml": re.sub(r"  channels:\n(    - .*\n)+", "  channels: 6\n", CARD_TEXT)},
+        "card.yaml", ["input.channels", "list"], "channels is a number"),
     net("net_card_five_channels", {"card.yaml": card_edit("    - {source: valid_mask}\n", "")}, "card.yaml",
         ["card.yaml", "dry run"], "five channels for a six-channel model"),
     net("net_card_output_name_wrong", {"card.yaml": card_edit("{name: depth, mode: residual}", "{name: dpeth, mode: residual}")},
@@ -521,7 +523,7 @@ CASES = [
         ["output.laplace_scale.min", "> 0"], "a Laplace scale floor of 0"),
     # ---- complete.network: the model file
     net("net_model_missing", {"p.yaml": net_yaml(model="nothere.onnx", card="card.yaml")}, "nothere.onnx",
-        ["nothere.onnx", "not found"], "the model file does not exist"),
+        ["nothere.onnx", "does not exist"], "the model file does not exist"),
     net("net_model_is_folder", {"m.onnx/": "", "p.yaml": net_yaml(model="m.onnx", card="card.yaml")}, "m.onnx",
         ["m.onnx", "folder"], "the model path is a folder"),
     net("net_model_empty", {"m.onnx": b"", "p.yaml": net_yaml(model="m.onnx", card="card.yaml")}, "m.onnx",

@@ -279,13 +279,21 @@ void resolve_seed(Grid& grid) {
   }
 }
 
-std::vector<Cell> expand(const Grid& grid) {
+long long cell_count(const Grid& grid) {
   if (grid.trials < 1) throw GridError("--trials must be at least 1");
   long long n = grid.trials;
   for (const auto& a : grid.axes) {
     n *= static_cast<long long>(a.values.size());
     if (n > 10'000'000) throw GridError("the sweep has more than 10^7 cells");
   }
+  return n;
+}
+
+std::vector<Cell> expand(const Grid& grid, long long max_cells) {
+  const long long n = cell_count(grid);
+  if (n > max_cells)
+    throw GridError("the sweep has " + std::to_string(n) + " cells, more than the limit of " +
+                    std::to_string(max_cells) + " (--max-cells N raises it)");
   std::vector<Cell> cells;
   cells.reserve(static_cast<std::size_t>(n));
   std::vector<std::size_t> at(grid.axes.size(), 0);

@@ -69,7 +69,15 @@ Grid load_sweep_file(const std::filesystem::path& file);
 /// Throws GridError when `seed` is set by an axis or fixed override (use --seed/--trials).
 void resolve_seed(Grid& grid);
 
-/// All cells in expansion order. Throws GridError when there are none or too many (> 10^7).
-std::vector<Cell> expand(const Grid& grid);
+/// Cells a sweep may have without an explicit --max-cells (a typo in a range() should not
+/// create a million folders or jobs).
+constexpr long long kDefaultMaxCells = 100'000;
+
+/// Number of cells (grid points x trials) without building them; GridError past 10^7.
+long long cell_count(const Grid& grid);
+
+/// All cells in expansion order. Throws GridError when there are none, more than `max_cells`
+/// (saying how to allow them) or more than 10^7.
+std::vector<Cell> expand(const Grid& grid, long long max_cells = kDefaultMaxCells);
 
 }  // namespace augplan::sweep

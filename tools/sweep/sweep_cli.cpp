@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cstring>
 #include <iostream>
 #include <set>
@@ -42,6 +44,8 @@ struct SweepCommands {
   int trials_per_process = 0;  // local: consecutive cells one worker runs; 0 = automatic
   std::vector<std::string> slurm_args;
   bool dry_run = false;
+  bool validate_all = false;
+  long long max_cells = kDefaultMaxCells;
   std::optional<fs::path> status_dir;
   double wait_s = 0;
   double progress_interval_s = 10;
@@ -62,8 +66,61 @@ std::string joined_command(int argc, char** argv) {
   return s;
 }
 
-// Every distinct parameter combination must resolve and validate before anything runs.
-bool validate_cells(const SweepSpec& spec, const std::vector<Cell>& cells, const fs::path& dir) {
+// Grids up to this many points are validated point by point; larger ones one axis value at a
+// time (each value of each axis with the other axes at their first value, plus the last point):
+// a value that is invalid on its own is caught either way, a bad *combination* only point by point.
+constexpr std::size_t kValidateEveryPointUpTo = 2000;
+
+// Value indices of one axis to validate in a large grid: all of them, except on a numeric axis of
+// more than kNumericAxisSamples values (a range()), where a parameter's range check is decided by
+// the extremes: its smallest and largest value and evenly spaced ones between.
+constexpr std::size_t kNumericAxisSamples = 16;
+std::vector<std::size_t> values_to_validate(const Axis& axis) {
+  const std::size_t n = axis.values.size();
+  std::vector<double> numbers;
+  for (const auto& v : axis.values) {
+    char* end = nullptr;
+    const double x = std::strtod(v.c_str(), &end);
+    if (v.empty() || end != v.c_str() + v.size()) break;
+    numbers.push_back(x);
+  }
+  std::vector<std::size_t> all(n);
+  for (std::size_t i = 0; i < n; ++i) all[i] = i;
+  if (numbers.size() != n || n <= kNumericAxisSamples) return all;
+  std::set<std::size_t> picked;
+  picked.insert(static_cast<std::size_t>(std::min_element(numbers.begin(), numbers.end()) - numbers.begin()));
+  picked.insert(static_cast<std::size_t>(std::max_element(numbers.begin(), numbers.end()) - numbers.begin()));
+  for (std::size_t k = 0; k < kNumericAxisSamples - 2; ++k) picked.insert(k * (n - 1) / (kNumericAxisSamples - 3));
+  return {picked.begin(), picked.end()};
+}
+
+// The grid points to validate: indices into `cells` (trial 0 of each point; trials differ only in
+// the seed).
+std::vector<std::size_t> points_to_validate(const Grid& grid, const std::vector<Cell>& cells, bool every_point) {
+  std::vector<std::size_t> points;
+  for (std::size_t i = 0; i < cells.size(); ++i)
+    if (cells[i].trial == 0) points.push_back(i);
+  if (every_point || points.size() <= kValidateEveryPointUpTo) return points;
+  // Cell index of a point from its per-axis value indices (mixed radix, last axis fastest).
+  auto cell_of = [&](const std::vector<std::size_t>& at) {
+    std::size_t p = 0;
+    for (std::size_t a = 0; a < grid.axes.size(); ++a) p = p * grid.axes[a].values.size() + at[a];
+    return p * static_cast<std::size_t>(grid.trials);
+  };
+  std::set<std::size_t> chosen{0, cells.size() - static_cast<std::size_t>(grid.trials)};
+  for (std::size_t a = 0; a < grid.axes.size(); ++a) {
+    std::vector<std::size_t> at(grid.axes.size(), 0);
+    for (const std::size_t v : values_to_validate(grid.axes[a])) {
+      at[a] = v;
+      chosen.insert(cell_of(at));
+    }
+  }
+  return {chosen.begin(), chosen.end()};
+}
+
+// The grid must resolve and validate before anything runs (see kValidateEveryPointUpTo).
+bool validate_cells(const SweepSpec& spec, const std::vector<Cell>& cells, const fs::path& dir, bool every_point,
+                    double progress_interval_s) {
   PluginRegistry registry;
   try {
     registry.load_search_path(PluginRegistry::search_path(spec.run.plugin_paths));
@@ -71,9 +128,21 @@ bool validate_cells(const SweepSpec& spec, const std::vector<Cell>& cells, const
     std::cerr << "error: " << e.what() << "\n";
     return false;
   }
+  const std::vector<std::size_t> points = points_to_validate(spec.grid, cells, every_point);
+  const std::size_t grid_points = cells.size() / static_cast<std::size_t>(spec.grid.trials);
+  if (points.size() < grid_points)
+    std::cerr << "validating " << points.size() << " of the " << grid_points
+              << " grid points: every value of every axis once (grids of more than " << kValidateEveryPointUpTo
+              << " points; --validate-all checks every point)\n";
   int errors = 0;
-  for (const auto& c : cells) {
-    if (c.trial != 0) continue;  // trials differ only in the seed
+  auto last_report = std::chrono::steady_clock::now();
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const Cell& c = cells[points[k]];
+    if (const auto now = std::chrono::steady_clock::now();
+        std::chrono::duration<double>(now - last_report).count() >= progress_interval_s) {
+      std::cerr << "validated " << k << " of " << points.size() << " grid points\n";
+      last_report = now;
+    }
     try {
       BuildOptions opts;
       opts.output_dir = cell_dir(dir, c.index);
@@ -135,7 +204,7 @@ int cmd_sweep(const SweepCommands& o, int argc, char** argv) {
   }
   std::vector<Cell> cells;
   try {
-    cells = expand(grid);
+    cells = expand(grid, o.max_cells);
   } catch (const GridError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
@@ -184,7 +253,7 @@ int cmd_sweep(const SweepCommands& o, int argc, char** argv) {
       return 2;
     }
   }
-  if (!validate_cells(spec, cells, dir)) return 2;
+  if (!validate_cells(spec, cells, dir, o.validate_all, std::min(o.progress_interval_s, 2.0))) return 2;
   try {
     write_sweep(dir, spec, cells);  // same cells: rewriting keeps them, updates timeout/threads
   } catch (const std::exception& e) {
@@ -270,6 +339,10 @@ std::shared_ptr<SweepCommands> add_sweep_commands(CLI::App& app, std::vector<fs:
   s->add_option("--slurm-arg", c->slurm_args,
                 "slurm: extra #SBATCH line, e.g. --slurm-arg=--partition=gpu --slurm-arg=--time=00:30:00")
       ->allow_extra_args(false);
+  s->add_flag("--validate-all", c->validate_all,
+              "validate every grid point (default: every point of grids up to 2000 points, else every axis value once)");
+  s->add_option("--max-cells", c->max_cells, "refuse sweeps of more cells than this (default 100000)")
+      ->check(CLI::PositiveNumber);
   s->add_flag("--dry-run", c->dry_run, "write cells.jsonl (and the sbatch script) without running anything");
   s->add_option("--status", c->status_dir, "report the progress of the sweep in this folder");
   s->add_option("--wait", c->wait_s, "with --status: poll until no cell is left to run, at most this many s");
