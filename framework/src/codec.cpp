@@ -1,9 +1,12 @@
 #include "augplan/codec.hpp"
 
+#include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 #include <type_traits>
 
+#include "augplan/input_checks.hpp"
 #include "augplan/messages.hpp"
 
 namespace augplan {
@@ -42,6 +45,12 @@ class Writer {
   std::string& out_;
 };
 
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
 class Reader {
  public:
   explicit Reader(std::string_view in) : in_(in) {}
@@ -60,25 +69,44 @@ class Reader {
     pos_ += n;
     return s;
   }
+  /// A double that must be finite (NaN or inf in a recorded stamp or coordinate is corruption).
+  double real(const char* field) { return check_finite(pod<double>(), at(field)); }
+  /// An image of `channels` channels (the type fixes it: depth 1, RGB 3, labels 1). The size is
+  /// checked against the bytes left before anything is allocated.
   template <typename T>
-  Image<T> image() {
+  Image<T> image(const char* field, int channels) {
     const auto w = pod<std::int32_t>(), h = pod<std::int32_t>(), c = pod<std::int32_t>();
-    if (w < 0 || h < 0 || c < 1 || c > 64 || static_cast<std::int64_t>(w) * h > (1ll << 28))
-      throw std::runtime_error("corrupt image header in recording");
+    if (w < 0 || h < 0 || w > kMaxImageSide || h > kMaxImageSide)
+      input_error(at(field), "corrupt image header: expected a size in [0, " + std::to_string(kMaxImageSide) +
+                                 "] px, got " + std::to_string(w) + " x " + std::to_string(h));
+    if (c != channels)
+      input_error(at(field), "expected " + std::to_string(channels) + (channels == 1 ? " channel" : " channels") +
+                                 ", got " + std::to_string(c));
+    const std::uint64_t pixels = static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h);
+    constexpr std::uint64_t kMaxPixels = std::uint64_t{kMaxImageSide} * kMaxImageSide;
+    check_count(static_cast<long double>(pixels), kMaxPixels, at(field), sizeof(T) * static_cast<std::uint64_t>(c),
+                in_.size() - pos_);
     Image<T> im(w, h, c);
-    need(im.size() * sizeof(T));
     std::memcpy(im.data(), in_.data() + pos_, im.size() * sizeof(T));
     pos_ += im.size() * sizeof(T);
     return im;
   }
-  Eigen::Isometry3d iso() {
+  Eigen::Isometry3d iso(const char* field) {
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
     for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 4; ++c) T.matrix()(r, c) = pod<double>();
+      for (int c = 0; c < 4; ++c) {
+        const double v = pod<double>();
+        if (!std::isfinite(v))
+          input_error(at(field), "expected a transform of finite numbers, got " + num(v) + " in row " +
+                                     std::to_string(r) + ", column " + std::to_string(c));
+        T.matrix()(r, c) = v;
+      }
     return T;
   }
-  Eigen::Vector3d vec3() {
+  Eigen::Vector3d vec3(const char* field) {
     const double x = pod<double>(), y = pod<double>(), z = pod<double>();
+    if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
+      input_error(at(field), "expected finite coordinates, got (" + num(x) + ", " + num(y) + ", " + num(z) + ")");
     return {x, y, z};
   }
   std::uint64_t count(std::size_t element_size) {
@@ -95,6 +123,8 @@ class Reader {
   void need(std::size_t n) const {
     if (in_.size() - pos_ < n) throw std::runtime_error("truncated message in recording");
   }
+  // No file here: the caller (replay) prefixes the file, record and tick.
+  static InputSource at(const char* field) { return InputSource{"", 0, field}; }
   std::string_view in_;
   std::size_t pos_ = 0;
 };
@@ -214,23 +244,23 @@ void encode_message(const Message& msg, std::string& out) {
 
 std::shared_ptr<const Message> decode_message(std::string_view t, std::string_view bytes) {
   Reader r(bytes);
-  const double stamp = r.pod<double>();
+  const double stamp = r.real("stamp");
   std::shared_ptr<Message> out;
   if (t == RgbImage::kTypeName) {
     auto m = std::make_shared<RgbImage>();
-    m->image = r.image<std::uint8_t>();
+    m->image = r.image<std::uint8_t>("image", 3);
     m->frame_id = r.str();
     out = m;
   } else if (t == DepthImage::kTypeName) {
     auto m = std::make_shared<DepthImage>();
-    m->depth = r.image<float>();
-    if (r.pod<std::uint8_t>()) m->confidence = r.image<float>();
+    m->depth = r.image<float>("depth image", 1);
+    if (r.pod<std::uint8_t>()) m->confidence = r.image<float>("confidence image", 1);
     m->confidence_kind = r.str();
     m->frame_id = r.str();
     out = m;
   } else if (t == LabelImage::kTypeName) {
     auto m = std::make_shared<LabelImage>();
-    m->labels = r.image<std::uint16_t>();
+    m->labels = r.image<std::uint16_t>("label image", 1);
     m->meaning = r.str();
     m->frame_id = r.str();
     out = m;
@@ -238,24 +268,24 @@ std::shared_ptr<const Message> decode_message(std::string_view t, std::string_vi
     auto m = std::make_shared<CameraInfo>();
     m->width = r.pod<std::int32_t>();
     m->height = r.pod<std::int32_t>();
-    m->fx = r.pod<double>();
-    m->fy = r.pod<double>();
-    m->cx = r.pod<double>();
-    m->cy = r.pod<double>();
+    m->fx = r.real("fx");
+    m->fy = r.real("fy");
+    m->cx = r.real("cx");
+    m->cy = r.real("cy");
     m->frame_id = r.str();
     out = m;
   } else if (t == Pose::kTypeName) {
     auto m = std::make_shared<Pose>();
-    m->T_world_body = r.iso();
+    m->T_world_body = r.iso("T_world_body");
     m->frame_id = r.str();
     m->child_frame_id = r.str();
     out = m;
   } else if (t == VehicleState::kTypeName) {
     auto m = std::make_shared<VehicleState>();
-    m->position = r.vec3();
-    m->velocity = r.vec3();
-    m->acceleration = r.vec3();
-    m->yaw = r.pod<double>();
+    m->position = r.vec3("position");
+    m->velocity = r.vec3("velocity");
+    m->acceleration = r.vec3("acceleration");
+    m->yaw = r.real("yaw");
     out = m;
   } else if (t == PointCloud::kTypeName) {
     auto m = std::make_shared<PointCloud>();
@@ -268,15 +298,15 @@ std::shared_ptr<const Message> decode_message(std::string_view t, std::string_vi
     for (auto& c : m->colors) c = r.pod<std::array<std::uint8_t, 3>>();
     m->intensities.resize(r.count(4));
     for (auto& i : m->intensities) i = r.pod<float>();
-    m->T_world_sensor = r.iso();
+    m->T_world_sensor = r.iso("T_world_sensor");
     m->frame_id = r.str();
     out = m;
   } else if (t == Trajectory::kTypeName) {
     auto m = std::make_shared<Trajectory>();
-    m->t_start = r.pod<double>();
+    m->t_start = r.real("t_start");
     m->segments.resize(r.count(16));
     for (auto& s : m->segments) {
-      s.duration = r.pod<double>();
+      s.duration = r.real("segment duration");
       const auto rows = r.pod<std::int32_t>(), cols = r.pod<std::int32_t>();
       if (rows < 0 || cols < 0 || rows > 16 || cols > 64)
         throw std::runtime_error("corrupt trajectory segment in recording");
@@ -291,18 +321,18 @@ std::shared_ptr<const Message> decode_message(std::string_view t, std::string_vi
   } else if (t == Path::kTypeName) {
     auto m = std::make_shared<Path>();
     m->waypoints.resize(r.count(24));
-    for (auto& p : m->waypoints) p = r.vec3();
+    for (auto& p : m->waypoints) p = r.vec3("waypoint");
     m->status = plan_status_from(r.pod<std::uint8_t>());
     m->detail = r.str();
     m->goal_id = r.pod<std::int32_t>();
     out = m;
   } else if (t == Goal::kTypeName) {
     auto m = std::make_shared<Goal>();
-    m->position = r.vec3();
+    m->position = r.vec3("position");
     const bool has_yaw = r.pod<std::uint8_t>() != 0;
-    const double yaw = r.pod<double>();
+    const double yaw = r.real("yaw");
     if (has_yaw) m->yaw = yaw;
-    m->tolerance = r.pod<double>();
+    m->tolerance = r.real("tolerance");
     m->id = r.pod<std::int32_t>();
     out = m;
   } else if (t == Metrics::kTypeName) {

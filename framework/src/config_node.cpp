@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
 #include <fstream>
 #include <mutex>
 #include <sstream>
@@ -106,6 +107,9 @@ Location at(const YAML::Mark& m, const std::string& file) {
 constexpr int kMaxYamlDepth = 64;
 constexpr std::size_t kMaxYamlNodes = 1'000'000;
 constexpr std::size_t kMaxYamlScalarBytes = 64u << 20;
+// One value (or key) longer than this is refused: nothing in a pipeline is that long, and
+// every later check that echoes or compares it would pay for its length.
+constexpr std::size_t kMaxScalarBytes = 1u << 20;
 
 struct ConvertBudget {
   const std::string& file;
@@ -118,7 +122,15 @@ struct ConvertBudget {
   throw ConfigError(Diagnostic{loc, "", "", what});
 }
 
-ConfigNode convert(const YAML::Node& y, ConvertBudget& budget) {
+void check_scalar_size(const std::string& text, const Location& loc, const std::string& key) {
+  if (text.size() > kMaxScalarBytes)
+    throw ConfigError(Diagnostic{loc, "", key.size() > 80 ? key.substr(0, 77) + "..." : key,
+                                 "a value longer than " + std::to_string(kMaxScalarBytes >> 20) +
+                                     " MiB (" + std::to_string(text.size()) + " bytes)"});
+}
+
+// `key`: the mapping key whose value `y` is, if any (names the value in errors).
+ConfigNode convert(const YAML::Node& y, ConvertBudget& budget, const std::string& key = "") {
   const std::string& file = budget.file;
   const Location loc = at(y.Mark(), file);
   if (++budget.nodes > kMaxYamlNodes)
@@ -135,6 +147,7 @@ ConfigNode convert(const YAML::Node& y, ConvertBudget& budget) {
     case YAML::NodeType::Null:
       return ConfigNode::null(loc);
     case YAML::NodeType::Scalar:
+      check_scalar_size(y.Scalar(), loc, key);
       budget.scalar_bytes += y.Scalar().size();
       if (budget.scalar_bytes > kMaxYamlScalarBytes)
         too_big(loc, "YAML expands to more than " + std::to_string(kMaxYamlScalarBytes >> 20) +
@@ -151,21 +164,33 @@ ConfigNode convert(const YAML::Node& y, ConvertBudget& budget) {
     case YAML::NodeType::Map: {
       ConfigNode n = ConfigNode::map(loc);
       budget.path.push_back(y);
-      std::unordered_map<std::string, std::size_t> seen;  // key -> entry; a linear scan is O(n^2)
+      // key -> entry, for duplicate keys: a linear scan is O(n^2) in a big mapping, but a hash
+      // table for each of 100 000 small ones costs more than the scan; so built past 16 keys.
+      constexpr std::size_t kSmallMap = 16;
+      std::unordered_map<std::string, std::size_t> seen;
       for (const auto& kv : y) {
         const Location key_loc = at(kv.first.Mark(), file);
         if (!kv.first.IsScalar())
           throw ConfigError(Diagnostic{key_loc, "", "", "mapping keys must be plain names"});
         const std::string key = kv.first.Scalar();
-        if (const auto it = seen.find(key); it != seen.end()) {
-          const auto* prev = &n.entries()[it->second];
+        check_scalar_size(key, key_loc, "");
+        const ConfigNode::Entry* prev = nullptr;
+        if (n.entries().size() <= kSmallMap) {
+          for (const auto& e : n.entries())
+            if (e.key == key) prev = &e;
+        } else {
+          if (seen.empty())
+            for (std::size_t k = 0; k < n.entries().size(); ++k) seen.emplace(n.entries()[k].key, k);
+          if (const auto it = seen.find(key); it != seen.end()) prev = &n.entries()[it->second];
+        }
+        if (prev) {
           throw ConfigError(Diagnostic{key_loc, "", key,
                                        "duplicate key (first set at line " +
                                            std::to_string(prev->key_location.line) + ", column " +
                                            std::to_string(prev->key_location.column) + ")"});
         }
-        seen.emplace(key, n.entries().size());
-        n.entries().push_back({key, key_loc, convert(kv.second, budget)});
+        if (!seen.empty()) seen.emplace(key, n.entries().size());
+        n.entries().push_back({key, key_loc, convert(kv.second, budget, key)});
       }
       budget.path.pop_back();
       return n;
@@ -234,9 +259,56 @@ int second_document_line(const std::string& text) {
   return 0;
 }
 
+// Length of the well-formed UTF-8 sequence starting at text[i], or 0 (a stray continuation
+// byte, an overlong form, a surrogate, past U+10FFFF or cut off by the end of the text).
+std::size_t utf8_sequence_length(const std::string& text, std::size_t i) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+  const unsigned char c = byte(i);
+  if (c < 0x80) return 1;
+  std::size_t n = 0;
+  if (c >= 0xC2 && c <= 0xDF) n = 2;
+  else if (c >= 0xE0 && c <= 0xEF) n = 3;
+  else if (c >= 0xF0 && c <= 0xF4) n = 4;
+  else return 0;
+  if (i + n > text.size()) return 0;
+  for (std::size_t k = 1; k < n; ++k)
+    if ((byte(i + k) & 0xC0) != 0x80) return 0;
+  const unsigned char d = byte(i + 1);
+  if ((c == 0xE0 && d < 0xA0) || (c == 0xF0 && d < 0x90)) return 0;  // overlong
+  if (c == 0xED && d > 0x9F) return 0;                                // UTF-16 surrogate
+  if (c == 0xF4 && d > 0x8F) return 0;                                // past U+10FFFF
+  return n;
+}
+
+// yaml-cpp takes bytes that are not UTF-8 as they are (or, after a leading FF FE or 00, guesses
+// UTF-16/32 and reads garbage), and stops at or garbles NUL bytes. Both are refused here, before
+// it sees the text, at their line and column (columns count characters).
+void check_encoding(const std::string& text, const std::string& file) {
+  int line = 1, column = 1;
+  for (std::size_t i = 0; i < text.size();) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    const std::size_t n = c == 0 ? 0 : utf8_sequence_length(text, i);
+    if (n == 0) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "0x%02X", c);
+      throw ConfigError(Diagnostic{{file, line, column}, "", "",
+                                   (c == 0 ? std::string("NUL byte") : "invalid UTF-8 byte " + std::string(hex)) +
+                                       " (YAML text must be UTF-8)"});
+    }
+    if (c == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+    i += n;
+  }
+}
+
 }  // namespace
 
 ConfigNode parse_yaml(const std::string& text, const std::string& file) {
+  check_encoding(text, file);
   if (const int line = second_document_line(text))
     throw ConfigError(Diagnostic{{file, line, 1}, "", "", "more than one YAML document ('---') in one file"});
   try {
@@ -249,14 +321,14 @@ ConfigNode parse_yaml(const std::string& text, const std::string& file) {
 
 namespace {
 
-// Parsed files by (path, size, mtime): a sweep validates thousands of grid points of one pipeline
-// and its includes, and re-parsing the same text dominated that time. Only small files are kept.
+// Parsed files by path and text: a sweep validates thousands of grid points of one pipeline and
+// its includes, and re-parsing the same text dominated that time. The text is compared, not a
+// timestamp, so an edited file is always parsed again. Only small files are kept.
 struct ParsedFile {
-  std::uintmax_t size = 0;
-  std::filesystem::file_time_type mtime;
+  std::string text;
   ConfigNode node;
 };
-constexpr std::uintmax_t kMaxCachedFileBytes = 1u << 20;
+constexpr std::size_t kMaxCachedFileBytes = 1u << 20;
 constexpr std::size_t kMaxCachedFiles = 256;
 std::mutex parsed_mutex;
 std::unordered_map<std::string, ParsedFile> parsed_files;
@@ -264,28 +336,46 @@ std::unordered_map<std::string, ParsedFile> parsed_files;
 }  // namespace
 
 ConfigNode load_yaml_file(const std::filesystem::path& path) {
+  namespace fs = std::filesystem;
+  const auto fail = [&](const std::string& why) {
+    throw ConfigError(Diagnostic{{path.string(), 0, 0}, "", "", why});
+  };
   std::error_code ec;
-  if (!std::filesystem::exists(path, ec))
-    throw ConfigError(Diagnostic{{path.string(), 0, 0}, "", "", "file not found"});
-  if (std::filesystem::is_directory(path, ec))
-    throw ConfigError(Diagnostic{{path.string(), 0, 0}, "", "", "is a directory, not a YAML file"});
-  const std::uintmax_t size = std::filesystem::file_size(path, ec);
-  const auto mtime = std::filesystem::last_write_time(path, ec);
-  const std::string key = path.string();
-  if (!ec && size <= kMaxCachedFileBytes) {
-    std::lock_guard<std::mutex> lock(parsed_mutex);
-    const auto it = parsed_files.find(key);
-    if (it != parsed_files.end() && it->second.size == size && it->second.mtime == mtime) return it->second.node;
+  // Only regular files are opened: reading a FIFO nobody writes (or a device) blocks forever.
+  const fs::file_status st = fs::status(path, ec);  // follows symbolic links
+  if (ec || !fs::exists(st)) {
+    if (ec == std::errc::too_many_symbolic_link_levels)
+      fail("symbolic link loop (ELOOP: too many levels of symbolic links)");
+    if (ec && ec != std::errc::no_such_file_or_directory && ec != std::errc::not_a_directory)
+      fail("cannot be read: " + ec.message());
+    std::error_code lec;
+    if (fs::is_symlink(fs::symlink_status(path, lec))) fail("symbolic link to a file that does not exist");
+    fail("file not found");
+  }
+  if (fs::is_directory(st)) fail("is a directory, not a YAML file");
+  if (!fs::is_regular_file(st)) {
+    const fs::file_type t = st.type();
+    fail(t == fs::file_type::fifo     ? "is a named pipe (FIFO), not a regular file"
+         : t == fs::file_type::socket ? "is a socket, not a regular file"
+         : t == fs::file_type::block || t == fs::file_type::character ? "is a device, not a regular file"
+                                                                      : "is not a regular file");
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(Diagnostic{{path.string(), 0, 0}, "", "", "cannot be read"});
   std::ostringstream s;
   s << in.rdbuf();
-  ConfigNode node = parse_yaml(s.str(), path.string());
-  if (!ec && size <= kMaxCachedFileBytes && s.str().size() == size) {
+  std::string text = std::move(s).str();
+  const std::string key = path.string();
+  if (text.size() <= kMaxCachedFileBytes) {
+    std::lock_guard<std::mutex> lock(parsed_mutex);
+    const auto it = parsed_files.find(key);
+    if (it != parsed_files.end() && it->second.text == text) return it->second.node;
+  }
+  ConfigNode node = parse_yaml(text, key);
+  if (text.size() <= kMaxCachedFileBytes) {
     std::lock_guard<std::mutex> lock(parsed_mutex);
     if (parsed_files.size() >= kMaxCachedFiles) parsed_files.clear();
-    parsed_files[key] = ParsedFile{size, mtime, node};
+    parsed_files[key] = ParsedFile{std::move(text), node};
   }
   return node;
 }

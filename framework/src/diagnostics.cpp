@@ -11,11 +11,39 @@ std::string Location::str() const {
   return s;
 }
 
+namespace {
+
+// Any value a message echoes in full (a stage's own message may quote a 1 MiB parameter): words
+// longer than this are cut to kShownChars characters and "...". Paths stay whole.
+constexpr std::size_t kLongWord = 256;
+constexpr std::size_t kShownChars = 80;
+
+std::string cut(const std::string& word) {
+  std::size_t n = kShownChars - 3;
+  while (n > 0 && (static_cast<unsigned char>(word[n]) & 0xC0) == 0x80) --n;  // not inside UTF-8
+  return word.substr(0, n) + "...";
+}
+
+std::string shorten_long_words(const std::string& text) {
+  std::string out;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const std::size_t space = text.find_first_of(" \n", i);
+    const std::size_t end = space == std::string::npos ? text.size() : space;
+    out += end - i > kLongWord ? cut(text.substr(i, end - i)) : text.substr(i, end - i);
+    if (end < text.size()) out += text[end];
+    i = end + 1;
+  }
+  return out;
+}
+
+}  // namespace
+
 std::string Diagnostic::str() const {
   std::string s = where.str() + ": ";
   if (!stage.empty()) s += "stage '" + stage + "': ";
   if (!key.empty()) s += "key '" + key + "': ";
-  return s + message;
+  return shorten_long_words(s + message);
 }
 
 namespace {
@@ -47,10 +75,16 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
 ConfigError::ConfigError(std::vector<Diagnostic> diagnostics)
     : std::runtime_error(join(diagnostics)), diagnostics_(std::move(diagnostics)) {}
 
+// Edit distance costs |word| x |candidate|: a 5 MB value took seconds per candidate. Names
+// longer than this are no typo of a known name.
+constexpr std::size_t kMaxSuggestedWord = 64;
+
 std::string closest_match(const std::string& word, const std::vector<std::string>& candidates) {
+  if (word.size() > kMaxSuggestedWord) return {};
   std::string best;
   std::size_t best_d = std::string::npos;
   for (const auto& c : candidates) {
+    if (c.size() > kMaxSuggestedWord) continue;
     const std::size_t d = edit_distance(word, c);
     if (d < best_d) {
       best_d = d;

@@ -7,6 +7,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <queue>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -26,6 +27,8 @@ namespace {
 
 const std::vector<std::string> kStageKeys = {"type", "params", "inputs", "rate"};
 const std::vector<std::string> kClockKeys = {"dt", "duration", "max_ticks"};
+// duration / dt beyond this is a typo (dt: 1e-300), and past 2^63 it cannot even be counted.
+constexpr double kMaxClockTicks = 1e9;
 
 struct Errors {
   std::vector<Diagnostic> list;
@@ -38,8 +41,16 @@ struct Errors {
   }
 };
 
+// A value echoed in a message: at most 80 characters (not cut inside a UTF-8 sequence).
+std::string shown(const std::string& text) {
+  if (text.size() <= 80) return text;
+  std::size_t n = 77;
+  while (n > 0 && (static_cast<unsigned char>(text[n]) & 0xC0) == 0x80) --n;
+  return text.substr(0, n) + "...";
+}
+
 std::string describe(const ConfigNode& n) {
-  if (n.is_scalar()) return (n.quoted() ? "the string \"" : "'") + n.text() + (n.quoted() ? "\"" : "'");
+  if (n.is_scalar()) return (n.quoted() ? "the string \"" : "'") + shown(n.text()) + (n.quoted() ? "\"" : "'");
   return n.kind_name();
 }
 
@@ -122,7 +133,7 @@ void check_choice(const ParamSpec& spec, const std::string& v, const ConfigNode&
   if (std::find(spec.choices.begin(), spec.choices.end(), v) != spec.choices.end()) return;
   std::string list;
   for (const auto& c : spec.choices) list += (list.empty() ? "" : ", ") + c;
-  fail(n, stage, key, "'" + v + "' is not one of: " + list + did_you_mean(v, spec.choices));
+  fail(n, stage, key, "'" + shown(v) + "' is not one of: " + list + did_you_mean(v, spec.choices));
 }
 
 const ConfigNode& as_sequence(const ConfigNode& n, const ParamSpec& spec, const std::string& stage,
@@ -281,6 +292,11 @@ ClockConfig parse_clock(const ConfigNode* n, Errors& errors) {
       const double d = as_double(*v, "", "clock.duration");
       if (!(d > 0.0) || !std::isfinite(d)) fail(*v, "", "clock.duration", "must be a positive number of seconds");
       c.duration = d;
+      const double ticks = d / c.dt;
+      if (!(ticks <= kMaxClockTicks))  // also inf (1e300 / 1e-300)
+        fail(*v, "", "clock.duration",
+             "duration " + fmt(d) + " s at dt " + fmt(c.dt) + " s is " + fmt(ticks) + " ticks; at most " +
+                 fmt(kMaxClockTicks) + " ticks (raise clock.dt or shorten clock.duration)");
     }
     if (const ConfigNode* v = n->find("max_ticks")) {
       c.max_ticks = as_int(*v, "", "clock.max_ticks");
@@ -389,7 +405,7 @@ Graph build_graph(const ConfigNode& root, const fs::path& file, const PluginRegi
     p.spec = registry.find(type->text());
     if (!p.spec) {
       errors.add(type->location(), e.key, "type",
-                 "unknown stage type '" + type->text() + "'" + did_you_mean(type->text(), all_types) +
+                 "unknown stage type '" + shown(type->text()) + "'" + did_you_mean(type->text(), all_types) +
                      "; 'augplan plugins' lists the known types");
     }
     if (const ConfigNode* r = e.value.find("rate")) {
@@ -442,7 +458,7 @@ Graph build_graph(const ConfigNode& root, const fs::path& file, const PluginRegi
           in.text = raw;
           if (!parse_reference(raw, in.source_stage, in.source_port, in.back_edge)) {
             errors.add(v.location(), e.key, "inputs." + ie.key,
-                       "expected 'stage.port' (append '~' for a back edge), got '" + raw + "'");
+                       "expected 'stage.port' (append '~' for a back edge), got '" + shown(raw) + "'");
             continue;
           }
           p.inputs.push_back(in);
@@ -507,19 +523,20 @@ Graph build_graph(const ConfigNode& root, const fs::path& file, const PluginRegi
   // ---- topological order (Kahn; ties in file order), cycles
   std::vector<int> order;
   {
+    // Always the ready stage that comes first in the file: a min-heap of indices gives the
+    // order a scan for the lowest ready index gives, in O(n log n) instead of O(n^2).
     std::vector<int> deg = indeg;
     std::vector<bool> done(n, false);
-    for (int round = 0; round < n; ++round) {
-      int pick = -1;
-      for (int i = 0; i < n; ++i)
-        if (!done[i] && deg[i] == 0) {
-          pick = i;
-          break;
-        }
-      if (pick < 0) break;
+    std::priority_queue<int, std::vector<int>, std::greater<int>> ready;
+    for (int i = 0; i < n; ++i)
+      if (deg[i] == 0) ready.push(i);
+    while (!ready.empty()) {
+      const int pick = ready.top();
+      ready.pop();
       done[pick] = true;
       order.push_back(pick);
-      for (int v : succ[pick]) --deg[v];
+      for (int v : succ[pick])
+        if (--deg[v] == 0) ready.push(v);
     }
     if (static_cast<int>(order.size()) < n) {
       std::vector<bool> remaining(n);

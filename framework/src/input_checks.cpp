@@ -90,8 +90,11 @@ std::uint64_t check_count(long double n, std::uint64_t limit, const InputSource&
     input_error(source, "expected a count in [0, " + std::to_string(limit) + "], got " + num(static_cast<double>(n)));
   const auto count = static_cast<std::uint64_t>(n);
   if (bytes_each > 0 && count > bytes_left / bytes_each)
-    input_error(source, "a count of " + std::to_string(count) + " needs " + std::to_string(bytes_each) +
-                            " bytes each but only " + std::to_string(bytes_left) + " bytes are left in the file");
+    input_error(source, (bytes_each == 1 ? std::to_string(count) + " bytes"
+                                          : "a count of " + std::to_string(count) + " needs " +
+                                                std::to_string(count * bytes_each) + " bytes (" +
+                                                std::to_string(bytes_each) + " each)") +
+                            ", but only " + std::to_string(bytes_left) + " bytes are left in the file");
   return count;
 }
 

@@ -1,6 +1,7 @@
 #include "augplan/runtime/pipeline_loader.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <set>
 
@@ -16,6 +17,22 @@ const std::vector<std::string>& pipeline_top_level_keys() {
 namespace {
 
 const char* kCommandLine = "<command line>";
+
+// What one `${...}` text may expand to: doubling variables (a1: "${a0}${a0}", ...) reach 2^40
+// bytes in 40 lines without a cycle.
+constexpr std::size_t kMaxExpandedBytes = 1u << 20;
+// Nodes that whole-node variables (x: ${list}) may copy in one pipeline, as for YAML aliases.
+constexpr std::size_t kMaxExpandedNodes = 1'000'000;
+// Variables referring to variables: deeper than this is a mistake (and the expansion rounds stop).
+constexpr int kMaxVariableDepth = 32;
+
+// `text` for a message: at most 80 characters (not cut inside a UTF-8 sequence).
+std::string shown(const std::string& text) {
+  if (text.size() <= 80) return text;
+  std::size_t n = 77;
+  while (n > 0 && (static_cast<unsigned char>(text[n]) & 0xC0) == 0x80) --n;
+  return text.substr(0, n) + "...";
+}
 
 std::vector<std::string> split_path(const std::string& key) {
   std::vector<std::string> parts;
@@ -39,8 +56,29 @@ std::string join_path(const std::vector<std::string>& p, std::size_t n = std::st
 }
 
 Diagnostic override_error(const Override& o, const std::string& msg) {
-  return Diagnostic{{kCommandLine, 1, o.index}, "", join_path(o.path),
-                    "override '" + o.text + "': " + msg};
+  return Diagnostic{{kCommandLine, 1, o.index}, "", shown(join_path(o.path)),
+                    "override '" + shown(o.text) + "': " + msg};
+}
+
+// Offset of the first byte of `text` that is NUL or not part of well-formed UTF-8, or npos
+// (the same rule parse_yaml applies to files).
+std::size_t first_bad_byte(const std::string& text) {
+  for (std::size_t i = 0; i < text.size();) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    std::size_t n = 0;  // length of the sequence c starts; 0: NUL or no lead byte
+    if (c >= 0x01 && c <= 0x7F) n = 1;
+    else if (c >= 0xC2 && c <= 0xDF) n = 2;
+    else if (c >= 0xE0 && c <= 0xEF) n = 3;
+    else if (c >= 0xF0 && c <= 0xF4) n = 4;
+    if (n == 0 || i + n > text.size()) return i;
+    for (std::size_t k = 1; k < n; ++k)
+      if ((static_cast<unsigned char>(text[i + k]) & 0xC0) != 0x80) return i;
+    const auto d = n > 1 ? static_cast<unsigned char>(text[i + 1]) : 0x80;
+    if ((c == 0xE0 && d < 0xA0) || (c == 0xF0 && d < 0x90) || (c == 0xED && d > 0x9F) || (c == 0xF4 && d > 0x8F))
+      return i;  // overlong, surrogate, past U+10FFFF
+    i += n;
+  }
+  return std::string::npos;
 }
 
 // ---------------------------------------------------------------- includes
@@ -52,11 +90,25 @@ struct IncludeContext {
   std::vector<fs::path> stack;  // canonical paths being loaded, for cycle detection
 };
 
-std::string substitute_text(const std::string& text, const Location& loc,
-                            const IncludeContext& ctx);
+std::string substitute_text(const std::string& text, const Location& loc, const IncludeContext& ctx,
+                            std::vector<std::string>* used = nullptr);
 void apply_override(ConfigNode& root, const Override& o);
 
-ConfigNode load_with_includes(const fs::path& file, IncludeContext& ctx, const Location& from) {
+// " (the name comes from override 'vars.x=...' on the command line)" when a variable in `used`
+// was set by an override, else "".
+std::string override_origin(const std::vector<std::string>& used, const IncludeContext& ctx) {
+  if (!ctx.overrides) return "";
+  std::string list;
+  for (const auto& o : *ctx.overrides)
+    if (o.path.size() >= 2 && o.path[0] == "vars" && std::find(used.begin(), used.end(), o.path[1]) != used.end())
+      list += (list.empty() ? "'" : ", '") + shown(o.text) + "' (argument " + std::to_string(o.index) + ")";
+  return list.empty() ? "" : " (the name comes from the override " + list + " on the command line)";
+}
+
+// `from`: the include entry naming `file` (none for the root file); `origin`: which override, if
+// any, chose that name (for errors); `parsed`: the file's text already parsed, if it is.
+ConfigNode load_with_includes(const fs::path& file, IncludeContext& ctx, const Location& from,
+                              const std::string& origin = "", ConfigNode* parsed = nullptr) {
   std::error_code ec;
   const fs::path canonical = fs::weakly_canonical(file, ec);
   for (const auto& p : ctx.stack) {
@@ -67,12 +119,19 @@ ConfigNode load_with_includes(const fs::path& file, IncludeContext& ctx, const L
                                    "include cycle: " + chain + canonical.filename().string()});
     }
   }
-  if (!fs::exists(file, ec)) {
-    if (ctx.stack.empty()) throw ConfigError(Diagnostic{{file.string(), 0, 0}, "", "", "file not found"});
+  ConfigNode node;
+  try {
+    node = parsed ? std::move(*parsed) : load_yaml_file(file);
+  } catch (const ConfigError& e) {
+    // An included file that cannot be read at all (missing, a folder, a pipe, a link loop) is
+    // reported at the include entry that names it; errors inside the file keep their place.
+    const Diagnostic& d = e.diagnostics().front();
+    if (ctx.stack.empty() || d.where.line != 0 || d.where.file != file.string()) throw;
     throw ConfigError(Diagnostic{from, "", "include",
-                                 "include file not found: " + file.string()});
+                                 (d.message == "file not found" ? "include file not found: " + file.string()
+                                                                : "include file " + file.string() + ": " + d.message) +
+                                     origin});
   }
-  ConfigNode node = load_yaml_file(file);
   if (node.is_null()) node = ConfigNode::map({file.string(), 1, 1});
   if (!node.is_map())
     throw ConfigError(Diagnostic{node.location(), "", "",
@@ -113,9 +172,17 @@ ConfigNode load_with_includes(const fs::path& file, IncludeContext& ctx, const L
     for (const ConfigNode* e : entries) {
       if (!e->is_scalar())
         throw ConfigError(Diagnostic{e->location(), "", "include", "expected a file name"});
-      const fs::path rel = substitute_text(e->text(), e->location(), file_ctx);
+      std::vector<std::string> used;
+      const std::string name = substitute_text(e->text(), e->location(), file_ctx, &used);
+      const std::string origin = override_origin(used, ctx);
+      if (name.empty())
+        throw ConfigError(Diagnostic{e->location(), "", "include",
+                                     e->text().empty() ? "empty include file name"
+                                                       : "include file name '" + shown(e->text()) +
+                                                             "' is empty after variable substitution" + origin});
+      const fs::path rel = name;
       const fs::path target = rel.is_absolute() ? rel : file.parent_path() / rel;
-      merge_into(merged, load_with_includes(target.lexically_normal(), ctx, e->location()));
+      merge_into(merged, load_with_includes(target.lexically_normal(), ctx, e->location(), origin));
     }
     node.erase("include");
   }
@@ -137,6 +204,8 @@ std::string scalar_of(const ConfigNode& n, const Location& use, const std::strin
 // Value of ${name}; nullptr with `text` set for env/builtins.
 const ConfigNode* lookup_var(const std::string& name, const Location& use,
                              const IncludeContext& ctx, std::string& text) {
+  if (name.empty())
+    throw ConfigError(Diagnostic{use, "", "", "empty variable name '${}': expected ${name}, ${env:NAME} or ${pipeline_dir}"});
   if (name.rfind("env:", 0) == 0) {
     const char* v = std::getenv(name.substr(4).c_str());
     if (!v)
@@ -153,23 +222,67 @@ const ConfigNode* lookup_var(const std::string& name, const Location& use,
   if (!v) {
     std::vector<std::string> names = ctx.vars ? ctx.vars->keys() : std::vector<std::string>{};
     throw ConfigError(Diagnostic{use, "", "",
-                                 "undefined variable '${" + name + "}'" +
+                                 "undefined variable '${" + shown(name) + "}'" +
                                      did_you_mean(name, names) +
-                                     "; define it under 'vars:' or with +vars." + name + "=..."});
+                                     "; define it under 'vars:' or with +vars." + shown(name) + "=..."});
   }
   return v;
 }
 
-// Expands ${...} in text (no whole-node replacement).
-std::string substitute_text(const std::string& text, const Location& loc,
-                            const IncludeContext& ctx) {
-  std::string out;
-  std::size_t i = 0;
-  int guard = 0;
-  std::string s = text;
-  while (true) {
+// Names in the ${...} of `text`, in order (an unterminated '${' ends the list).
+std::vector<std::string> referenced_names(const std::string& text) {
+  std::vector<std::string> names;
+  for (std::size_t i = text.find("${"); i != std::string::npos; i = text.find("${", i)) {
+    const std::size_t end = text.find('}', i);
+    if (end == std::string::npos) break;
+    names.push_back(text.substr(i + 2, end - i - 2));
+    i = end + 1;
+  }
+  return names;
+}
+
+// Refuses variables that refer back to themselves through other variables' values
+// (a: "${b}", b: "${a}"; or a: "${a}${a}"), naming the chain, before any text is expanded:
+// a self-doubling variable would grow 2^32-fold before the rounds of expansion ran out.
+void check_variable_cycles(const std::string& text, const Location& loc, const IncludeContext& ctx) {
+  if (!ctx.vars) return;
+  std::vector<std::string> chain;
+  std::set<std::string> done;  // expanded without a cycle
+  const auto visit = [&](const auto& self, const std::string& t) -> void {
+    for (const auto& name : referenced_names(t)) {
+      if (done.count(name)) continue;
+      if (const auto it = std::find(chain.begin(), chain.end(), name); it != chain.end()) {
+        std::string path;
+        for (auto k = it; k != chain.end(); ++k) path += shown(*k) + " -> ";
+        throw ConfigError(Diagnostic{loc, "", "", "variables refer to each other in a cycle: " + path + shown(name)});
+      }
+      if (static_cast<int>(chain.size()) >= kMaxVariableDepth)
+        throw ConfigError(Diagnostic{loc, "", "", "variables in '" + shown(text) + "' refer to variables more than " +
+                                                      std::to_string(kMaxVariableDepth) + " levels deep"});
+      const ConfigNode* v = ctx.vars->find(name);
+      if (v && v->is_scalar()) {  // others are reported (or not text) when expanded
+        chain.push_back(name);
+        self(self, v->text());
+        chain.pop_back();
+      }
+      done.insert(name);
+    }
+  };
+  visit(visit, text);
+}
+
+// Expands ${...} in text (no whole-node replacement); `used` collects the variable names.
+std::string substitute_text(const std::string& text, const Location& loc, const IncludeContext& ctx,
+                            std::vector<std::string>* used) {
+  check_variable_cycles(text, loc, ctx);
+  const auto too_long = [&] {
+    throw ConfigError(Diagnostic{loc, "", "", "variables in '" + shown(text) + "' expand to more than " +
+                                                  std::to_string(kMaxExpandedBytes >> 20) + " MiB"});
+  };
+  std::string s = text, out;
+  for (int round = 0;; ++round) {
     out.clear();
-    i = 0;
+    std::size_t i = 0;
     bool changed = false;
     while (i < s.size()) {
       const std::size_t start = s.find("${", i);
@@ -179,23 +292,37 @@ std::string substitute_text(const std::string& text, const Location& loc,
       }
       const std::size_t end = s.find('}', start);
       if (end == std::string::npos)
-        throw ConfigError(Diagnostic{loc, "", "", "unterminated '${' in '" + text + "'"});
+        throw ConfigError(Diagnostic{loc, "", "", "unterminated '${' in '" + shown(text) + "'"});
       out += s.substr(i, start - i);
       const std::string name = s.substr(start + 2, end - start - 2);
+      if (used) used->push_back(name);
       std::string t;
       const ConfigNode* v = lookup_var(name, loc, ctx, t);
-      out += v ? scalar_of(*v, loc, name) : t;
+      const std::string& value = v ? scalar_of(*v, loc, name) : t;
+      if (out.size() + value.size() > kMaxExpandedBytes) too_long();
+      out += value;
       i = end + 1;
       changed = true;
     }
+    if (out.size() > kMaxExpandedBytes) too_long();
     if (!changed) return out;
-    s = out;
-    if (++guard > 32)
-      throw ConfigError(Diagnostic{loc, "", "", "variables in '" + text + "' refer to each other in a cycle"});
+    s.swap(out);
+    // Past the depth check above, only text that forms new references as it is put together
+    // ("$" + "{a}") can go on for more rounds.
+    if (round >= kMaxVariableDepth)
+      throw ConfigError(Diagnostic{loc, "", "", "variables in '" + shown(text) + "' refer to each other in a cycle"});
   }
 }
 
-void substitute_tree(ConfigNode& n, const IncludeContext& ctx, int depth = 0) {
+std::size_t count_nodes(const ConfigNode& n) {
+  std::size_t c = 1;
+  for (const auto& i : n.items()) c += count_nodes(i);
+  for (const auto& e : n.entries()) c += count_nodes(e.value);
+  return c;
+}
+
+// `copied`: nodes copied by whole-node variables so far (a list of lists of ... doubles too).
+void substitute_tree(ConfigNode& n, const IncludeContext& ctx, std::size_t& copied, int depth = 0) {
   if (depth > 64) throw ConfigError(Diagnostic{n.location(), "", "", "variables nest too deeply (a cycle?)"});
   switch (n.kind()) {
     case ConfigNode::Kind::Scalar: {
@@ -205,11 +332,16 @@ void substitute_tree(ConfigNode& n, const IncludeContext& ctx, int depth = 0) {
       if (t.size() > 3 && t.rfind("${", 0) == 0 && t.back() == '}' &&
           t.find("${", 2) == std::string::npos && t.find('}') == t.size() - 1) {
         std::string text;
+        check_variable_cycles(t, n.location(), ctx);
         const ConfigNode* v = lookup_var(t.substr(2, t.size() - 3), n.location(), ctx, text);
         const Location use = n.location();
         if (v) {
+          copied += count_nodes(*v);
+          if (copied > kMaxExpandedNodes)
+            throw ConfigError(Diagnostic{use, "", "", "variables expand to more than " +
+                                                          std::to_string(kMaxExpandedNodes) + " nodes"});
           ConfigNode copy = *v;
-          substitute_tree(copy, ctx, depth + 1);
+          substitute_tree(copy, ctx, copied, depth + 1);
           if (copy.is_scalar()) {
             n = ConfigNode::scalar(copy.text(), use, copy.quoted());
           } else {
@@ -225,10 +357,10 @@ void substitute_tree(ConfigNode& n, const IncludeContext& ctx, int depth = 0) {
       return;
     }
     case ConfigNode::Kind::Sequence:
-      for (auto& i : n.items()) substitute_tree(i, ctx, depth);
+      for (auto& i : n.items()) substitute_tree(i, ctx, copied, depth);
       return;
     case ConfigNode::Kind::Map:
-      for (auto& e : n.entries()) substitute_tree(e.value, ctx, depth);
+      for (auto& e : n.entries()) substitute_tree(e.value, ctx, copied, depth);
       return;
     case ConfigNode::Kind::Null: return;
   }
@@ -302,6 +434,26 @@ Override parse_override(const std::string& text, int index) {
   Override o;
   o.text = text;
   o.index = index;
+  const Location loc{kCommandLine, 1, index};
+  const auto fail = [&](const std::string& key, const std::string& msg) {
+    throw ConfigError(Diagnostic{loc, "", shown(key), "override '" + shown(text) + "': " + msg});
+  };
+  // Bytes that are not UTF-8 would reach messages as they are, and yaml-cpp reads a value that
+  // starts with FF FE as UTF-16 (the value vanishes). Shown escaped, as they cannot be printed.
+  if (const std::size_t bad = first_bad_byte(text); bad != std::string::npos) {
+    std::string escaped;
+    char hex[8];
+    for (const char ch : text) {
+      const auto c = static_cast<unsigned char>(ch);
+      std::snprintf(hex, sizeof hex, "\\x%02X", c);
+      escaped += c < 0x20 || c >= 0x80 ? std::string(hex) : std::string(1, ch);
+    }
+    std::snprintf(hex, sizeof hex, "0x%02X", static_cast<unsigned char>(text[bad]));
+    throw ConfigError(Diagnostic{loc, "", "",
+                                 "override '" + shown(escaped) + "': " +
+                                     (text[bad] == 0 ? std::string("NUL byte") : "invalid UTF-8 byte " + std::string(hex)) +
+                                     " at byte " + std::to_string(bad + 1) + " (overrides must be UTF-8 text)"});
+  }
   std::string s = text;
   if (s.rfind("++", 0) == 0) {
     o.op = Override::Op::AddOrSet;
@@ -313,19 +465,22 @@ Override parse_override(const std::string& text, int index) {
     o.op = Override::Op::Delete;
     s = s.substr(1);
   }
+  if (!s.empty() && (s[0] == '+' || s[0] == '~'))
+    fail("", "one prefix at most: expected key=value, +key=value, ++key=value or ~key");
   const std::size_t eq = s.find('=');
   const std::string key = s.substr(0, eq);
-  const Location loc{kCommandLine, 1, index};
-  if (eq == std::string::npos && o.op != Override::Op::Delete)
-    throw ConfigError(Diagnostic{loc, "", "", "override '" + text + "': expected key=value"});
+  if (eq == std::string::npos && o.op != Override::Op::Delete) fail("", "expected key=value");
   o.path = split_path(key);
-  for (const auto& p : o.path) {
-    if (p.empty())
-      throw ConfigError(Diagnostic{loc, "", key, "override '" + text + "': empty key element"});
-  }
+  for (const auto& p : o.path)
+    if (p.empty()) fail(key, "empty key element");
+  // Includes are read before any override applies: an override of them would be ignored.
+  if (o.path[0] == "include")
+    fail("include", "includes cannot be changed on the command line (they are read before overrides "
+                    "apply); name the file with a variable (include: \"${name}.yaml\") and set that "
+                    "(vars.name=...)");
   const auto& top = pipeline_top_level_keys();
-  if (std::find(top.begin(), top.end(), o.path[0]) == top.end())
-    o.path.insert(o.path.begin(), "stages");  // stage-name shorthand
+  const bool shorthand = std::find(top.begin(), top.end(), o.path[0]) == top.end();
+  if (shorthand) o.path.insert(o.path.begin(), "stages");  // stage-name shorthand
   if (eq == std::string::npos) {
     o.value = ConfigNode::null(loc);
   } else {
@@ -333,7 +488,14 @@ Override parse_override(const std::string& text, int index) {
     if (v.empty()) {
       o.value = ConfigNode::scalar("", loc, true);
     } else {
-      ConfigNode parsed = parse_yaml(v, kCommandLine);
+      ConfigNode parsed;
+      try {
+        parsed = parse_yaml(v, kCommandLine);
+      } catch (const ConfigError& e) {
+        // Located within the value by parse_yaml; the override itself is located by its index.
+        const Diagnostic& d = e.diagnostics().front();
+        fail(key, d.message + (d.where.column > 0 ? " (at column " + std::to_string(d.where.column) + " of the value)" : ""));
+      }
       // Every node of an override value points at the argument.
       std::vector<ConfigNode*> todo{&parsed};
       while (!todo.empty()) {
@@ -349,8 +511,46 @@ Override parse_override(const std::string& text, int index) {
       o.value = std::move(parsed);
     }
   }
+  // A lone name that is no top-level key names a stage, whose value is a mapping: a misspelt
+  // top-level key (descripton=x) is far likelier than a stage set to a scalar.
+  if (shorthand && o.path.size() == 2 && o.op != Override::Op::Delete && !o.value.is_map()) {
+    const std::string close = closest_match(o.path[1], top);
+    if (!close.empty())
+      fail(key, "unknown top-level key '" + shown(o.path[1]) + "' (did you mean '" + close +
+                    "'?); a name that is not a top-level key is a stage, set to a mapping {type, params, inputs}");
+  }
   return o;
 }
+
+namespace {
+
+// A stage deleted on the command line (~name) that another stage still reads from: named at the
+// override (the graph alone would report an unknown stage at the reading input in the file).
+void check_deleted_stages(const ConfigNode& root, const std::vector<Override>& overrides) {
+  const ConfigNode* stages = root.find("stages");
+  if (!stages || !stages->is_map()) return;
+  std::vector<Diagnostic> errors;
+  for (const auto& o : overrides) {
+    if (o.op != Override::Op::Delete || o.path.size() != 2 || o.path[0] != "stages") continue;
+    const std::string& gone = o.path[1];
+    if (stages->find(gone)) continue;  // added again by a later override
+    for (const auto& st : stages->entries()) {
+      const ConfigNode* ins = st.value.is_map() ? st.value.find("inputs") : nullptr;
+      if (!ins || !ins->is_map()) continue;
+      for (const auto& in : ins->entries()) {
+        const ConfigNode* from = in.value.is_map() ? in.value.find("from") : &in.value;
+        if (!from || !from->is_scalar() || from->text().rfind(gone + ".", 0) != 0) continue;
+        errors.push_back(override_error(
+            o, "deletes stage '" + gone + "', but stage '" + st.key + "' reads its input '" + in.key +
+                   "' from '" + shown(from->text()) + "' (" + from->location().str() +
+                   "); delete or reconnect that input too"));
+      }
+    }
+  }
+  if (!errors.empty()) throw ConfigError(errors);
+}
+
+}  // namespace
 
 ConfigNode load_pipeline(const fs::path& file, const std::vector<std::string>& overrides) {
   std::vector<Override> parsed;
@@ -370,8 +570,8 @@ ConfigNode load_pipeline(const fs::path& file, const std::vector<std::string>& o
 
   // Variables of the root file (with their overrides) already serve in include paths.
   ConfigNode root_vars = ConfigNode::map({});
+  ConfigNode root = load_yaml_file(file);  // parsed once (a big file is not cached)
   {
-    ConfigNode root = load_yaml_file(file);
     if (root.is_map()) {
       if (const ConfigNode* v = root.find("vars")) {
         if (!v->is_map() && !v->is_null())
@@ -395,7 +595,7 @@ ConfigNode load_pipeline(const fs::path& file, const std::vector<std::string>& o
   ctx.vars = &root_vars;
   ctx.overrides = &parsed;
 
-  ConfigNode merged = load_with_includes(file, ctx, {});
+  ConfigNode merged = load_with_includes(file, ctx, {}, "", &root);
   for (const auto& o : parsed) apply_override(merged, o);
 
   ConfigNode vars = ConfigNode::map({});
@@ -405,8 +605,10 @@ ConfigNode load_pipeline(const fs::path& file, const std::vector<std::string>& o
     if (v->is_map()) vars = *v;
   }
   ctx.vars = &vars;
+  std::size_t copied = 0;
   for (auto& e : merged.entries())
-    if (e.key != "vars") substitute_tree(e.value, ctx);
+    if (e.key != "vars") substitute_tree(e.value, ctx, copied);
+  check_deleted_stages(merged, parsed);
   return merged;
 }
 

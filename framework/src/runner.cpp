@@ -193,8 +193,12 @@ RunResult run_graph(const Graph& graph, const RunOptions& options) {
 
   std::int64_t limit = graph.clock.max_ticks;
   if (options.max_ticks) limit = std::min(limit, *options.max_ticks);
-  if (graph.clock.duration)
-    limit = std::min<std::int64_t>(limit, static_cast<std::int64_t>(std::ceil(*graph.clock.duration / graph.clock.dt - 1e-9)));
+  if (graph.clock.duration) {
+    // Validation bounds duration / dt, but a double that is NaN, infinite or past int64 must
+    // never be cast (undefined; it came out as 0 ticks): such a count leaves the limit alone.
+    const double ticks = std::ceil(*graph.clock.duration / graph.clock.dt - 1e-9);
+    if (ticks < static_cast<double>(limit)) limit = ticks > 0 ? static_cast<std::int64_t>(ticks) : 0;
+  }
 
   const int threads = std::max(1, options.threads);
   std::unique_ptr<ThreadPool> pool;

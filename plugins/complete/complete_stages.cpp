@@ -2,6 +2,8 @@
 // (+ optional confidence) and metrics out.
 #include "complete_stages.hpp"
 
+#include <spdlog/logger.h>
+
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -22,9 +24,10 @@ ParamSpec report_ms_param() {
       .describe("add the wall-clock time (ms) to the metrics (off: metrics files are byte-identical between runs)");
 }
 
-// Shared output step: metrics with fill statistics (and the time when asked).
+// Shared output step: metrics with fill statistics (and the time when asked); `non_finite`
+// (network only): the fraction of the model's depth output that was NaN/inf.
 void emit_result(Io& io, const DepthImage& sparse, Image<float> dense, std::optional<Image<float>> scale,
-                 Clock::time_point t0, bool report_ms) {
+                 Clock::time_point t0, bool report_ms, std::optional<double> non_finite = std::nullopt) {
   const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   std::size_t measured = 0, filled = 0;
   const float* s = sparse.depth.data();
@@ -45,6 +48,7 @@ void emit_result(Io& io, const DepthImage& sparse, Image<float> dense, std::opti
   auto m = io.make<Metrics>();
   if (report_ms) m->set("ms", ms);
   m->set("measured_fraction", measured / n).set("filled_fraction", filled / n).set("empty_input", measured == 0 ? 1.0 : 0.0);
+  if (non_finite) m->set("non_finite_fraction", *non_finite);
   io.emit("depth", std::shared_ptr<const DepthImage>(std::move(out)));
   io.emit("metrics", std::shared_ptr<const Metrics>(std::move(m)));
 }
@@ -128,7 +132,7 @@ std::shared_ptr<NetworkCompleter> load_network(const Params& p) {
 class Network final : public Stage {
  public:
   explicit Network(StageContext& ctx)
-      : net_(load_network(ctx.params())), keep_measured_(ctx.params().boolean("keep_measured")),
+      : ctx_(ctx), net_(load_network(ctx.params())), keep_measured_(ctx.params().boolean("keep_measured")),
         report_ms_(ctx.params().boolean("report_ms")) {}
   void process(Io& io) override {
     auto rgb = io.input<RgbImage>("rgb");
@@ -136,11 +140,19 @@ class Network final : public Stage {
     if (!rgb || !sparse) return;
     const auto t0 = Clock::now();
     NetworkOutput r = net_->run(rgb->image, sparse->depth, keep_measured_);
-    emit_result(io, *sparse, std::move(r.depth), std::move(r.scale), t0, report_ms_);
+    const double non_finite = r.model_pixels ? static_cast<double>(r.non_finite) / r.model_pixels : 0.0;
+    if (r.non_finite > 0 && !warned_) {  // once; the metrics carry it per frame
+      ctx_.log().warn("model '{}' output NaN/inf depth at {} of {} pixels; those pixels are left invalid (0)",
+                      net_->card().model_path.string(), r.non_finite, r.model_pixels);
+      warned_ = true;
+    }
+    emit_result(io, *sparse, std::move(r.depth), std::move(r.scale), t0, report_ms_, non_finite);
   }
 
  private:
+  StageContext& ctx_;
   std::shared_ptr<NetworkCompleter> net_;
+  bool warned_ = false;
   bool keep_measured_;
   bool report_ms_;
 };
@@ -206,8 +218,10 @@ StageSpec network_spec() {
              "loaded and dry-run at validation time, so bad files fail before the first frame.")
       .input<RgbImage>("rgb", "colour image (BGR)")
       .input<DepthImage>("depth", "sparse z-depth (m, 0 = invalid)")
-      .output<DepthImage>("depth", "dense z-depth (m), confidence = Laplace scale b (m) when the model has one")
-      .output<Metrics>("metrics", "ms, measured_fraction, filled_fraction, empty_input")
+      .output<DepthImage>("depth", "dense z-depth (m; 0 where the model output NaN/inf), confidence = Laplace "
+                                   "scale b (m) when the model has one")
+      .output<Metrics>("metrics", "ms, measured_fraction, filled_fraction, empty_input, non_finite_fraction "
+                                  "(of the model's depth output)")
       .param(ParamSpec::path("model").describe("ONNX model file (opset 11-13, fixed input size)"))
       .param(ParamSpec::required("card", ParamType::Path).make_optional().describe(
           "model card (YAML); default: the model path with extension .yaml"))

@@ -1,10 +1,14 @@
 #include "model_card.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <cstdlib>
+#include <limits>
 #include <optional>
+#include <sstream>
+
+#include "augplan/runtime/config_node.hpp"
 
 namespace augplan::complete {
 
@@ -38,15 +42,45 @@ constexpr ChannelSource kSources[] = {ChannelSource::Red,        ChannelSource::
                                       ChannelSource::Grey,       ChannelSource::SparseDepth, ChannelSource::ValidMask,
                                       ChannelSource::PriorNearest};
 const char* kSourceList = "red, green, blue, grey, sparse_depth, valid_mask, prior_nearest";
+// Bound on channel gains (scale / std), offsets (mean / std) and z_max: far inside float range.
+constexpr double kMaxGain = 1e6;
+
+std::string num(double v) {
+  std::ostringstream s;
+  s.precision(6);
+  s << v;
+  return s.str();
+}
+
+// A YAML scalar as a number; YAML's .nan/.inf spellings are read so that the finiteness check
+// can say what is wrong with them.
+std::optional<double> yaml_number(const ConfigNode& n) {
+  if (!n.is_scalar() || n.quoted() || n.text().empty()) return std::nullopt;
+  const std::string& t = n.text();
+  const bool minus = t[0] == '-';
+  const std::string body = t[0] == '-' || t[0] == '+' ? t.substr(1) : t;
+  if (body == ".inf" || body == ".Inf" || body == ".INF")
+    return minus ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
+  if (t == ".nan" || t == ".NaN" || t == ".NAN") return std::numeric_limits<double>::quiet_NaN();
+  char* end = nullptr;
+  const double v = std::strtod(t.c_str(), &end);
+  if (end != t.c_str() + t.size()) return std::nullopt;
+  return v;
+}
+
+std::string describe(const ConfigNode& n) {
+  if (!n.is_scalar()) return "<not a scalar>";
+  return n.text();
+}
 
 struct Reader {
   fs::path card;
   [[noreturn]] void fail(const std::string& key, const std::string& problem) const {
     throw CardError(card, key, problem);
   }
-  void only_keys(const YAML::Node& n, const std::string& where, std::initializer_list<const char*> keys) const {
-    for (const auto& kv : n) {
-      const auto k = kv.first.as<std::string>();
+  void only_keys(const ConfigNode& n, const std::string& where, std::initializer_list<const char*> keys) const {
+    for (const auto& kv : n.entries()) {
+      const std::string& k = kv.key;
       if (std::none_of(keys.begin(), keys.end(), [&](const char* a) { return k == a; })) {
         std::string list;
         for (const char* a : keys) list += (list.empty() ? "" : ", ") + std::string(a);
@@ -54,49 +88,48 @@ struct Reader {
       }
     }
   }
-  YAML::Node map(const YAML::Node& parent, const char* key, const std::string& where, bool required) const {
-    YAML::Node n = parent[key];
+  const ConfigNode* map(const ConfigNode& parent, const char* key, const std::string& where, bool required) const {
+    const ConfigNode* n = parent.find(key);
     if (!n) {
       if (required) fail(where, "missing (expected a mapping)");
-      return n;
+      return nullptr;
     }
-    if (!n.IsMap()) fail(where, "expected a mapping");
+    if (!n->is_map()) fail(where, "expected a mapping");
     return n;
   }
-  double real(const YAML::Node& parent, const char* key, const std::string& where, std::optional<double> def) const {
-    YAML::Node n = parent[key];
+  double real(const ConfigNode& parent, const char* key, const std::string& where, std::optional<double> def) const {
+    const ConfigNode* n = parent.find(key);
     if (!n) {
       if (!def) fail(where, "missing (expected a number)");
       return *def;
     }
-    try {
-      const double v = n.as<double>();
-      if (!std::isfinite(v)) fail(where, "expected a finite number");
-      return v;
-    } catch (const YAML::Exception&) {
-      fail(where, "expected a number, got '" + (n.IsScalar() ? n.Scalar() : std::string("<not a scalar>")) + "'");
-    }
+    const std::optional<double> v = yaml_number(*n);
+    if (!v) fail(where, "expected a number, got '" + describe(*n) + "'");
+    if (!std::isfinite(*v)) fail(where, "expected a finite number");
+    return *v;
   }
-  int integer(const YAML::Node& parent, const char* key, const std::string& where, std::optional<int> def) const {
-    YAML::Node n = parent[key];
+  int integer(const ConfigNode& parent, const char* key, const std::string& where, std::optional<int> def) const {
+    const ConfigNode* n = parent.find(key);
     if (!n) {
       if (!def) fail(where, "missing (expected an integer)");
       return *def;
     }
-    try {
-      return n.as<int>();
-    } catch (const YAML::Exception&) {
-      fail(where, "expected an integer, got '" + (n.IsScalar() ? n.Scalar() : std::string("<not a scalar>")) + "'");
-    }
+    int v = 0;
+    const std::string& t = n->is_scalar() && !n->quoted() ? n->text() : std::string();
+    const char* first = t.c_str() + (t.rfind('+', 0) == 0 ? 1 : 0);
+    const auto [end, err] = std::from_chars(first, t.c_str() + t.size(), v);
+    if (t.empty() || err != std::errc() || end != t.c_str() + t.size())
+      fail(where, "expected an integer, got '" + describe(*n) + "'");
+    return v;
   }
-  std::string text(const YAML::Node& parent, const char* key, const std::string& where, std::optional<std::string> def) const {
-    YAML::Node n = parent[key];
+  std::string text(const ConfigNode& parent, const char* key, const std::string& where, std::optional<std::string> def) const {
+    const ConfigNode* n = parent.find(key);
     if (!n) {
       if (!def) fail(where, "missing (expected a string)");
       return *def;
     }
-    if (!n.IsScalar()) fail(where, "expected a string");
-    return n.Scalar();
+    if (!n->is_scalar()) fail(where, "expected a string");
+    return n->text();
   }
 };
 
@@ -106,14 +139,20 @@ ModelCard load_model_card(const fs::path& card_path, const fs::path& model_overr
   Reader rd{card_path};
   ModelCard c;
   c.card_path = card_path;
-  if (!fs::exists(card_path)) rd.fail("", "file not found (every model needs a card next to it, see docs/depth-completion.md)");
-  YAML::Node root;
+  std::error_code ec;
+  if (!fs::exists(card_path, ec)) rd.fail("", "file not found (every model needs a card next to it, see docs/depth-completion.md)");
+  if (fs::is_directory(card_path, ec)) rd.fail("", "is a folder, expected a YAML model card");
+  ConfigNode root;
   try {
-    root = YAML::LoadFile(card_path.string());
-  } catch (const YAML::Exception& e) {
-    rd.fail("", std::string("not valid YAML: ") + e.what());
+    root = load_yaml_file(card_path);  // rejects duplicate keys and alias cycles, with line and column
+  } catch (const ConfigError& e) {
+    const Diagnostic& d = e.diagnostics().front();
+    std::string what = d.message;
+    if (what.rfind("malformed YAML: ", 0) == 0) what = "not valid YAML: " + what.substr(16);
+    if (d.where.line > 0) what = "line " + std::to_string(d.where.line) + ", column " + std::to_string(d.where.column) + ": " + what;
+    rd.fail(d.key, what);
   }
-  if (!root.IsMap()) rd.fail("", "expected a mapping at the top level");
+  if (!root.is_map()) rd.fail("", "expected a mapping at the top level");
   rd.only_keys(root, "", {"format", "description", "model", "z_max", "input", "output"});
   const std::string format = rd.text(root, "format", "format", std::nullopt);
   if (format != "augplan.depth_completion/1")
@@ -129,8 +168,9 @@ ModelCard load_model_card(const fs::path& card_path, const fs::path& model_overr
 
   c.z_max = rd.real(root, "z_max", "z_max", std::nullopt);
   if (!(c.z_max > 0)) rd.fail("z_max", "must be > 0 (metres)");
+  if (c.z_max > kMaxGain) rd.fail("z_max", "must be at most " + num(kMaxGain) + " m, got " + num(c.z_max));
 
-  const YAML::Node in = rd.map(root, "input", "input", true);
+  const ConfigNode& in = *rd.map(root, "input", "input", true);
   rd.only_keys(in, "input", {"name", "width", "height", "multiple_of", "on_size_mismatch", "channels"});
   c.input_name = rd.text(in, "name", "input.name", std::string());
   c.multiple_of = rd.integer(in, "multiple_of", "input.multiple_of", 16);
@@ -148,12 +188,13 @@ ModelCard load_model_card(const fs::path& card_path, const fs::path& model_overr
     rd.fail("input.on_size_mismatch", "must be 'resize' or 'reject', got '" + mismatch + "'");
   c.resize_on_mismatch = mismatch == "resize";
 
-  const YAML::Node ch = in["channels"];
-  if (!ch || !ch.IsSequence() || ch.size() == 0) rd.fail("input.channels", "missing or empty (expected a list of channels)");
-  for (std::size_t i = 0; i < ch.size(); ++i) {
+  const ConfigNode* ch = in.find("channels");
+  if (!ch || !ch->is_sequence() || ch->items().empty())
+    rd.fail("input.channels", "missing or empty (expected a list of channels)");
+  for (std::size_t i = 0; i < ch->items().size(); ++i) {
     const std::string where = "input.channels[" + std::to_string(i) + "]";
-    const YAML::Node n = ch[i];
-    if (!n.IsMap()) rd.fail(where, "expected a mapping {source: ..., scale: ..., mean: ..., std: ...}");
+    const ConfigNode& n = ch->items()[i];
+    if (!n.is_map()) rd.fail(where, "expected a mapping {source: ..., scale: ..., mean: ..., std: ...}");
     rd.only_keys(n, where, {"source", "scale", "mean", "std"});
     const std::string src = rd.text(n, "source", where + ".source", std::nullopt);
     ChannelSpec s;
@@ -171,12 +212,24 @@ ModelCard load_model_card(const fs::path& card_path, const fs::path& model_overr
     s.mean = rd.real(n, "mean", where + ".mean", 0.0);
     s.std = rd.real(n, "std", where + ".std", 1.0);
     if (s.std == 0.0) rd.fail(where + ".std", "must not be 0");
+    if (!(s.std > 0)) rd.fail(where + ".std", "must be > 0, got " + num(s.std));
+    // The network runs on value = raw * (scale / std) - mean / std in float; a tiny std or a
+    // huge scale or mean overflows that to inf (or to values no model was trained on).
+    const double gain = s.scale / s.std, offset = s.mean / s.std;
+    if (!(std::abs(gain) <= kMaxGain))
+      rd.fail(where + (std::abs(s.scale) > kMaxGain ? ".scale" : ".std"),
+              "scale / std = " + num(gain) + " (scale " + num(s.scale) + ", std " + num(s.std) +
+                  "), expected at most " + num(kMaxGain) + " in magnitude");
+    if (!(std::abs(offset) <= kMaxGain))
+      rd.fail(where + (std::abs(s.mean) > kMaxGain ? ".mean" : ".std"),
+              "mean / std = " + num(offset) + " (mean " + num(s.mean) + ", std " + num(s.std) +
+                  "), expected at most " + num(kMaxGain) + " in magnitude");
     c.channels.push_back(s);
   }
 
-  const YAML::Node out = rd.map(root, "output", "output", true);
+  const ConfigNode& out = *rd.map(root, "output", "output", true);
   rd.only_keys(out, "output", {"depth", "laplace_scale"});
-  const YAML::Node d = rd.map(out, "depth", "output.depth", true);
+  const ConfigNode& d = *rd.map(out, "depth", "output.depth", true);
   rd.only_keys(d, "output.depth", {"name", "mode"});
   c.depth_output = rd.text(d, "name", "output.depth.name", std::string());
   const std::string mode = rd.text(d, "mode", "output.depth.mode", "absolute");
@@ -186,12 +239,12 @@ ModelCard load_model_card(const fs::path& card_path, const fs::path& model_overr
   if (c.depth_mode == DepthOutputMode::Residual &&
       std::none_of(c.channels.begin(), c.channels.end(), [](const ChannelSpec& s) { return s.source == ChannelSource::PriorNearest; }))
     rd.fail("output.depth.mode", "'residual' needs a prior_nearest input channel (the residual is added to it)");
-  if (const YAML::Node b = out["laplace_scale"]) {
-    if (!b.IsMap()) rd.fail("output.laplace_scale", "expected a mapping {name: ..., min: ...}");
-    rd.only_keys(b, "output.laplace_scale", {"name", "min"});
+  if (const ConfigNode* b = out.find("laplace_scale")) {
+    if (!b->is_map()) rd.fail("output.laplace_scale", "expected a mapping {name: ..., min: ...}");
+    rd.only_keys(*b, "output.laplace_scale", {"name", "min"});
     c.has_laplace_scale = true;
-    c.scale_output = rd.text(b, "name", "output.laplace_scale.name", std::string());
-    c.min_scale = rd.real(b, "min", "output.laplace_scale.min", 1e-3);
+    c.scale_output = rd.text(*b, "name", "output.laplace_scale.name", std::string());
+    c.min_scale = rd.real(*b, "min", "output.laplace_scale.min", 1e-3);
     if (!(c.min_scale > 0)) rd.fail("output.laplace_scale.min", "must be > 0 (metres)");
   }
   if (c.has_laplace_scale && c.depth_output.empty() != c.scale_output.empty())

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
+#include <opencv2/core/utils/logger.hpp>
 #include <opencv2/dnn.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
@@ -28,6 +30,48 @@ std::string cv_reason(const cv::Exception& e) {
   return m;
 }
 
+// OpenCV DNN prints its own "[ERROR:0@...]" lines (e.g. for a shape mismatch) before it throws;
+// the ModelError we make of the exception says it with the file names, so its log is silenced
+// while a model is loaded or run. The level is process-wide: the first guard saves it and the
+// last one restores it, so that overlapping guards of concurrent stages do not leave it silent.
+class QuietOpenCv {
+ public:
+  QuietOpenCv() {
+    std::lock_guard<std::mutex> lock(mutex());
+    if (count()++ == 0) saved() = cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
+  }
+  ~QuietOpenCv() {
+    std::lock_guard<std::mutex> lock(mutex());
+    if (--count() == 0) cv::utils::logging::setLogLevel(saved());
+  }
+  QuietOpenCv(const QuietOpenCv&) = delete;
+  QuietOpenCv& operator=(const QuietOpenCv&) = delete;
+
+ private:
+  static std::mutex& mutex() {
+    static std::mutex m;
+    return m;
+  }
+  static int& count() {
+    static int n = 0;
+    return n;
+  }
+  static cv::utils::logging::LogLevel& saved() {
+    static cv::utils::logging::LogLevel l = cv::utils::logging::LOG_LEVEL_WARNING;
+    return l;
+  }
+};
+
+// NaN/inf values in a float plane (a network's output).
+std::size_t count_non_finite(const cv::Mat& m) {
+  std::size_t n = 0;
+  for (int y = 0; y < m.rows; ++y) {
+    const float* p = m.ptr<float>(y);
+    for (int x = 0; x < m.cols; ++x) n += !std::isfinite(p[x]);
+  }
+  return n;
+}
+
 }  // namespace
 
 struct NetworkCompleter::Impl {
@@ -38,7 +82,11 @@ struct NetworkCompleter::Impl {
 
 NetworkCompleter::NetworkCompleter(ModelCard card) : card_(std::move(card)), impl_(std::make_unique<Impl>()) {
   const std::string model = card_.model_path.string();
-  if (!std::filesystem::exists(card_.model_path)) throw ModelError("ONNX model '" + model + "' not found");
+  std::error_code ec;
+  if (!std::filesystem::exists(card_.model_path, ec)) throw ModelError("ONNX model '" + model + "' not found");
+  if (std::filesystem::is_directory(card_.model_path, ec))
+    throw ModelError("ONNX model '" + model + "' is a folder, expected an ONNX file");
+  const QuietOpenCv quiet;
   try {
     impl_->net = cv::dnn::readNetFromONNX(model);
   } catch (const cv::Exception& e) {
@@ -91,6 +139,11 @@ NetworkCompleter::NetworkCompleter(ModelCard card) : card_(std::move(card)), imp
                        shape_str(o) + ", the card '" + card_.card_path.string() + "' expects [1, 1, " +
                        std::to_string(card_.height) + ", " + std::to_string(card_.width) + "]");
   }
+  // A model whose depth is NaN/inf everywhere even on this input is broken (e.g. bad weights).
+  const cv::Mat d0(card_.height, card_.width, CV_32F, outs[0].ptr<float>());
+  if (count_non_finite(d0) == d0.total())
+    throw ModelError("dry run of model '" + model + "' (card '" + card_.card_path.string() +
+                     "'): every depth output is NaN or infinite; expected finite depth");
 }
 
 NetworkCompleter::~NetworkCompleter() = default;
@@ -163,8 +216,13 @@ NetworkOutput NetworkCompleter::run(const Image<std::uint8_t>& bgr, const Image<
     }
   }
   std::vector<cv::Mat> outs;
-  impl_->net.setInput(impl_->blob, card_.input_name);
-  impl_->net.forward(outs, impl_->out_names);
+  try {
+    const QuietOpenCv quiet;
+    impl_->net.setInput(impl_->blob, card_.input_name);
+    impl_->net.forward(outs, impl_->out_names);
+  } catch (const cv::Exception& e) {
+    throw ModelError("model '" + card_.model_path.string() + "' failed on a frame: " + cv_reason(e));
+  }
 
   const auto zmax = static_cast<float>(card_.z_max);
   cv::Mat d(H, W, CV_32F, outs[0].ptr<float>());
@@ -175,9 +233,17 @@ NetworkOutput NetworkCompleter::run(const Image<std::uint8_t>& bgr, const Image<
   } else {
     depth = d * zmax;
   }
+  // NaN/inf depth is no measurement: it becomes invalid (0) below and is counted, never filled
+  // with a made-up value; a frame without any finite depth means the model is broken.
   NetworkOutput r;
+  r.model_pixels = depth.total();
+  r.non_finite = count_non_finite(depth);
+  if (r.non_finite == r.model_pixels)
+    throw ModelError("model '" + card_.model_path.string() + "' output NaN or infinite depth at every pixel of a " +
+                     std::to_string(W) + "x" + std::to_string(H) + " frame; expected finite depth");
   r.depth = Image<float>(sparse.width(), sparse.height());
   cv::Mat full = as_mat(r.depth);
+  // Bilinear resizing carries NaN to the pixels interpolated from it, so holes stay holes.
   if (depth_fits) depth.copyTo(full);
   else cv::resize(depth, full, full.size(), 0, 0, cv::INTER_LINEAR);
   if (card_.has_laplace_scale) {
@@ -193,7 +259,8 @@ NetworkOutput NetworkCompleter::run(const Image<std::uint8_t>& bgr, const Image<
   float* out = r.depth.data();
   for (std::size_t i = 0; i < r.depth.size(); ++i) {
     if (keep_measured && in[i] > 0.0f && std::isfinite(in[i])) out[i] = in[i];
-    else if (!(out[i] > 1e-3f) || !std::isfinite(out[i])) out[i] = 1e-3f;  // dense: never 0 / NaN
+    else if (!std::isfinite(out[i])) out[i] = 0.0f;        // the network gave no depth here
+    else if (!(out[i] > 1e-3f)) out[i] = 1e-3f;            // dense elsewhere: never 0
   }
   return r;
 }

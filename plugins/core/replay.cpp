@@ -1,13 +1,27 @@
 // core.replay — plays back an .aprec recording.
+#include <filesystem>
 #include <fstream>
 
 #include "augplan/codec.hpp"
+#include "augplan/input_checks.hpp"
 #include "augplan/stage.hpp"
 #include "core_stages.hpp"
 #include "recording_format.hpp"
 
 namespace augplan::core {
 namespace {
+
+// Largest record payload accepted (a 16384^2 float image with confidence is ~2 GiB).
+constexpr std::uint64_t kMaxRecordBytes = std::uint64_t{1} << 32;
+
+/// The header of the recording at `path` and its message type, which must be recordable.
+std::string open_recording(std::ifstream& in, const std::string& path) {
+  std::string type = read_recording_header(in, path);
+  if (!is_recordable(type))
+    throw std::runtime_error(path + ": recording holds unknown message type '" + type +
+                             "' (expected a type that core.recorder writes)");
+  return type;
+}
 
 class Replay final : public Stage {
  public:
@@ -34,8 +48,11 @@ class Replay final : public Stage {
  private:
   void open() {
     in_ = std::ifstream(path_, std::ios::binary);
-    if (!in_) throw ParamError("file", "cannot open " + path_);
-    type_ = read_recording_header(in_, path_);
+    type_ = open_recording(in_, path_);
+    std::error_code ec;
+    size_ = std::filesystem::file_size(path_, ec);
+    if (ec) throw std::runtime_error(path_ + ": cannot read the size of the recording");
+    record_ = 0;
   }
   bool read_next() {
     std::int64_t tick = 0;
@@ -45,12 +62,25 @@ class Replay final : public Stage {
       if (loop_ && read_any_) return reopen();
       return false;
     }
+    if (!in_)
+      throw std::runtime_error(path_ + ": record " + std::to_string(record_) +
+                               ": truncated record header (the file ends inside the tick)");
+    const std::string record = "record " + std::to_string(record_) + " (tick " + std::to_string(tick) + ")";
     in_.read(reinterpret_cast<char*>(&n), sizeof n);
-    if (!in_ || n > (1ull << 32)) throw std::runtime_error(path_ + ": truncated or corrupt record");
+    if (!in_) throw std::runtime_error(path_ + ": " + record + ": truncated record header (the file ends inside the length)");
+    // The length is checked against the bytes the file has left before the payload is allocated.
+    const auto pos = static_cast<std::uint64_t>(in_.tellg());
+    check_count(static_cast<long double>(n), kMaxRecordBytes, InputSource{path_, 0, record + ": truncated record: payload length"}, 1,
+                size_ > pos ? size_ - pos : 0);
     std::string payload(n, '\0');
     in_.read(payload.data(), static_cast<std::streamsize>(n));
-    if (!in_) throw std::runtime_error(path_ + ": truncated record");
-    pending_ = decode_message(type_, payload);
+    if (!in_) throw std::runtime_error(path_ + ": " + record + ": truncated record");
+    try {
+      pending_ = decode_message(type_, payload);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(path_ + ": " + record + ": " + type_ + ": " + e.what());
+    }
+    ++record_;
     read_any_ = true;
     return true;
   }
@@ -66,6 +96,8 @@ class Replay final : public Stage {
   bool loop_;
   std::ifstream in_;
   std::string type_;
+  std::uint64_t size_ = 0;    // bytes in the file
+  std::uint64_t record_ = 0;  // index of the next record
   std::shared_ptr<const Message> pending_;
   std::optional<double> t0_;
   bool read_any_ = false;
@@ -87,12 +119,10 @@ StageSpec replay_spec() {
       .checked_by([](const Params& p, PortTypes& types) {
         std::ifstream in(p.str("file"), std::ios::binary);
         try {
-          types.outputs["out"] = read_recording_header(in, p.str("file"));
+          types.outputs["out"] = open_recording(in, p.str("file"));
         } catch (const std::exception& e) {
           throw ParamError("file", e.what());
         }
-        if (!is_recordable(types.outputs["out"]))
-          throw ParamError("file", "recording holds unknown message type " + types.outputs["out"]);
       });
 }
 

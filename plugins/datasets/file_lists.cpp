@@ -1,10 +1,14 @@
 #include "file_lists.hpp"
 
 #include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <regex>
 #include <set>
 
+#include "augplan/input_checks.hpp"
 #include "dataset_error.hpp"
 #include "seven_scenes.hpp"
 #include "text_util.hpp"
@@ -47,17 +51,36 @@ std::vector<Eigen::Isometry3d> parse_open3d_trajectory(const std::string& path) 
                        std::to_string(lines.size()) + " lines");
   std::vector<Eigen::Isometry3d> out;
   for (std::size_t b = 0; b < lines.size(); b += 5) {
-    if (lines[b].fields.size() != 3)
-      throw DatasetError(path + ":" + std::to_string(lines[b].number) + ": expected 3 integers");
+    const TextLine& header = lines[b];
+    const bool integers = std::all_of(header.fields.begin(), header.fields.end(), [](const std::string& f) {
+      return !f.empty() && f.size() <= 18 && std::all_of(f.begin(), f.end(), [](unsigned char ch) { return std::isdigit(ch); });
+    });
+    if (header.fields.size() != 3 || !integers) {
+      std::string got;
+      for (const auto& f : header.fields) got += (got.empty() ? "" : " ") + f;
+      throw DatasetError(path + ":" + std::to_string(header.number) +
+                         ": expected 3 integers 'id id frame' (a block header), got '" + got + "'");
+    }
     Eigen::Matrix4d M;
     for (int r = 0; r < 4; ++r) {
       const TextLine& l = lines[b + 1 + r];
       if (l.fields.size() != 4) throw DatasetError(path + ":" + std::to_string(l.number) + ": expected 4 numbers");
       for (int c = 0; c < 4; ++c) M(r, c) = parse_number(l.fields[c], path, l.number, "a number");
     }
+    // Errors name the line of the row at fault: the bottom row, else the first matrix row.
+    const InputSource src{path, lines[b + 1].number, "pose"};
+    if ((M.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).cwiseAbs().maxCoeff() > 1e-6)
+      throw DatasetError(path + ":" + std::to_string(lines[b + 4].number) +
+                         ": expected the last row of the pose matrix to be 0 0 0 1");
+    as_dataset_error([&] { check_position(M.topRightCorner<3, 1>(), src.with_field("translation")); });
     const Eigen::Matrix3d R = M.topLeftCorner<3, 3>();
-    if ((R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-3 || R.determinant() < 0)
-      throw DatasetError(path + ":" + std::to_string(lines[b + 1].number) + ": pose rotation is not a rotation");
+    // Same tolerance as check_rigid below; checked here first for the reader's own wording.
+    const double err = (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+    if (err > 1e-3 || R.determinant() < 0)
+      throw DatasetError(path + ":" + std::to_string(lines[b + 1].number) +
+                         ": pose rotation is not a rotation (|R^T R - I| = " + std::to_string(err) + ", determinant " +
+                         std::to_string(R.determinant()) + "), expected an orthonormal matrix with determinant +1");
+    as_dataset_error([&] { check_rigid(M, src); });
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
     T.linear() = nearest_rotation(R);
     T.translation() = M.topRightCorner<3, 1>();
@@ -94,7 +117,9 @@ FrameSequence read_nyu_raw_folder(const std::string& folder, double max_differen
     std::smatch m;
     const std::string f = e.path().filename().string();
     if (!std::regex_match(f, m, name)) continue;
-    (m[1] == "r" ? rgb : depth).emplace_back(std::stod(m[2].str()), e.path().string());
+    const double stamp = std::strtod(m[2].str().c_str(), nullptr);  // digits only: no stod exception
+    if (!std::isfinite(stamp)) throw DatasetError(e.path().string() + ": the time stamp in the file name is too large");
+    (m[1] == "r" ? rgb : depth).emplace_back(stamp, e.path().string());
   }
   if (depth.empty()) throw DatasetError(folder + ": no NYU raw depth files (d-<stamp>-<n>.pgm) found");
   std::sort(rgb.begin(), rgb.end());

@@ -18,12 +18,16 @@ RgbdFrame load_frame(const FrameSequence& seq, std::size_t i) {
   f.T_world_camera = r.T_world_camera;
   f.depth = decode_depth(read_depth_raw(r.depth_path, seq.pgm_order), seq.decoding);
   if (!r.rgb_path.empty()) {
-    f.rgb = read_color_image(r.rgb_path);
+    try {
+      f.rgb = read_color_image(r.rgb_path);
+    } catch (const DatasetError& e) {
+      throw ColourFileError(e.what());  // same text; lets the check hook blame the colour parameter
+    }
     if (f.rgb.width() != f.depth.width() || f.rgb.height() != f.depth.height())
-      throw DatasetError(r.rgb_path + ": colour image is " + std::to_string(f.rgb.width()) + "x" +
-                         std::to_string(f.rgb.height()) + " but its depth image " + r.depth_path +
-                         " is " + std::to_string(f.depth.width()) + "x" +
-                         std::to_string(f.depth.height()) + "; expected equal sizes");
+      throw ColourFileError(r.rgb_path + ": colour image is " + std::to_string(f.rgb.width()) + "x" +
+                            std::to_string(f.rgb.height()) + " but its depth image " + r.depth_path +
+                            " is " + std::to_string(f.depth.width()) + "x" +
+                            std::to_string(f.depth.height()) + "; expected equal sizes");
   }
   f.camera = {f.depth.width(), f.depth.height(), seq.intrinsics.fx, seq.intrinsics.fy,
               seq.intrinsics.cx, seq.intrinsics.cy};

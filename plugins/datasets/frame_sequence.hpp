@@ -29,6 +29,9 @@ struct FrameRecord {
 struct Intrinsics {
   double fx = 0, fy = 0, cx = 0, cy = 0;
   std::string source;  // where they came from, for logs ("camera-intrinsics.txt", "defaults")
+  /// The image size the source states the intrinsics for (TUM camera.yaml); the source stage
+  /// refuses a first frame of another size (and later frames must match the first). 0 = not stated.
+  int width = 0, height = 0;
 };
 
 struct FrameSequence {
@@ -52,7 +55,7 @@ struct RgbdFrame {
 
 /// Reads and decodes frame `i`. Throws DatasetError for unreadable files and when colour and
 /// depth differ in size (readers never rescale one to the other: they are meant to be
-/// registered pixel to pixel).
+/// registered pixel to pixel); errors in the colour file are ColourFileErrors.
 RgbdFrame load_frame(const FrameSequence& seq, std::size_t i);
 
 /// Crops/resizes a frame per `plan` (colour: area or bilinear; depth: nearest neighbour so

@@ -37,6 +37,8 @@ bool is_pnm(const std::string& bytes) {
   return bytes.size() >= 2 && bytes[0] == 'P' && (bytes[1] == '5' || bytes[1] == '6');
 }
 
+constexpr long long kMaxPnmSide = 100000;  // px
+
 // A binary PGM (P5) or PPM (P6). Samples are returned as 16-bit when maxval > 255.
 struct Pnm {
   int width = 0, height = 0, channels = 0, maxval = 0;
@@ -58,19 +60,20 @@ Pnm parse_pnm_header(const std::string& b, const std::string& path) {
         break;
       }
     }
-    long long v = 0;
-    std::size_t digits = 0;
-    while (pos < b.size() && std::isdigit(static_cast<unsigned char>(b[pos])) && digits < 10) {
-      v = v * 10 + (b[pos] - '0');
-      ++pos;
-      ++digits;
-    }
-    if (digits == 0) throw DatasetError(path + ": malformed PNM header, expected the " + what);
-    return v;
+    const std::size_t start = pos;
+    while (pos < b.size() && std::isdigit(static_cast<unsigned char>(b[pos]))) ++pos;
+    if (pos == start) throw DatasetError(path + ": malformed PNM header, expected the " + what);
+    // Every field is far below 10^10; longer digit runs would overflow, not just be implausible.
+    if (pos - start > 10)
+      throw DatasetError(path + ": PNM header: the " + what + " has " + std::to_string(pos - start) +
+                         " digits, expected a number of at most 10 digits (width and height at most " +
+                         std::to_string(kMaxPnmSide) + ")");
+    return std::stoll(b.substr(start, pos - start));
   };
   const long long w = next_int("width"), hh = next_int("height"), maxval = next_int("maxval");
-  if (w <= 0 || hh <= 0 || w > 100000 || hh > 100000)
-    throw DatasetError(path + ": PNM size " + std::to_string(w) + "x" + std::to_string(hh) + " is not plausible");
+  if (w <= 0 || hh <= 0 || w > kMaxPnmSide || hh > kMaxPnmSide)
+    throw DatasetError(path + ": PNM size " + std::to_string(w) + "x" + std::to_string(hh) +
+                       " is not plausible (expected width and height in [1, " + std::to_string(kMaxPnmSide) + "])");
   if (maxval <= 0 || maxval > 65535)
     throw DatasetError(path + ": PNM maxval " + std::to_string(maxval) + " outside [1, 65535]");
   if (pos >= b.size() || !std::isspace(static_cast<unsigned char>(b[pos])))
@@ -106,6 +109,23 @@ Image<std::uint16_t> pnm16(const std::string& b, const Pnm& h, ByteOrder order) 
   return img;
 }
 
+// OpenCV's decoders throw cv::Exception for some bad files (e.g. a header with more pixels
+// than CV_IO_MAX_IMAGE_PIXELS); its text names neither our file nor what was expected.
+cv::Mat decode(const std::string& bytes, const std::string& path, const char* expected) {
+  const std::vector<uchar> buf(bytes.begin(), bytes.end());
+  cv::Mat m;
+  try {
+    m = cv::imdecode(buf, cv::IMREAD_UNCHANGED);
+  } catch (const cv::Exception& e) {
+    const std::string why = e.err.find("CV_IO_MAX_IMAGE_PIXELS") != std::string::npos
+                                ? "its header declares more pixels than the decoder allows (CV_IO_MAX_IMAGE_PIXELS)"
+                                : "the decoder failed: " + e.err;
+    throw DatasetError(path + ": cannot decode (" + why + "), expected " + expected);
+  }
+  if (m.empty()) throw DatasetError(path + ": cannot decode (truncated, corrupt or not an image file)");
+  return m;
+}
+
 }  // namespace
 
 Image<std::uint8_t> read_color_image(const std::string& path) {
@@ -122,9 +142,13 @@ Image<std::uint8_t> read_color_image(const std::string& path) {
         img.data()[px * 3 + c] = h.channels == 3 ? p[px * 3 + (2 - c)] : p[px];
     return img;
   }
-  const std::vector<uchar> buf(bytes.begin(), bytes.end());
-  const cv::Mat m = cv::imdecode(buf, cv::IMREAD_COLOR | cv::IMREAD_IGNORE_ORIENTATION);
-  if (m.empty()) throw DatasetError(path + ": cannot decode (truncated, corrupt or not an image file)");
+  // IMREAD_UNCHANGED (which also ignores EXIF orientation, keeping pixels aligned with depth)
+  // so that a 16-bit file is refused instead of being scaled down to 8 bits as colour.
+  cv::Mat m = decode(bytes, path, "an 8-bit colour image");
+  if (m.depth() != CV_8U || (m.channels() != 1 && m.channels() != 3 && m.channels() != 4))
+    throw DatasetError(path + ": expected an 8-bit colour image (or 8-bit grey), got " + mat_kind(m));
+  if (m.channels() == 1) cv::cvtColor(m, m, cv::COLOR_GRAY2BGR);
+  else if (m.channels() == 4) cv::cvtColor(m, m, cv::COLOR_BGRA2BGR);  // alpha dropped, as IMREAD_COLOR did
   return to_image<std::uint8_t>(m);
 }
 
@@ -138,9 +162,7 @@ Image<std::uint16_t> read_depth_raw(const std::string& path, ByteOrder pgm_order
                          std::string(h.channels == 1 ? "P5" : "P6") + " with maxval " + std::to_string(h.maxval));
     return pnm16(bytes, h, pgm_order);
   }
-  const std::vector<uchar> buf(bytes.begin(), bytes.end());
-  const cv::Mat m = cv::imdecode(buf, cv::IMREAD_UNCHANGED);
-  if (m.empty()) throw DatasetError(path + ": cannot decode (truncated, corrupt or not an image file)");
+  const cv::Mat m = decode(bytes, path, "a 16-bit single-channel depth image");
   if (m.type() != CV_16UC1)
     throw DatasetError(path + ": expected a 16-bit single-channel depth image, got " + mat_kind(m));
   return to_image<std::uint16_t>(m);

@@ -19,8 +19,9 @@ enum class ByteOrder {
   AutoKinect,  // whichever order puts more samples in Kinect's 11-bit range [0, 2047]
 };
 
-/// Reads an 8-bit colour image as B, G, R (grayscale files are expanded to 3 channels).
-/// EXIF orientation is ignored so that pixels stay aligned with the depth image.
+/// Reads an 8-bit colour image as B, G, R (8-bit grey files are expanded to 3 channels, alpha
+/// is dropped; 16-bit and float files are refused). EXIF orientation is ignored so that pixels
+/// stay aligned with the depth image.
 Image<std::uint8_t> read_color_image(const std::string& path);
 
 /// Reads a single-channel 16-bit image (PNG, TIFF, or PGM with `pgm_order`).

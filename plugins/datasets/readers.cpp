@@ -81,6 +81,7 @@ SourceDefinition nyu_raw_reader_definition() {
   SourceDefinition d;
   d.type = "dataset.nyu_raw";
   d.source_key = "depth";
+  d.colour_key = "rgb";
   d.default_max_depth = 10.0;
   d.doc =
       "Reads NYU-Depth-v2 raw Kinect frames: PPM colour and 16-bit PGM raw disparity (stored little-endian, "
@@ -139,6 +140,7 @@ SourceDefinition frames_reader_definition() {
   SourceDefinition d;
   d.type = "dataset.frames";
   d.source_key = "depth";
+  d.colour_key = "rgb";
   d.doc =
       "Reads RGB-D frames from explicit file lists (TUM-like 16-bit depth PNGs with a scale, e.g. single TUM, "
       "ICL-NUIM or SUN RGB-D samples); list entries may be folders. Optional Open3D trajectory .log for poses. "

@@ -1,10 +1,13 @@
 #include "seven_scenes.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <regex>
 #include <Eigen/SVD>
+
+#include "augplan/input_checks.hpp"
 
 #include "dataset_error.hpp"
 #include "text_util.hpp"
@@ -43,10 +46,16 @@ Eigen::Isometry3d parse_pose_matrix_file(const std::string& path) {
     for (int c = 0; c < 4; ++c) M(r, c) = v[r * 4 + c];
   if ((M.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).cwiseAbs().maxCoeff() > 1e-6)
     throw DatasetError(path + ": last row of the pose matrix must be 0 0 0 1");
+  const InputSource src{path, 0, ""};
+  as_dataset_error([&] { check_position(M.topRightCorner<3, 1>(), src.with_field("translation")); });
   const Eigen::Matrix3d R = M.topLeftCorner<3, 3>();
+  // Same tolerance as check_rigid below; checked here first for the reader's own wording.
   const double err = (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
   if (err > 1e-3 || R.determinant() < 0)
-    throw DatasetError(path + ": rotation part is not a rotation (|R^T R - I| = " + std::to_string(err) + ")");
+    throw DatasetError(path + ": rotation part is not a rotation (|R^T R - I| = " + std::to_string(err) +
+                       ", determinant " + std::to_string(R.determinant()) +
+                       "), expected an orthonormal matrix with determinant +1");
+  as_dataset_error([&] { check_rigid(M, src.with_field("pose")); });
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.linear() = nearest_rotation(R);
   T.translation() = M.topRightCorner<3, 1>();
@@ -59,6 +68,16 @@ Intrinsics parse_camera_matrix_file(const std::string& path) {
     throw DatasetError(path + ": expected a 3x3 camera matrix (9 numbers), got " + std::to_string(v.size()));
   if (!(v[0] > 0 && v[4] > 0))
     throw DatasetError(path + ": focal lengths K[0][0] and K[1][1] must be positive");
+  // K = [fx s cx; 0 fy cy; 0 0 1]. Another last row is not a pinhole matrix; the skew s is
+  // not modelled, so only a negligible one is accepted.
+  if (v[6] != 0 || v[7] != 0 || v[8] != 1)
+    throw DatasetError(path + ": the last row of the camera matrix must be 0 0 1");
+  if (v[3] != 0 || std::abs(v[1]) > 1e-3 * v[0])
+    throw DatasetError(path + ": expected K[1][0] = 0 and no skew K[0][1], got " + std::to_string(v[3]) + " and " +
+                       std::to_string(v[1]));
+  // The file does not state the image size, so the principal point is bounded by the largest
+  // image side accepted.
+  as_dataset_error([&] { check_intrinsics(v[0], v[4], v[2], v[5], kMaxImageSide, kMaxImageSide, {path, 0, ""}); });
   return {v[0], v[4], v[2], v[5], path};
 }
 
@@ -77,7 +96,14 @@ FrameSequence read_seven_scenes_folder(const std::string& folder, bool with_pose
   for (const auto& e : fs::directory_iterator(folder, ec)) {
     std::smatch m;
     const std::string name = e.path().filename().string();
-    if (std::regex_match(name, m, depth_name)) ids.emplace_back(std::stoll(m[1].str()), m[1].str());
+    if (!std::regex_match(name, m, depth_name)) continue;
+    const std::string digits = m[1].str();
+    long long number = 0;
+    const auto [end, err] = std::from_chars(digits.data(), digits.data() + digits.size(), number);
+    if (err != std::errc() || end != digits.data() + digits.size())
+      throw DatasetError(e.path().string() + ": frame number " + digits +
+                         " is too large, expected at most 18 digits (leading zeros aside)");
+    ids.emplace_back(number, digits);
   }
   if (ec) throw DatasetError(folder + ": cannot list folder: " + ec.message());
   if (ids.empty()) throw DatasetError(folder + ": no frame-NNNNNN.depth.png files found");

@@ -18,13 +18,15 @@ namespace augplan::datasets {
 Eigen::Matrix3d nearest_rotation(const Eigen::Matrix3d& R);
 
 /// Parses a 4x4 row-major rigid transform (16 numbers, any whitespace/CRLF). Checks the last
-/// row is 0 0 0 1 and the rotation part is orthonormal to 1e-3, then replaces it by the
+/// row is 0 0 0 1, the translation is within kMaxCoordinate and the rotation part is
+/// orthonormal to 1e-3 with determinant +1 (check_rigid), then replaces it by the
 /// nearest rotation: 7-Scenes stores 8 significant digits and its matrices are off by up to
 /// ~2e-4, which would break Isometry3d::inverse() and quaternion round trips.
 Eigen::Isometry3d parse_pose_matrix_file(const std::string& path);
 
 /// Parses a 3x3 camera matrix file (camera-intrinsics.txt): fx = K00, fy = K11, cx = K02,
-/// cy = K12.
+/// cy = K12; the last row must be 0 0 1 and the values within check_intrinsics' ranges (the
+/// file states no image size, so cx, cy are bounded by kMaxImageSide).
 Intrinsics parse_camera_matrix_file(const std::string& path);
 
 /// Frames of a 7-Scenes sequence folder, sorted by frame number; colour and pose files must

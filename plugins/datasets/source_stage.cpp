@@ -158,6 +158,12 @@ PreparedSource prepare_source(const SourceDefinition& def, const Params& p) {
 RgbdFrame load_prepared_frame(const PreparedSource& src, std::size_t k, std::optional<ResizePlan>& plan) {
   RgbdFrame f = load_frame(src.seq, src.selection.at(k));
   if (!plan) {
+    // Intrinsics stated for another image size (camera.yaml) would project every pixel wrongly.
+    const Intrinsics& in = src.seq.intrinsics;
+    if (in.width > 0 && (in.width != f.depth.width() || in.height != f.depth.height()))
+      throw DatasetError(in.source + ": says " + std::to_string(in.width) + "x" + std::to_string(in.height) +
+                         ", images are " + std::to_string(f.depth.width()) + "x" + std::to_string(f.depth.height()) +
+                         " (" + src.seq.frames[f.index].depth_path + "); expected the size of the stored images");
     try {
       plan = plan_resize(f.depth.width(), f.depth.height(), src.out_width, src.out_height, src.crop);
     } catch (const std::invalid_argument& e) {
@@ -190,6 +196,10 @@ StageSpec make_source_spec(SourceDefinition def) {
     std::optional<ResizePlan> plan;
     try {
       load_prepared_frame(src, 0, plan);
+    } catch (const ColourFileError& e) {
+      const std::string& ck = shared->colour_key;
+      const bool listed = !ck.empty() && p.has(ck) && !p.get<std::vector<std::string>>(ck).empty();
+      throw ParamError(listed ? ck : shared->source_key, e.what());
     } catch (const DatasetError& e) {
       throw ParamError(shared->source_key, e.what());
     }

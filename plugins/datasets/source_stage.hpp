@@ -28,6 +28,9 @@ struct SourceDefinition {
   std::vector<ParamSpec> params;  // reader-specific; the common ones are appended
   SequenceFactory build;
   std::string source_key = "folder";  // the parameter blamed for DatasetErrors
+  /// The list parameter that names the colour files (ColourFileErrors are blamed on it when
+  /// it is set and not empty); empty: colour files come from source_key too.
+  std::string colour_key;
   double default_max_depth = 0.0;     // m, 0 = no limit
 };
 
@@ -48,7 +51,8 @@ struct PreparedSource {
 PreparedSource prepare_source(const SourceDefinition& def, const Params& params);
 
 /// Loads selected frame k (position in the selection) with resizing; `plan` is computed
-/// from the first frame's size when empty and then enforced for every frame.
+/// from the first frame's size when empty (which must be the size the intrinsics state, when
+/// they state one) and then enforced for every frame.
 RgbdFrame load_prepared_frame(const PreparedSource& src, std::size_t k, std::optional<ResizePlan>& plan);
 
 /// The stage spec: common params, outputs, check hook (parses the index, checks the selected

@@ -1,13 +1,15 @@
 #include "tum_format.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <stdexcept>
 
+#include "augplan/input_checks.hpp"
+#include "augplan/runtime/config_node.hpp"
 #include "dataset_error.hpp"
 #include "text_util.hpp"
 
@@ -34,16 +36,22 @@ std::vector<TimedPose> parse_tum_groundtruth(const std::string& path) {
                          std::to_string(l.fields.size()) + " fields");
     double v[8];
     for (int k = 0; k < 8; ++k) v[k] = parse_number(l.fields[k], path, l.number, "a number");
-    Eigen::Quaterniond q(v[7], v[4], v[5], v[6]);  // (w, x, y, z)
-    const double n = q.norm();
+    const InputSource src{path, l.number, ""};
+    const Eigen::Vector3d t(v[1], v[2], v[3]);
+    const Eigen::Quaterniond q = as_dataset_error([&] {
+      check_position(t, src.with_field("translation tx ty tz"));
+      return check_quaternion(v[4], v[5], v[6], v[7], src.with_field("quaternion qx qy qz qw"));
+    });
+    // The format stores unit quaternions: beyond the shared check's gross bound, more than 1 %
+    // off means a wrong column order or a corrupt line, not rounding.
+    const double n = Eigen::Vector4d(v[4], v[5], v[6], v[7]).norm();
     if (std::abs(n - 1.0) > 0.01)
       throw DatasetError(path + ":" + std::to_string(l.number) + ": quaternion norm " +
                          std::to_string(n) + ", expected a unit quaternion (qx qy qz qw)");
-    q.normalize();
     TimedPose p;
     p.stamp = v[0];
     p.T.linear() = q.toRotationMatrix();
-    p.T.translation() = Eigen::Vector3d(v[1], v[2], v[3]);
+    p.T.translation() = t;
     out.push_back(p);
   }
   std::stable_sort(out.begin(), out.end(), [](const TimedPose& a, const TimedPose& b) { return a.stamp < b.stamp; });
@@ -110,26 +118,91 @@ Intrinsics tum_preset(const std::string& name) {
   throw std::invalid_argument("unknown TUM camera preset '" + name + "'");
 }
 
+namespace {
+
+// A YAML scalar as a number. YAML's .nan/.inf spellings are read (and then refused by the range
+// checks with a clear "finite" message) rather than reported as "not a number".
+std::optional<double> yaml_number(const ConfigNode& n) {
+  if (!n.is_scalar() || n.quoted()) return std::nullopt;
+  const std::string& t = n.text();
+  const char sign = !t.empty() && (t[0] == '-' || t[0] == '+') ? t[0] : 0;
+  const std::string body = sign ? t.substr(1) : t;
+  if (body == ".inf" || body == ".Inf" || body == ".INF")
+    return sign == '-' ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
+  if (!sign && (t == ".nan" || t == ".NaN" || t == ".NAN")) return std::numeric_limits<double>::quiet_NaN();
+  if (t.empty()) return std::nullopt;
+  char* end = nullptr;
+  const double v = std::strtod(t.c_str(), &end);
+  if (end != t.c_str() + t.size()) return std::nullopt;
+  return v;  // 1e400 is inf here (ERANGE): refused by check_finite
+}
+
+}  // namespace
+
 TumCameraFile read_tum_camera_yaml(const std::string& path) {
-  TumCameraFile c;
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw DatasetError(path + ": is a folder, expected a camera.yaml file");
+  ConfigNode root;
   try {
-    const YAML::Node n = YAML::LoadFile(path);
-    auto num = [&](const char* key) {
-      if (!n[key]) throw DatasetError(path + ": missing key '" + key + "'");
-      return n[key].as<double>();
-    };
-    c.camera.width = static_cast<int>(num("width"));
-    c.camera.height = static_cast<int>(num("height"));
-    c.camera.fx = num("fx");
-    c.camera.fy = num("fy");
-    c.camera.cx = num("cx");
-    c.camera.cy = num("cy");
-    if (n["depth_factor"]) c.depth_factor = n["depth_factor"].as<double>();
-  } catch (const YAML::Exception& e) {
-    throw DatasetError(path + ": malformed camera file: " + e.what());
+    root = load_yaml_file(path);  // located errors; rejects duplicate keys and alias bombs
+  } catch (const ConfigError& e) {
+    const Diagnostic& d = e.diagnostics().front();
+    const std::string where = d.where.line > 0 ? ", line " + std::to_string(d.where.line) + ", column " +
+                                                     std::to_string(d.where.column)
+                                               : "";
+    std::string what = d.message;
+    if (what.rfind("malformed YAML: ", 0) == 0) what = "not valid YAML: " + what.substr(16);
+    throw DatasetError(path + ": malformed camera file" + where + ": " + (d.key.empty() ? "" : d.key + ": ") + what);
   }
-  if (!(c.camera.fx > 0 && c.camera.fy > 0 && c.depth_factor > 0))
-    throw DatasetError(path + ": fx, fy and depth_factor must be positive");
+  static const char* kKeys[] = {"width", "height", "fx", "fy", "cx", "cy", "depth_factor"};
+  const std::string key_list = "width, height, fx, fy, cx, cy, depth_factor";
+  if (!root.is_map())
+    throw DatasetError(path + ": expected a mapping of " + key_list + ", got " + root.kind_name());
+  for (const auto& e : root.entries())
+    if (std::none_of(std::begin(kKeys), std::end(kKeys), [&](const char* k) { return e.key == k; }))
+      throw DatasetError(e.key_location.str() + ": unknown key '" + e.key + "' (expected " + key_list + ")");
+
+  // Each value is checked where it was written (file:line), with the SDK's shared checks.
+  auto source = [&](const ConfigNode& n, const char* key) { return InputSource{path, n.location().line, key}; };
+  auto need = [&](const char* key) -> const ConfigNode& {
+    const ConfigNode* n = root.find(key);
+    if (!n) throw DatasetError(path + ": missing key '" + key + "'");
+    return *n;
+  };
+  auto num = [&](const ConfigNode& n, const char* key) {
+    const std::optional<double> v = yaml_number(n);
+    if (!v)
+      throw DatasetError(n.location().str() + ": " + key + ": expected a number, got " +
+                         (!n.is_scalar() ? std::string(n.kind_name())
+                          : n.quoted()   ? "the string \"" + n.text() + "\""
+                                         : "'" + n.text() + "'"));
+    return as_dataset_error([&] { return check_finite(*v, source(n, key)); });
+  };
+  auto side = [&](const char* key) {
+    const ConfigNode& n = need(key);
+    const double v = num(n, key);
+    if (v != std::floor(v))
+      throw DatasetError(n.location().str() + ": " + key + ": expected a whole number of pixels, got " + n.text());
+    as_dataset_error([&] { check_in_range(v, 1, kMaxImageSide, source(n, key), "px"); });
+    return static_cast<int>(v);
+  };
+  TumCameraFile c;
+  c.camera.width = side("width");
+  c.camera.height = side("height");
+  c.camera.fx = num(need("fx"), "fx");
+  c.camera.fy = num(need("fy"), "fy");
+  c.camera.cx = num(need("cx"), "cx");
+  c.camera.cy = num(need("cy"), "cy");
+  as_dataset_error([&] {
+    check_intrinsics(c.camera.fx, c.camera.fy, c.camera.cx, c.camera.cy, c.camera.width, c.camera.height,
+                     InputSource{path, 0, ""});
+  });
+  if (const ConfigNode* n = root.find("depth_factor")) {
+    c.depth_factor = num(*n, "depth_factor");
+    if (!(c.depth_factor > 0))
+      throw DatasetError(n->location().str() + ": depth_factor: expected a positive number of depth units per metre, got " +
+                         n->text());
+  }
   return c;
 }
 
@@ -221,7 +294,8 @@ FrameSequence read_tum_folder(const std::string& folder, const TumReadOptions& o
   if (fs::exists(cam, ec)) cam_file = read_tum_camera_yaml(cam.string());
   if (o.camera == "auto") {
     if (cam_file)
-      seq.intrinsics = {cam_file->camera.fx, cam_file->camera.fy, cam_file->camera.cx, cam_file->camera.cy, cam.string()};
+      seq.intrinsics = {cam_file->camera.fx, cam_file->camera.fy,    cam_file->camera.cx,    cam_file->camera.cy,
+                        cam.string(),        cam_file->camera.width, cam_file->camera.height};
     else
       seq.intrinsics = tum_preset("ros_default");
   } else {

@@ -36,7 +36,7 @@ struct TimedPose {
 /// Parses rgb.txt / depth.txt. Throws DatasetError naming file and line for malformed lines.
 std::vector<TimedFile> parse_tum_list(const std::string& path);
 /// Parses groundtruth.txt (sorted by time on return). Quaternions are normalised; one whose
-/// norm is off by more than 1 % is an error.
+/// norm is off by more than 1 % is an error, as is a translation beyond kMaxCoordinate.
 std::vector<TimedPose> parse_tum_groundtruth(const std::string& path);
 
 /// Greedy one-to-one association of two sorted stamp lists, as in the benchmark's
@@ -63,7 +63,8 @@ struct TumCameraFile {
   Pinhole camera;
   double depth_factor = 5000.0;  // units per metre
 };
-/// Throws DatasetError for a malformed file.
+/// Throws DatasetError naming file:line for a malformed file (unknown or duplicate keys
+/// included) and for intrinsics outside the ranges of augplan/input_checks.hpp.
 TumCameraFile read_tum_camera_yaml(const std::string& path);
 std::string tum_camera_yaml(const TumCameraFile& c);
 

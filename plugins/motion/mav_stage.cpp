@@ -1,5 +1,6 @@
 // sim.mav — a MAV that flies the planner's trajectories with perfect tracking.
 #include "augplan/heading_command.hpp"
+#include "augplan/input_checks.hpp"
 #include "augplan/messages.hpp"
 #include "augplan/stage.hpp"
 #include "mav_model.hpp"
@@ -68,7 +69,8 @@ StageSpec mav_spec() {
       .output<VehicleState>("state", "position, velocity, acceleration, yaw")
       .output<Pose>("pose", "T_world_body (body x forward, y left, z up)")
       .output<Pose>("camera_pose", "T_world_camera of the camera optical frame")
-      .param(ParamSpec::reals("start_position", {0, 0, 1}).with_length(3).in("m").describe("hover position before the first trajectory"))
+      .param(ParamSpec::reals("start_position", {0, 0, 1}).with_length(3).range(-kMaxCoordinate, kMaxCoordinate)
+                 .in("m").describe("hover position before the first trajectory"))
       .param(ParamSpec::real("start_yaw", 0.0).in("deg").describe("initial heading"))
       .param(ParamSpec::string("yaw", "velocity").one_of({"velocity", "fixed", "command"}).describe(
           "velocity: turn towards the direction of travel; fixed: keep start_yaw; command: turn "

@@ -1,6 +1,7 @@
 // sim.path_follower — a body moving along waypoints at constant speed.
 #include <string>
 
+#include "augplan/input_checks.hpp"
 #include "augplan/messages.hpp"
 #include "augplan/stage.hpp"
 #include "motion_stages.hpp"
@@ -71,7 +72,9 @@ StageSpec path_follower_spec() {
   s.output<VehicleState>("state", "position, velocity, yaw")
       .output<Pose>("pose", "T_world_body (body x forward, y left, z up)")
       .output<Pose>("camera_pose", "T_world_camera of the camera optical frame")
-      .param(ParamSpec::matrix("waypoints").describe("[[x, y, z], ...] (m) or [[x, y, z, yaw], ...] (m, deg)"))
+      // Bounded (yaw too): a waypoint far outside the world reaches Embree's rays, which abort.
+      .param(ParamSpec::matrix("waypoints").range(-kMaxCoordinate, kMaxCoordinate).describe(
+          "[[x, y, z], ...] (m) or [[x, y, z, yaw], ...] (m, deg)"))
       .param(ParamSpec::real("speed", 1.0).at_least(1e-6).in("m/s").describe("travel speed"))
       .param(ParamSpec::string("yaw", "auto").one_of({"auto", "travel", "waypoints"}).describe(
           "auto: from the waypoints when they have a 4th column, else the direction of travel"))

@@ -4,6 +4,7 @@
 #include <memory>
 #include <vector>
 
+#include "augplan/input_checks.hpp"
 #include "augplan/messages.hpp"
 #include "augplan/stage.hpp"
 #include "camera_mount.hpp"
@@ -17,8 +18,8 @@ inline StageSpec& add_camera_mount_params(StageSpec& s) {
   return s
       .param(ParamSpec::real("camera_pitch", 0.0).range(-90, 90).in("deg").describe(
           "camera pitch about body y; positive looks down"))
-      .param(ParamSpec::reals("camera_offset", {0, 0, 0}).with_length(3).in("m").describe(
-          "camera origin in the body frame (x forward, y left, z up)"));
+      .param(ParamSpec::reals("camera_offset", {0, 0, 0}).with_length(3).range(-kMaxCoordinate, kMaxCoordinate)
+                 .in("m").describe("camera origin in the body frame (x forward, y left, z up)"));
 }
 
 inline CameraMount camera_mount_from(const Params& p) {

@@ -142,12 +142,14 @@ TEST_CASE("override grammar: set, +add, ++add-or-set, ~delete, stage shorthand",
       }
       return std::string("no error");
     };
-    CHECK(first({"sede=3"}) == "override 'sede=3': no key 'stages.sede' in the config; to add it use '+sede=3'");
+    // A misspelt top-level key, not a stage to add (a stage set to 3 would be refused later).
+    CHECK(first({"sede=3"}) == "override 'sede=3': unknown top-level key 'sede' (did you mean 'seed'?); a name that "
+                               "is not a top-level key is a stage, set to a mapping {type, params, inputs}");
     CHECK(first({"+seed=3"}) == "override '+seed=3': key 'seed' already exists; use '++' to replace it");
     CHECK(first({"~clock.dt"}) == "override '~clock.dt': no key 'clock' in the config");
     CHECK(first({"~seed=2"}) == "override '~seed=2': cannot delete 'seed': its value differs");
     CHECK(first({"counter.type.x=1"}) == "override 'counter.type.x=1': 'stages.counter.type' is a scalar, not a mapping");
-    CHECK(first({"seed=[1"}).rfind("malformed YAML", 0) == 0);
+    CHECK(first({"seed=[1"}).rfind("override 'seed=[1': malformed YAML", 0) == 0);
   }
 }
 

@@ -12,7 +12,9 @@ Every case writes its files into a fresh folder, runs one augplan command there 
   ok       a non-zero exit, no signal, within the limit, naming the file and saying what was expected
 
 The cases live in cases_<group>.py beside this file (one group per family of readers); each
-module has CASES, a list of Case. Run all groups, or one with --group; --only NAME runs cases whose
+module has CASES, a list of Case. known_defects.txt lists the cases that still fail, one
+`group/name verdict  # why` per line: such a case passes the run while it fails in exactly that
+way, and fails it once it is fixed (so that the list is kept true). Run all groups, or one with --group; --only NAME runs cases whose
 name contains NAME; --verbose prints each case's output. Exit status 1 when any case is not ok.
 
     python3 tests/malformed/campaign.py --augplan build/bin/augplan [--group maps] [--jobs 2]
@@ -142,6 +144,22 @@ def judge(case: Case, augplan: str, keep: pathlib.Path | None) -> Verdict:
         shutil.rmtree(root, ignore_errors=True)
 
 
+def load_known_defects() -> dict[str, str]:
+    known: dict[str, str] = {}
+    path = HERE / "known_defects.txt"
+    if not path.exists():
+        return known
+    for n, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
+        line = line.split("#", 1)[0].strip()
+        if not line:
+            continue
+        parts = line.split()
+        if len(parts) != 2 or parts[1] not in ("crash", "hang", "silent", "unclear", "message"):
+            raise SystemExit(f"{path}:{n}: expected 'group/name verdict', got '{line}'")
+        known[parts[0]] = parts[1]
+    return known
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--augplan", default=str(REPO / "build/bin/augplan"))
@@ -169,11 +187,20 @@ def main() -> int:
     with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
         verdicts = list(pool.map(lambda c: judge(c, augplan, keep), cases))
 
+    known = load_known_defects()
     kinds = ["ok", "crash", "hang", "silent", "unclear", "message"]
     by_group: dict[str, dict[str, int]] = {}
     for v in verdicts:
         by_group.setdefault(v.case.group, {k: 0 for k in kinds})[v.kind] += 1
-    bad = [v for v in verdicts if v.kind != "ok"]
+    bad = []
+    for v in verdicts:
+        listed = known.get(v.case.group + "/" + v.case.name)
+        if listed is None and v.kind != "ok":
+            bad.append(v)
+        elif listed is not None and v.kind != listed:
+            v.detail = (f"listed in known_defects.txt as {listed}, now {v.kind}" +
+                        (": remove it from the list" if v.kind == "ok" else f" ({v.detail})"))
+            bad.append(v)
     for v in verdicts if args.verbose else bad:
         print(f"--- {v.case.group}/{v.case.name} [{v.kind}] {v.detail} ({v.seconds:.2f} s)"
               f"{' - ' + v.case.why if v.case.why else ''}")
@@ -183,6 +210,8 @@ def main() -> int:
         print(f"{g:<12}" + "".join(f"{counts[k]:>9}" for k in kinds) + f"{sum(counts.values()):>9}")
     total = {k: sum(c[k] for c in by_group.values()) for k in kinds}
     print(f"{'all':<12}" + "".join(f"{total[k]:>9}" for k in kinds) + f"{len(verdicts):>9}")
+    listed_here = sum(1 for v in verdicts if v.case.group + "/" + v.case.name in known)
+    print(f"known defects (known_defects.txt): {listed_here}; unexpected results: {len(bad)}")
     slowest = max(verdicts, key=lambda v: v.seconds)
     print(f"slowest case: {slowest.case.group}/{slowest.case.name} {slowest.seconds:.2f} s")
     return 1 if bad else 0

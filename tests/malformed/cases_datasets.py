@@ -399,7 +399,7 @@ CASES = [
     s7("s7_intrinsics_eight_numbers", {"seq/camera-intrinsics.txt": "585 0 320\n0 585 240\n0 0\n"},
        "camera-intrinsics.txt", ["camera-intrinsics.txt", "9 numbers"], "a 3x3 K with a number missing"),
     s7("s7_intrinsics_huge_cx", {"seq/camera-intrinsics.txt": "585 0 1e308\n0 585 240\n0 0 1\n"},
-       "camera-intrinsics.txt", ["camera-intrinsics.txt", "principal point"], "cx = 1e308"),
+       "camera-intrinsics.txt", ["camera-intrinsics.txt", "cx"], "cx = 1e308"),
     s7("s7_intrinsics_zero_focal", {"seq/camera-intrinsics.txt": "0 0 320\n0 585 240\n0 0 1\n"},
        "camera-intrinsics.txt", ["camera-intrinsics.txt", "positive"], "fx = 0"),
 
@@ -488,7 +488,7 @@ CASES = [
         ["card.yaml", "not valid YAML"], "a card that is not YAML"),
     net("net_card_non_utf8", {"card.yaml": CARD_TEXT.encode().replace(b"augplan depth", b"augplan \xff\xfe depth", 1)
                               .replace(b"format: augplan.depth_completion/1", b"format: augplan.depth_\xe9/1")},
-        "card.yaml", ["card.yaml", "format"], "non-UTF-8 bytes in the card"),
+        "card.yaml", ["card.yaml", "invalid UTF-8"], "non-UTF-8 bytes in the card"),
     net("net_card_std_1e-300", {"card.yaml": card_edit("std: 0.229", "std: 1e-300")}, "card.yaml",
         ["card.yaml", "std"], "a channel std so small that the inputs overflow to inf"),
     net("net_card_scale_1e300", {"card.yaml": card_edit("{source: sparse_depth}", "{source: sparse_depth, scale: 1e300}")},

@@ -29,7 +29,11 @@ bool load_plugins(const CommonOptions& common, PluginRegistry& registry) {
 }
 
 void print_errors(const ConfigError& e) {
-  for (const auto& d : e.diagnostics()) std::cerr << d.str() << "\n";
+  // The first errors say what is wrong; 100 000 lines of the same mistake do not.
+  constexpr std::size_t kMaxPrinted = 20;
+  const std::size_t n = e.diagnostics().size();
+  for (std::size_t i = 0; i < n && i < kMaxPrinted; ++i) std::cerr << e.diagnostics()[i].str() << "\n";
+  if (n > kMaxPrinted) std::cerr << "... and " << n - kMaxPrinted << " more errors\n";
   std::cerr << e.diagnostics().size() << (e.diagnostics().size() == 1 ? " error" : " errors")
             << " in " << (e.diagnostics().empty() ? "" : e.diagnostics().front().where.file) << "\n";
 }

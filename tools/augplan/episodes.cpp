@@ -42,7 +42,10 @@ std::string episode_dir_name(long long k) {
 namespace {
 
 void print_config_errors(const ConfigError& e) {
-  for (const auto& d : e.diagnostics()) std::cerr << d.str() << "\n";
+  constexpr std::size_t kMaxPrinted = 20;  // as `augplan validate` prints them
+  const std::size_t n = e.diagnostics().size();
+  for (std::size_t i = 0; i < n && i < kMaxPrinted; ++i) std::cerr << e.diagnostics()[i].str() << "\n";
+  if (n > kMaxPrinted) std::cerr << "... and " << n - kMaxPrinted << " more errors\n";
 }
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {

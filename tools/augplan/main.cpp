@@ -3,14 +3,46 @@
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
+#include <charconv>
+#include <climits>
 #include <filesystem>
 #include <iostream>
 
 #include "commands.hpp"
 #include "sweep_cli.hpp"
 
+namespace {
+
+// CLI11's own NonNegativeNumber prints its bound as a 300-digit double, and a value past the
+// range of long long is clamped without a word: integers are checked here, with short messages.
+CLI::Validator integer_at_least(long long min, const std::string& expected, const std::string& desc) {
+  return CLI::Validator(
+      [min, expected](std::string& s) -> std::string {
+        long long v = 0;
+        const char* end = s.data() + s.size();
+        const auto [p, ec] = std::from_chars(s.data(), end, v);
+        if (ec == std::errc::result_out_of_range && s.rfind('-', 0) != 0)
+          return s + " is too large (at most " + std::to_string(LLONG_MAX) + ")";
+        if (ec != std::errc() || p != end || v < min) return "expected " + expected + ", got '" + s + "'";
+        return "";
+      },
+      desc);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace augplan::cli;
+  // CLI11 takes a lone "++" for the end of a subcommand's arguments and drops it, so the command
+  // ran as if it were not there; "+" and "~" alone are no overrides either.
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "++" || a == "+" || a == "~") {
+      std::cerr << "error: '" << a << "' on the command line is an override prefix without a key; "
+                << "expected key=value, +key=value, ++key=value or ~key\n";
+      return kExitInvalid;
+    }
+  }
   CLI::App app{"augplan — augmented-perception planning pipelines"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("augplan ") + augplan::kFrameworkVersion);
@@ -42,14 +74,15 @@ int main(int argc, char** argv) {
   run->add_option("--threads", run_opts.threads,
                   "worker threads for independent stages (results are identical for any value)")
       ->check(CLI::Range(1, 256));
-  run->add_option("--ticks", run_opts.max_ticks, "stop after this many ticks")->check(CLI::PositiveNumber);
+  run->add_option("--ticks", run_opts.max_ticks, "stop after this many ticks")
+      ->check(integer_at_least(1, "a positive integer", "POSITIVE"));
   run->add_flag("--quiet", run_opts.quiet, "do not print the timing table");
   run->add_option("--episodes", run_opts.episodes,
                   "run N episodes in this process, seeds base..base+N-1, each into <output-dir>/episode_<k>/; "
                   "worlds, saved maps and network sessions are built once")
       ->check(CLI::Range(1LL, 100000000LL));
   run->add_option("--seed", run_opts.seed, "the run's seed (with --episodes: the first episode's); default: the pipeline's")
-      ->check(CLI::NonNegativeNumber);
+      ->check(integer_at_least(0, "a non-negative integer", "NONNEGATIVE"));
 
   auto* validate = app.add_subcommand("validate", "check a pipeline without running it");
   add_common(validate);

@@ -37,6 +37,72 @@ std::string short_number(double v) {
 
 }  // namespace
 
+namespace {
+
+// One metrics record, checked field by field: a wrong type is an error naming the field, not
+// the JSON library's "type must be number".
+CollectedRow read_record(const json& r, std::size_t n) {
+  const std::string at = "record " + std::to_string(n) + ": ";
+  if (!r.is_object()) throw std::runtime_error(at + "expected an object {stage, tick, time, summary, values, labels}");
+  auto wrong = [&](const char* key, const char* expected) {
+    return std::runtime_error(at + "'" + key + "' must be " + expected + ", not " + r[key].dump());
+  };
+  CollectedRow row;
+  if (r.contains("stage")) {
+    if (!r["stage"].is_string()) throw wrong("stage", "a string");
+    row.stage = r["stage"].get<std::string>();
+  }
+  if (r.contains("tick")) {
+    if (!r["tick"].is_number_integer()) throw wrong("tick", "an integer");
+    row.tick = r["tick"].get<long long>();
+  }
+  if (r.contains("time") && !r["time"].is_null()) {  // null: NaN
+    if (!r["time"].is_number()) throw wrong("time", "a number");
+    row.time = r["time"].get<double>();
+  } else if (r.contains("time")) {
+    row.time = std::nan("");
+  }
+  if (r.contains("summary")) {
+    if (!r["summary"].is_boolean()) throw wrong("summary", "true or false");
+    row.summary = r["summary"].get<bool>();
+  }
+  if (r.contains("values")) {
+    if (!r["values"].is_object()) throw wrong("values", "an object of numbers");
+    for (const auto& [k, v] : r["values"].items()) {
+      // null in the file is NaN/inf (JSON has neither).
+      if (!v.is_number() && !v.is_null())
+        throw std::runtime_error(at + "value '" + k + "' must be a number or null, not " + v.dump());
+      row.values[k] = v.is_number() ? std::optional<double>(v.get<double>()) : std::nullopt;
+    }
+  }
+  if (r.contains("labels")) {
+    if (!r["labels"].is_object()) throw wrong("labels", "an object");
+    for (const auto& [k, v] : r["labels"].items()) row.labels[k] = v.is_string() ? v.get<std::string>() : v.dump();
+  }
+  return row;
+}
+
+// A cell's metrics.json as rows; std::runtime_error naming the file and the record.
+std::vector<CollectedRow> read_metrics(const fs::path& m) {
+  try {
+    const json j = read_json_file(m);
+    if (!j.is_object())
+      throw std::runtime_error(m.string() + ": expected an object with a 'records' list, not " +
+                               (j.is_array() ? "an array" : "a " + std::string(j.type_name())));
+    if (!j.contains("records") || !j["records"].is_array())
+      throw std::runtime_error(m.string() + ": 'records' must be a list, not " +
+                               (j.contains("records") ? j["records"].dump() : std::string("missing")));
+    std::vector<CollectedRow> rows;
+    for (std::size_t n = 0; n < j["records"].size(); ++n) rows.push_back(read_record(j["records"][n], n + 1));
+    return rows;
+  } catch (const std::exception& e) {
+    const std::string w = json_error_text(e);
+    throw std::runtime_error(w.rfind(m.string(), 0) == 0 ? w : m.string() + ": " + w);
+  }
+}
+
+}  // namespace
+
 Collected collect(const fs::path& dir, bool summary_only) {
   Collected c;
   c.dir = dir;
@@ -49,33 +115,27 @@ Collected collect(const fs::path& dir, bool summary_only) {
     const std::string status = s == CellState::Done ? "done" : s == CellState::Failed ? "failed" : "missing";
     c.cell_status[cell.index] = status;
     const fs::path m = cell_dir(dir, cell.index) / "metrics.json";
-    if (status == "missing" || !fs::exists(m)) continue;
-    json j;
+    std::error_code ec;
+    if (status == "missing" || !fs::exists(m, ec)) continue;
+    std::vector<CollectedRow> rows;
     try {
-      j = json::parse(read_text(m));
+      rows = read_metrics(m);
     } catch (const std::exception& e) {
-      c.problems.push_back("cell " + std::to_string(cell.index) + ": " + m.string() + ": " + e.what());
+      // A done cell's results are part of the tables: without them the tables are wrong, so this is
+      // an error. A failed cell may have died while writing them: listed, never fatal.
+      if (status == "done")
+        throw std::runtime_error("cell " + std::to_string(cell.index) + " is DONE but its results cannot be read: " +
+                                 e.what() + " (rerun it: augplan run-cell " + dir.string() + " --cell " +
+                                 std::to_string(cell.index) + " --force)");
+      c.problems.push_back("cell " + std::to_string(cell.index) + ": " + e.what());
       continue;
     }
-    const json records = j.value("records", json::array());
-    for (const auto& r : records) {
-      CollectedRow row;
+    for (auto& row : rows) {
+      if (summary_only && !row.summary) continue;
       row.cell = &cell;
       row.status = status;
-      row.stage = r.value("stage", "");
-      row.tick = r.value("tick", 0LL);
-      row.time = r.value("time", 0.0);
-      row.summary = r.value("summary", false);
-      if (summary_only && !row.summary) continue;
-      const json values = r.value("values", json::object()), labels = r.value("labels", json::object());
-      for (const auto& [k, v] : values.items()) {
-        row.values[k] = v.is_number() ? std::optional<double>(v.get<double>()) : std::nullopt;
-        add_name(c.metric_names, metric_seen, k);
-      }
-      for (const auto& [k, v] : labels.items()) {
-        row.labels[k] = v.is_string() ? v.get<std::string>() : v.dump();
-        add_name(c.label_names, label_seen, k);
-      }
+      for (const auto& [k, v] : row.values) add_name(c.metric_names, metric_seen, k);
+      for (const auto& [k, v] : row.labels) add_name(c.label_names, label_seen, k);
       c.rows.push_back(std::move(row));
     }
   }

@@ -19,6 +19,25 @@ std::vector<std::string> Cell::overrides(const Grid& grid) const {
   return out;
 }
 
+std::vector<Location> Cell::origins(const Grid& grid) const {
+  std::vector<Location> out;
+  for (std::size_t i = 0; i < grid.fixed.size(); ++i)
+    out.push_back(i < grid.fixed_where.size() ? grid.fixed_where[i] : Location{});
+  for (std::size_t a = 0; a < grid.axes.size(); ++a) {
+    const Axis& axis = grid.axes[a];
+    // The value's index in the axis: cells hold the text, the axis its origins.
+    Location where;
+    if (!axis.where.empty()) {
+      const auto it = std::find(axis.values.begin(), axis.values.end(), values[a]);
+      const auto k = static_cast<std::size_t>(it - axis.values.begin());
+      if (k < axis.where.size()) where = axis.where[k];
+    }
+    out.push_back(where);
+  }
+  out.push_back(grid.seed_where);
+  return out;
+}
+
 std::vector<std::string> split_top_level(const std::string& text) {
   std::vector<std::string> parts;
   std::string cur;
@@ -78,6 +97,13 @@ void check_override(const std::string& text, int index, const std::string& what)
   }
 }
 
+// Fixed overrides and their origins stay parallel even when `fixed` was filled without them.
+void add_fixed(Grid& g, const std::string& text, const Location& where) {
+  g.fixed_where.resize(g.fixed.size());
+  g.fixed.push_back(text);
+  g.fixed_where.push_back(where);
+}
+
 void check_unique_keys(const Grid& g, const std::string& where) {
   std::set<std::string> seen;
   auto add = [&](const std::string& key) {
@@ -90,15 +116,17 @@ void check_unique_keys(const Grid& g, const std::string& where) {
 
 }  // namespace
 
-void add_cli_arguments(Grid& grid, const std::vector<std::string>& args, bool multirun, int arg_offset) {
+void add_cli_arguments(Grid& grid, const std::vector<std::string>& args, bool multirun, int arg_offset,
+                       long long max_cells) {
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& arg = args[i];
     const int pos = arg_offset + static_cast<int>(i);
     const std::string what = "argument " + std::to_string(pos) + " '" + arg + "'";
+    const Location where{"<command line>", 1, pos};
     const auto eq = arg.find('=');
     if (!arg.empty() && arg[0] == '~') {  // deletion: never swept
       check_override(arg, pos, what);
-      grid.fixed.push_back(arg);
+      add_fixed(grid, arg, where);
       continue;
     }
     if (eq == std::string::npos || eq == 0) throw GridError(what + ": expected key=value or key=v1,v2,...");
@@ -112,7 +140,7 @@ void add_cli_arguments(Grid& grid, const std::vector<std::string>& args, bool mu
     bool swept_by_function = false;
     std::vector<std::string> expanded;
     for (const auto& v : values) {
-      if (auto f = expand_sweep_function(key, v, grid.pipeline, what)) {
+      if (auto f = expand_sweep_function(key, v, grid.pipeline, what, max_cells)) {
         swept_by_function = true;
         expanded.insert(expanded.end(), f->begin(), f->end());
       } else {
@@ -122,13 +150,17 @@ void add_cli_arguments(Grid& grid, const std::vector<std::string>& args, bool mu
     values = std::move(expanded);
     if (swept_by_function && !multirun)
       throw GridError(what + ": sweep functions (range, choice, glob) need -m (multirun)");
+    // Refused before checking each value: a million checks take longer than the answer.
+    if (static_cast<long long>(values.size()) > max_cells)
+      throw GridError(what + ": " + std::to_string(values.size()) + " values, more than the limit of " +
+                      std::to_string(max_cells) + " cells (--max-cells N raises it)");
     for (const auto& v : values) check_override(key + "=" + v, pos, what);
     if (values.size() == 1 && !swept_by_function) {
-      grid.fixed.push_back(arg);
+      add_fixed(grid, arg, where);
       continue;
     }
     if (values.size() == 1) {
-      grid.fixed.push_back(key + "=" + values[0]);
+      add_fixed(grid, key + "=" + values[0], where);
       continue;
     }
     if (!multirun)
@@ -136,7 +168,7 @@ void add_cli_arguments(Grid& grid, const std::vector<std::string>& args, bool mu
                       arg.substr(eq + 1) + "]");
     if (std::set<std::string>(values.begin(), values.end()).size() != values.size())
       throw GridError(what + ": a value is listed twice");
-    grid.axes.push_back({key, values});
+    grid.axes.push_back({key, values, std::vector<Location>(values.size(), where)});
   }
   check_unique_keys(grid, "sweep arguments");
 }
@@ -176,22 +208,29 @@ std::string flow(const ConfigNode& n) {
 
 [[noreturn]] void fail_at(const ConfigNode& n, const std::string& msg) { throw GridError(n.location().str() + ": " + msg); }
 
-long long integer_of(const ConfigNode& n, const std::string& key, long long min) {
+// An integer in [min, max], range-checked before any narrowing (3e9 trials must not wrap).
+long long integer_of(const ConfigNode& n, const std::string& key, long long min, long long max) {
   if (!n.is_scalar() || n.quoted()) fail_at(n, "'" + key + "' must be an integer");
+  const std::string& t = n.text();
+  std::size_t used = 0;
+  long long v = 0;
   try {
-    std::size_t used = 0;
-    const long long v = std::stoll(n.text(), &used);
-    if (used != n.text().size()) throw std::invalid_argument(key);
-    if (v < min) fail_at(n, "'" + key + "' must be at least " + std::to_string(min));
-    return v;
-  } catch (const std::logic_error&) {
-    fail_at(n, "'" + key + "' must be an integer, not '" + n.text() + "'");
+    v = std::stoll(t, &used);
+  } catch (const std::out_of_range&) {
+    v = !t.empty() && t[0] == '-' ? std::numeric_limits<long long>::min() : std::numeric_limits<long long>::max();
+    used = t.size();
+  } catch (const std::invalid_argument&) {
+    used = 0;
   }
+  if (t.empty() || used != t.size()) fail_at(n, "'" + key + "' must be an integer, not '" + t + "'");
+  if (v < min) fail_at(n, "'" + key + "' must be at least " + std::to_string(min));
+  if (v > max) fail_at(n, "'" + key + "' must be at most " + std::to_string(max) + ", not " + t);
+  return v;
 }
 
 }  // namespace
 
-Grid load_sweep_file(const fs::path& file) {
+Grid load_sweep_file(const fs::path& file, long long max_cells) {
   ConfigNode root;
   try {
     root = load_yaml_file(file);
@@ -210,7 +249,10 @@ Grid load_sweep_file(const fs::path& file) {
   if (!p->is_scalar() || p->text().empty()) fail_at(*p, "'pipeline' must be a file name");
   g.pipeline = fs::absolute(file).parent_path() / p->text();
   g.pipeline = g.pipeline.lexically_normal();
-  if (!fs::exists(g.pipeline)) fail_at(*p, "pipeline '" + g.pipeline.string() + "' not found");
+  std::error_code ec;
+  const fs::file_status st = fs::status(g.pipeline, ec);
+  if (!fs::exists(st)) fail_at(*p, "pipeline '" + g.pipeline.string() + "' not found");
+  if (fs::is_directory(st)) fail_at(*p, "pipeline '" + g.pipeline.string() + "' is a directory, not a pipeline file");
   if (const ConfigNode* o = root.find("overrides")) {
     if (!o->is_sequence()) fail_at(*o, "'overrides' must be a list of key=value");
     int i = 0;
@@ -219,7 +261,9 @@ Grid load_sweep_file(const fs::path& file) {
       if (!item.is_scalar()) fail_at(item, "an override is a string key=value");
       const std::string what = item.location().str() + ": override '" + item.text() + "'";
       check_override(item.text(), i, what);
-      g.fixed.push_back(item.text());
+      if (bare_key(item.text().substr(0, item.text().find('='))) == "seed")
+        throw GridError(what + ": set the base seed with 'seed:' (and 'trials:' for several seeds)");
+      add_fixed(g, item.text(), item.location());
     }
   }
   if (const ConfigNode* grid = root.find("grid")) {
@@ -228,14 +272,21 @@ Grid load_sweep_file(const fs::path& file) {
     for (const auto& e : grid->entries()) {
       ++i;
       const std::string what = e.key_location.str() + ": grid key '" + e.key + "'";
+      if (bare_key(e.key) == "seed")
+        throw GridError(what + ": 'seed' cannot be swept: use 'trials: N' (seeds seed, seed+1, ...) and 'seed: BASE'");
+      // `key:` with nothing after it would sweep over the one value null.
+      if (e.value.is_null()) throw GridError(what + ": no values (write " + e.key + ": [v1, v2, ...] or " + e.key + ": v)");
       std::vector<std::string> values;
+      std::vector<Location> where;  // per value: the line it was written on
       auto add_value = [&](const ConfigNode& v) {
         const std::string text = flow(v);
         const auto f = v.is_scalar() && !v.quoted()
-                           ? expand_sweep_function(e.key, text, g.pipeline, v.location().str() + ": grid key '" + e.key + "'")
+                           ? expand_sweep_function(e.key, text, g.pipeline,
+                                                   v.location().str() + ": grid key '" + e.key + "'", max_cells)
                            : std::nullopt;
         if (f) values.insert(values.end(), f->begin(), f->end());
         else values.push_back(text);
+        where.resize(values.size(), v.location());
       };
       if (e.value.is_sequence()) {
         if (e.value.items().empty()) throw GridError(what + ": no values");
@@ -243,19 +294,30 @@ Grid load_sweep_file(const fs::path& file) {
       } else {
         add_value(e.value);
       }
+      // Refused before checking each value: a million checks take longer than the answer.
+      if (static_cast<long long>(values.size()) > max_cells)
+        throw GridError(what + ": " + std::to_string(values.size()) + " values, more than the limit of " +
+                        std::to_string(max_cells) + " cells (--max-cells N raises it)");
       for (const auto& v : values) check_override(e.key + "=" + v, i, what);
       if (std::set<std::string>(values.begin(), values.end()).size() != values.size())
         throw GridError(what + ": a value is listed twice");
       if (values.size() == 1)
-        g.fixed.push_back(e.key + "=" + values[0]);
+        add_fixed(g, e.key + "=" + values[0], where[0]);
       else
-        g.axes.push_back({e.key, values});
+        g.axes.push_back({e.key, values, where});
     }
   }
-  if (const ConfigNode* t = root.find("trials")) g.trials = static_cast<int>(integer_of(*t, "trials", 1));
+  if (const ConfigNode* t = root.find("trials"))
+    g.trials = static_cast<int>(integer_of(*t, "trials", 1, std::numeric_limits<int>::max()));
   if (const ConfigNode* s = root.find("seed")) {
-    g.seed = integer_of(*s, "seed", 0);
+    g.seed = integer_of(*s, "seed", 0, std::numeric_limits<std::int64_t>::max());
     g.seed_given = true;
+    g.seed_where = s->location();
+    // Cell seeds are seed + trial: the last one must fit too.
+    if (g.seed > std::numeric_limits<std::int64_t>::max() - (g.trials - 1))
+      fail_at(*s, "'seed' " + s->text() + " + " + std::to_string(g.trials - 1) +
+                      " (trials - 1) is past the largest seed " +
+                      std::to_string(std::numeric_limits<std::int64_t>::max()));
   }
   check_unique_keys(g, file.string());
   return g;
@@ -273,7 +335,13 @@ void resolve_seed(Grid& grid) {
     const ConfigNode* s = cfg.find("seed");
     grid.seed = s && s->is_scalar() ? std::stoll(s->text()) : 0;
   } catch (const ConfigError& e) {
-    throw GridError(e.diagnostics().front().str());
+    // "<command line> (argument k)" is the k-th fixed override: name where it was written.
+    Diagnostic d = e.diagnostics().front();
+    const auto k = static_cast<std::size_t>(d.where.column) - 1;
+    if (d.where.file == "<command line>" && d.where.column >= 1 && k < grid.fixed_where.size() &&
+        !grid.fixed_where[k].file.empty())
+      d.where = grid.fixed_where[k];
+    throw GridError(d.str());
   } catch (const std::logic_error&) {
     grid.seed = 0;  // not a number: the loader reports it for every cell
   }
@@ -281,6 +349,11 @@ void resolve_seed(Grid& grid) {
 
 long long cell_count(const Grid& grid) {
   if (grid.trials < 1) throw GridError("--trials must be at least 1");
+  // Cell seeds are seed + trial (trial < trials): the last one must fit int64.
+  if (grid.seed > std::numeric_limits<std::int64_t>::max() - (grid.trials - 1))
+    throw GridError("base seed " + std::to_string(grid.seed) + " + " + std::to_string(grid.trials - 1) +
+                    " (trials - 1) is past the largest seed " +
+                    std::to_string(std::numeric_limits<std::int64_t>::max()) + "; use a smaller --seed");
   long long n = grid.trials;
   for (const auto& a : grid.axes) {
     n *= static_cast<long long>(a.values.size());

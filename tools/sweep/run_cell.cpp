@@ -60,6 +60,13 @@ int work(const PluginRegistry& registry, const SweepSpec& spec, const Cell& cell
   for (const auto& o : overrides) std::cout << " '" << o << "'";
   std::cout << std::endl;
   Graph graph;
+  // sweep.json names the pipeline by path; say so when it moved since (not just "invalid pipeline").
+  std::error_code ec;
+  if (!fs::is_regular_file(spec.grid.pipeline, ec)) {
+    std::cerr << "error: the sweep's pipeline " << spec.grid.pipeline.string()
+              << " is not found (moved or deleted since the sweep was written)\n";
+    return 2;
+  }
   try {
     const ConfigNode resolved = load_pipeline(spec.grid.pipeline, overrides);
     write_file_atomically(out / "resolved.yaml", to_yaml(resolved));
@@ -201,12 +208,41 @@ void send(int fd, const std::string& line) {
 
 }  // namespace
 
+namespace {
+
+int run_folder_cells(const fs::path& dir, const SweepFolder& folder, const std::vector<int>& indices,
+                     const RunCellOptions& options);
+
+}  // namespace
+
 int run_cells(const fs::path& dir_in, const std::vector<int>& indices, const RunCellOptions& options) {
   const fs::path dir = fs::absolute(dir_in);
   const auto folder = read_sweep_folder_or_report(dir);
   if (!folder) return 2;
-  const SweepSpec& spec = folder->spec;
-  const std::vector<Cell>& cells = folder->cells;
+  return run_folder_cells(dir, *folder, indices, options);
+}
+
+int run_cell_list(const fs::path& dir_in, const std::string& text, const RunCellOptions& options) {
+  const fs::path dir = fs::absolute(dir_in);
+  const auto folder = read_sweep_folder_or_report(dir);
+  if (!folder) return 2;
+  std::vector<int> indices;
+  try {
+    indices = parse_cell_list(text, static_cast<int>(folder->cells.size()));
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "error: --cells " << e.what() << " (" << dir.string() << " has cells 0.."
+              << static_cast<long long>(folder->cells.size()) - 1 << ")\n";
+    return 2;
+  }
+  return run_folder_cells(dir, *folder, indices, options);
+}
+
+namespace {
+
+int run_folder_cells(const fs::path& dir, const SweepFolder& folder, const std::vector<int>& indices,
+                     const RunCellOptions& options) {
+  const SweepSpec& spec = folder.spec;
+  const std::vector<Cell>& cells = folder.cells;
   std::deque<int> todo;
   for (const int index : indices) {
     if (index < 0 || index >= static_cast<int>(cells.size())) {
@@ -258,7 +294,8 @@ int run_cells(const fs::path& dir_in, const std::vector<int>& indices, const Run
     if (!error.empty()) rec["error"] = error;
     write_file_atomically(out / "FAILED", rec.dump(2) + "\n");
     append_event(dir, now + " failed " + std::to_string(index) + " " + reason);
-    if (!options.quiet) std::cout << "cell " << index << ": FAILED (" << reason << ")\n";
+    if (!options.quiet)
+      std::cout << "cell " << index << ": FAILED (" << reason << ")" << (error.empty() ? "" : ": " + error) << "\n";
   };
 
   // One worker runs the remaining cells in order; when it dies (crash, timeout kill) the cell it
@@ -389,6 +426,8 @@ int run_cells(const fs::path& dir_in, const std::vector<int>& indices, const Run
   return failures ? 1 : 0;
 }
 
+}  // namespace
+
 int run_cell(const fs::path& dir, int index, const RunCellOptions& options) {
   return run_cells(dir, {index}, options);
 }
@@ -397,8 +436,9 @@ int run_cell(const fs::path& dir, int index, const RunCellOptions& options) {
 
 namespace augplan::sweep {
 
-std::vector<int> parse_cell_list(const std::string& text) {
+std::vector<int> parse_cell_list(const std::string& text, int cell_count) {
   std::vector<int> out;
+  std::vector<bool> listed(static_cast<std::size_t>(std::max(cell_count, 0)), false);
   std::stringstream ss(text);
   std::string part;
   auto number = [&](const std::string& s) {
@@ -413,15 +453,26 @@ std::vector<int> parse_cell_list(const std::string& text) {
       throw std::invalid_argument("'" + part + "' in '" + text + "': expected I or A-B (cell indices)");
     return v;
   };
+  // Bounds before expanding: "0-2000000000" must not list 2e9 indices first.
+  auto check = [&](int i) {
+    if (i >= cell_count)
+      throw std::invalid_argument("'" + part + "' in '" + text + "': cell " + std::to_string(i) + " does not exist");
+  };
+  auto add = [&](int i) {
+    check(i);
+    if (!listed[static_cast<std::size_t>(i)]) out.push_back(i);
+    listed[static_cast<std::size_t>(i)] = true;
+  };
   while (std::getline(ss, part, ',')) {
     const auto dash = part.find('-');
     if (dash == std::string::npos) {
-      out.push_back(number(part));
+      add(number(part));
       continue;
     }
     const int a = number(part.substr(0, dash)), b = number(part.substr(dash + 1));
     if (b < a) throw std::invalid_argument("'" + part + "' in '" + text + "': the range ends before it starts");
-    for (int i = a; i <= b; ++i) out.push_back(i);
+    check(b);
+    for (int i = a; i <= b; ++i) add(i);
   }
   if (out.empty()) throw std::invalid_argument("'" + text + "': no cells");
   return out;

@@ -34,8 +34,14 @@ int run_cell(const std::filesystem::path& dir, int index, const RunCellOptions& 
 /// cell is lost and a rerun runs only what is missing. Exit status as run_cell (1: any failed).
 int run_cells(const std::filesystem::path& dir, const std::vector<int>& indices, const RunCellOptions& options);
 
-/// "3-9,12" -> {3, ..., 9, 12}. Throws std::invalid_argument naming the bad part.
-std::vector<int> parse_cell_list(const std::string& text);
+/// `run-cell DIR --cells TEXT`: run_cells with parse_cell_list(TEXT, the folder's cell count);
+/// a bad list is exit status 2.
+int run_cell_list(const std::filesystem::path& dir, const std::string& text, const RunCellOptions& options);
+
+/// "3-9,12" -> {3, ..., 9, 12}, each index once, in the order given. Indices must be below
+/// `cell_count` (checked before a range is expanded). Throws std::invalid_argument naming the
+/// bad part.
+std::vector<int> parse_cell_list(const std::string& text, int cell_count);
 
 /// Exit codes of the worker, as `augplan run` uses them.
 std::string describe_exit_code(int code);

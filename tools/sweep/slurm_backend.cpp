@@ -47,18 +47,61 @@ std::pair<int, std::string> capture(const std::string& cmd) {
   return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
 }
 
+// The job ids recorded in sweep.json. They are passed to squeue through a shell, so only what
+// Slurm writes (digits, '_' for array tasks) is accepted; anything else is an error naming the file.
 std::vector<std::string> recorded_jobs(const fs::path& dir) {
   std::vector<std::string> ids;
-  try {
-    const json j = read_sweep_json(dir);
-    if (j.contains("slurm_jobs"))
-      for (const auto& job : j["slurm_jobs"]) ids.push_back(job.at("job_id").get<std::string>());
-  } catch (const std::exception&) {
+  if (!fs::exists(dir / "sweep.json")) return ids;  // a new sweep folder
+  const json j = read_sweep_json(dir);
+  if (!j.is_object() || !j.contains("slurm_jobs")) return ids;
+  const std::string file = (dir / "sweep.json").string();
+  const json& jobs = j["slurm_jobs"];
+  if (!jobs.is_array()) throw std::runtime_error(file + ": 'slurm_jobs' must be a list of {job_id, ...}");
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    const json& job = jobs[i];
+    const std::string at = file + ": slurm_jobs[" + std::to_string(i) + "]";
+    if (!job.is_object() || !job.contains("job_id") || !job["job_id"].is_string())
+      throw std::runtime_error(at + ": expected {\"job_id\": \"<digits>\", ...}");
+    const std::string id = job["job_id"].get<std::string>();
+    if (id.empty() || id.size() > 64 || id.find_first_not_of("0123456789_") != std::string::npos)
+      throw std::runtime_error(at + ": job_id " + json(id).dump() +
+                               " is not a Slurm job id (digits and '_' only); remove it from the file");
+    ids.push_back(id);
   }
   return ids;
 }
 
 }  // namespace
+
+std::string sbatch_arg_problem(const std::string& arg) {
+  // Quoted, with control characters visible (a newline shows as \n).
+  std::string shown = "'";
+  for (const char c : arg) {
+    if (c == '\n') shown += "\\n";
+    else if (c == '\r') shown += "\\r";
+    else if (static_cast<unsigned char>(c) < 0x20) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02x", static_cast<unsigned>(c));
+      shown += hex;
+    } else {
+      shown += c;
+    }
+  }
+  shown += "'";
+  if (arg.find_first_of(std::string("\n\r\0", 3)) != std::string::npos)
+    return "--slurm-arg " + shown + " contains a newline, carriage return or NUL: give one sbatch option per --slurm-arg";
+  if (arg.empty() || arg[0] != '-')
+    return "--slurm-arg " + shown + " is not an sbatch option: write it as --name=value (e.g. --partition=gpu)";
+  // sbatch reads several options from one #SBATCH line, takes unique prefixes of long options
+  // (--arr) and -a for --array.
+  std::istringstream words(arg);
+  for (std::string w; words >> w;) {
+    const std::string name = w.substr(0, w.find('='));
+    if ((name.size() >= 4 && std::string("--array").rfind(name, 0) == 0) || (w.size() >= 2 && w[0] == '-' && w[1] == 'a'))
+      return "--slurm-arg " + shown + ": the sweep writes its own --array (--jobs K sets its %K limit)";
+  }
+  return "";
+}
 
 std::string array_ranges(const std::vector<int>& ids_in) {
   std::vector<int> ids = ids_in;
@@ -74,6 +117,11 @@ std::string array_ranges(const std::vector<int>& ids_in) {
 }
 
 int submit_slurm(const fs::path& dir, const SweepSpec& spec, const std::vector<Cell>& cells, const SlurmOptions& opt) {
+  for (const auto& a : opt.sbatch_args)
+    if (const std::string problem = sbatch_arg_problem(a); !problem.empty()) {
+      std::cerr << "error: " << problem << "\n";
+      return 2;
+    }
   const int cpt = std::max(1, opt.cells_per_task);
   std::set<int> tasks;
   for (const auto& c : cells) {
@@ -94,6 +142,9 @@ int submit_slurm(const fs::path& dir, const SweepSpec& spec, const std::vector<C
 
   const fs::path sdir = dir / "slurm";
   fs::create_directories(sdir);
+  // One task per cell writes DIR/<cell>/slurm.out, and Slurm does not create folders.
+  if (cpt == 1)
+    for (const int id : ids) fs::create_directories(cell_dir(dir, id));
   const std::string exe = shell_quote(opt.self_exe.string()), d = shell_quote(dir.string());
   const std::string flags = opt.retry_failed ? "" : " --skip-failed";
   std::ostringstream s;
@@ -136,14 +187,19 @@ int submit_slurm(const fs::path& dir, const SweepSpec& spec, const std::vector<C
     std::cerr << "error: sbatch failed (exit " << code << "): " << out;
     return 1;
   }
-  json j = read_sweep_json(dir);
-  if (!j.contains("slurm_jobs")) j["slurm_jobs"] = json::array();
-  j["slurm_jobs"].push_back({{"job_id", job}, {"array", array}, {"tasks", ids.size()},
-                             {"cells_per_task", cpt}, {"submitted", std::time(nullptr)}});
-  update_sweep_json(dir, j);
-  std::string all;
-  for (const auto& id : recorded_jobs(dir)) all += id + "\n";
-  write_file_atomically(sdir / "job_ids", all);
+  try {
+    json j = read_sweep_json(dir);
+    if (!j.contains("slurm_jobs")) j["slurm_jobs"] = json::array();
+    j["slurm_jobs"].push_back({{"job_id", job}, {"array", array}, {"tasks", ids.size()},
+                               {"cells_per_task", cpt}, {"submitted", std::time(nullptr)}});
+    update_sweep_json(dir, j);
+    std::string all;
+    for (const auto& id : recorded_jobs(dir)) all += id + "\n";
+    write_file_atomically(sdir / "job_ids", all);
+  } catch (const std::exception& e) {
+    std::cerr << "error: Slurm job " << job << " was submitted, but recording it failed: " << e.what() << "\n";
+    return 1;
+  }
   std::cout << "submitted Slurm job " << job << ": " << ids.size() << " tasks (--array=" << array
             << "); progress: augplan sweep --status " << dir.string() << "\n";
   return 0;
@@ -154,7 +210,7 @@ std::string active_slurm_jobs(const fs::path& dir) {
   if (jobs.empty() || !have_program("squeue")) return "";
   std::string out;
   for (const auto& j : jobs) {
-    const auto [code, text] = capture("squeue -h -r -j " + j + " -o %T 2>/dev/null");
+    const auto [code, text] = capture("squeue -h -r -j " + shell_quote(j) + " -o %T 2>/dev/null");
     if (code != 0) continue;
     std::map<std::string, int> states;
     std::stringstream ss(text);
@@ -171,9 +227,14 @@ int sweep_status(const fs::path& dir_in, double wait_s) {
   const fs::path dir = fs::absolute(dir_in);
   const auto folder = read_sweep_folder_or_report(dir);
   if (!folder) return 2;
-  const SweepSpec& spec = folder->spec;
   const std::vector<Cell>& cells = folder->cells;
-  const std::vector<std::string> jobs = recorded_jobs(dir);
+  std::vector<std::string> jobs;
+  try {
+    jobs = recorded_jobs(dir);
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  }
   const bool squeue = !jobs.empty() && have_program("squeue");
   const auto t0 = std::chrono::steady_clock::now();
   for (;;) {
@@ -183,7 +244,7 @@ int sweep_status(const fs::path& dir_in, double wait_s) {
     if (squeue) {
       std::string ids;
       for (const auto& j : jobs) ids += (ids.empty() ? "" : ",") + j;
-      const auto [code, out] = capture("squeue -h -r -j " + ids + " -o %T 2>/dev/null");
+      const auto [code, out] = capture("squeue -h -r -j " + shell_quote(ids) + " -o %T 2>/dev/null");
       std::stringstream ss(out);
       std::string state;
       while (code == 0 && ss >> state) ++queued[state];

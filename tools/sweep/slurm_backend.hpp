@@ -18,6 +18,11 @@ struct SlurmOptions {
   std::filesystem::path self_exe;
 };
 
+/// Why `arg` cannot be an extra "#SBATCH" line (empty when it can): it must be one sbatch option
+/// starting with '-', without a newline, carriage return or NUL (each would start a new line of
+/// the script, run by the shell), and not --array/-a (the sweep writes its own array).
+std::string sbatch_arg_problem(const std::string& arg);
+
 /// "0-3,7,9-12": sorted task ids as Slurm's --array list.
 std::string array_ranges(const std::vector<int>& ids);
 
@@ -28,7 +33,8 @@ int submit_slurm(const std::filesystem::path& dir, const SweepSpec& spec, const 
                  const SlurmOptions& options);
 
 /// The recorded Slurm jobs of DIR with tasks still queued or running ("123 (4 PENDING, 2 RUNNING)"),
-/// empty when none is or squeue is not available.
+/// empty when none is or squeue is not available. Throws std::runtime_error naming sweep.json when
+/// a recorded job id is not one (digits and '_').
 std::string active_slurm_jobs(const std::filesystem::path& dir);
 
 /// `augplan sweep --status DIR`: counts from DONE/FAILED files, the failed cells' reasons, and

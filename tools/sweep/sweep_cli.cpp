@@ -3,9 +3,13 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <iostream>
+#include <limits>
 #include <set>
 
 #include "augplan/runtime/graph.hpp"
@@ -59,6 +63,43 @@ struct SweepCommands {
 namespace {
 
 fs::path self_exe() { return fs::read_symlink("/proc/self/exe"); }
+
+// CLI11's PositiveNumber and NonNegativeNumber print a 300-digit range, let nan through and
+// clamp what does not fit the option's type; these say what is expected instead.
+CLI::Validator integer_in(long long min, long long max) {
+  return CLI::Validator(
+      [min, max](std::string& text) -> std::string {
+        const char* begin = text.data() + (text.rfind('+', 0) == 0 ? 1 : 0);
+        const char* end = text.data() + text.size();
+        long long v = 0;
+        const auto [at, ec] = std::from_chars(begin, end, v);
+        const std::string range = std::to_string(min) + " to " + std::to_string(max);
+        if (ec == std::errc::result_out_of_range) return "must be an integer from " + range + ", not " + text;
+        if (ec != std::errc() || at != end) return "expected an integer, not '" + text + "'";
+        if (v < min) return "must be at least " + std::to_string(min) + ", not " + text;
+        if (v > max) return "must be at most " + std::to_string(max) + ", not " + text;
+        return "";
+      },
+      "INT>=" + std::to_string(min));
+}
+
+// Seconds: finite (nan would be stored as null in sweep.json, or poll forever), >= min, or > min
+// when `strictly`; `allow_inf` for "no limit".
+CLI::Validator seconds_at_least(double min, bool strictly, bool allow_inf = false) {
+  return CLI::Validator(
+      [=](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (text.empty() || end != text.c_str() + text.size()) return "expected a number of seconds, not '" + text + "'";
+        if (std::isnan(v) || (std::isinf(v) && !allow_inf)) return "must be a finite number of seconds, not " + text;
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%g", min);
+        if (strictly ? !(v > min) : !(v >= min))
+          return std::string("must be ") + (strictly ? "more than " : "at least ") + buf + " s, not " + text;
+        return "";
+      },
+      strictly ? "SECONDS>0" : "SECONDS>=0");
+}
 
 std::string joined_command(int argc, char** argv) {
   std::string s;
@@ -135,6 +176,7 @@ bool validate_cells(const SweepSpec& spec, const std::vector<Cell>& cells, const
               << " grid points: every value of every axis once (grids of more than " << kValidateEveryPointUpTo
               << " points; --validate-all checks every point)\n";
   int errors = 0;
+  std::set<std::string> printed;  // a fixed override's error is the same in every cell: once
   auto last_report = std::chrono::steady_clock::now();
   for (std::size_t k = 0; k < points.size(); ++k) {
     const Cell& c = cells[points[k]];
@@ -151,7 +193,21 @@ bool validate_cells(const SweepSpec& spec, const std::vector<Cell>& cells, const
       std::string what;
       for (std::size_t a = 0; a < spec.grid.axes.size(); ++a)
         what += (a ? " " : "") + spec.grid.axes[a].key + "=" + c.values[a];
-      for (const auto& d : e.diagnostics()) std::cerr << "cell " << c.index << " (" << what << "): " << d.str() << "\n";
+      const std::string cell = "cell " + std::to_string(c.index) + (what.empty() ? "" : " (" + what + ")") + ": ";
+      // The loader locates an override's error at "<command line> (argument k)", k counting the
+      // cell's overrides: name where that override was written instead (sw.yaml:line, argument).
+      const std::vector<Location> origins = c.origins(spec.grid);
+      for (Diagnostic d : e.diagnostics()) {
+        bool every_cell = false;
+        if (d.where.file == "<command line>" && d.where.column >= 1 &&
+            static_cast<std::size_t>(d.where.column) <= origins.size()) {
+          const std::size_t k = static_cast<std::size_t>(d.where.column) - 1;
+          if (!origins[k].file.empty()) d.where = origins[k];
+          every_cell = k < spec.grid.fixed.size();
+        }
+        const std::string line = (every_cell ? "error: " : cell) + d.str();
+        if (printed.insert(line).second) std::cerr << line << "\n";
+      }
       if (++errors >= 5) break;
     } catch (const PluginError& e) {
       std::cerr << "error: " << e.what() << "\n";
@@ -168,26 +224,38 @@ int cmd_sweep(const SweepCommands& o, int argc, char** argv) {
     std::cerr << "error: --backend must be local or slurm\n";
     return 2;
   }
+  // Each --slurm-arg becomes one "#SBATCH" line of a shell script: refused before anything is written.
+  for (const auto& a : o.slurm_args)
+    if (const std::string problem = sbatch_arg_problem(a); !problem.empty()) {
+      std::cerr << "error: " << problem << "\n";
+      return 2;
+    }
   Grid grid;
   std::vector<std::string> overrides = o.args;
   int offset = 1;
   try {
     if (o.sweep_file) {
-      grid = load_sweep_file(*o.sweep_file);
+      grid = load_sweep_file(*o.sweep_file, o.max_cells);
     } else {
       if (overrides.empty()) {
         std::cerr << "error: give a pipeline (augplan sweep P.yaml -m key=a,b ...), --sweep FILE or --status DIR\n";
         return 2;
       }
       grid.pipeline = fs::absolute(overrides.front()).lexically_normal();
-      if (!fs::exists(grid.pipeline)) {
+      std::error_code ec;
+      const fs::file_status st = fs::status(grid.pipeline, ec);
+      if (!fs::exists(st)) {
         std::cerr << "error: pipeline " << overrides.front() << " not found\n";
+        return 2;
+      }
+      if (fs::is_directory(st)) {
+        std::cerr << "error: pipeline " << overrides.front() << " is a directory, not a pipeline file\n";
         return 2;
       }
       overrides.erase(overrides.begin());
       offset = 2;
     }
-    add_cli_arguments(grid, overrides, o.multirun || o.sweep_file.has_value(), offset);
+    add_cli_arguments(grid, overrides, o.multirun || o.sweep_file.has_value(), offset, o.max_cells);
     if (o.trials) grid.trials = *o.trials;
     if (o.seed) {
       grid.seed = *o.seed;
@@ -206,7 +274,8 @@ int cmd_sweep(const SweepCommands& o, int argc, char** argv) {
   try {
     cells = expand(grid, o.max_cells);
   } catch (const GridError& e) {
-    std::cerr << "error: " << e.what() << "\n";
+    // The size of the whole sweep: the sweep file is what to change.
+    std::cerr << "error: " << (o.sweep_file ? o.sweep_file->string() + ": " : "") << e.what() << "\n";
     return 2;
   }
   const fs::path dir = fs::absolute(o.out).lexically_normal();
@@ -222,10 +291,11 @@ int cmd_sweep(const SweepCommands& o, int argc, char** argv) {
   // One sweep per folder at a time: the lock is held until this process exits (local runs)
   // or has submitted (Slurm), and a folder whose Slurm jobs still run is refused too.
   std::string holder;
-  try {
-    fs::create_directories(dir);
-  } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) {
+    std::cerr << "error: --out " << o.out.string() << ": cannot create the sweep folder " << dir.string() << " ("
+              << ec.message() << ")\n";
     return 2;
   }
   const std::optional<SweepLock> lock = SweepLock::acquire(dir, holder);
@@ -234,7 +304,14 @@ int cmd_sweep(const SweepCommands& o, int argc, char** argv) {
               << "); wait for it (augplan sweep --status " << dir.string() << ") or stop it first\n";
     return 2;
   }
-  if (const std::string active = active_slurm_jobs(dir); !active.empty()) {
+  std::string active;
+  try {
+    active = active_slurm_jobs(dir);
+  } catch (const std::exception& e) {  // a job id in sweep.json that is not one
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  }
+  if (!active.empty()) {
     std::cerr << "error: " << dir.string() << " has Slurm jobs still queued or running: " << active
               << "; wait for them (augplan sweep --status " << dir.string() << ") or scancel them first\n";
     return 2;
@@ -318,42 +395,47 @@ std::shared_ptr<SweepCommands> add_sweep_commands(CLI::App& app, std::vector<fs:
                 "{..} or quotes do not split)");
   s->add_flag("-m,--multirun", c->multirun, "expand comma-separated values into a grid (Hydra's -m)");
   s->add_option("--sweep", c->sweep_file, "sweep YAML {pipeline, grid, trials, seed, overrides}")->check(CLI::ExistingFile);
-  s->add_option("--trials", c->trials, "random trials per grid point (seeds base+0 .. base+N-1)")->check(CLI::PositiveNumber);
-  s->add_option("--seed", c->seed, "base seed (default: the pipeline's seed)")->check(CLI::NonNegativeNumber);
+  s->add_option("--trials", c->trials, "random trials per grid point (seeds base+0 .. base+N-1)")
+      ->check(integer_in(1, std::numeric_limits<int>::max()));
+  s->add_option("--seed", c->seed, "base seed (default: the pipeline's seed)")
+      ->check(integer_in(0, std::numeric_limits<long long>::max()));
   s->add_option("--out", c->out, "sweep folder (cells.jsonl, sweep.json, one folder per cell)");
   s->add_option("--backend", c->backend, "local (process pool) or slurm (one job array)")
       ->check(CLI::IsMember({"local", "slurm"}));
   s->add_option("--jobs", c->jobs, "cells at once (local: default = cores; slurm: the array's %K limit)")
-      ->check(CLI::PositiveNumber);
+      ->check(integer_in(1, std::numeric_limits<int>::max()));
   s->add_option("--timeout", c->timeout_s, "per-cell wall-clock limit in s (the cell is killed and FAILED)")
-      ->check(CLI::NonNegativeNumber);
-  s->add_option("--ticks", c->ticks, "stop each run after this many ticks")->check(CLI::PositiveNumber);
+      ->check(seconds_at_least(0, false));
+  s->add_option("--ticks", c->ticks, "stop each run after this many ticks")
+      ->check(integer_in(1, std::numeric_limits<long long>::max()));
   s->add_option("--threads", c->threads, "worker threads per cell (augplan run --threads)")->check(CLI::Range(1, 256));
   s->add_flag("--no-retry-failed", c->no_retry_failed, "on resume, leave FAILED cells as they are");
   s->add_option("--trials-per-process,--trials-per-cell", c->trials_per_process,
                 "local: consecutive cells (trials) one worker process runs, sharing plugins, worlds, maps and "
                 "network sessions (default 0: automatic, about 4 batches per job, at most 64 cells each)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(integer_in(0, std::numeric_limits<int>::max()));
   s->add_option("--cells-per-task", c->cells_per_task, "slurm: cells run one after another by each array task")
-      ->check(CLI::PositiveNumber);
+      ->check(integer_in(1, std::numeric_limits<int>::max()));
   s->add_option("--slurm-arg", c->slurm_args,
                 "slurm: extra #SBATCH line, e.g. --slurm-arg=--partition=gpu --slurm-arg=--time=00:30:00")
       ->allow_extra_args(false);
   s->add_flag("--validate-all", c->validate_all,
               "validate every grid point (default: every point of grids up to 2000 points, else every axis value once)");
   s->add_option("--max-cells", c->max_cells, "refuse sweeps of more cells than this (default 100000)")
-      ->check(CLI::PositiveNumber);
+      ->check(integer_in(1, std::numeric_limits<long long>::max()));
   s->add_flag("--dry-run", c->dry_run, "write cells.jsonl (and the sbatch script) without running anything");
   s->add_option("--status", c->status_dir, "report the progress of the sweep in this folder");
-  s->add_option("--wait", c->wait_s, "with --status: poll until no cell is left to run, at most this many s");
+  s->add_option("--wait", c->wait_s, "with --status: poll until no cell is left to run, at most this many s (inf: no limit)")
+      ->check(seconds_at_least(0, false, true));
   s->add_option("--progress-interval", c->progress_interval_s, "s between progress lines when stderr is not a terminal")
-      ->check(CLI::PositiveNumber);
+      ->check(seconds_at_least(0, true));
 
   auto* r = app.add_subcommand("run-cell", "run one cell of a sweep folder (used by the sweep backends)");
   c->run_cell = r;
   add_common(r);
   r->add_option("dir", c->cell_dir_arg, "sweep folder")->required();
-  auto* one = r->add_option("--cell", c->cell, "cell index (cells.jsonl)")->check(CLI::NonNegativeNumber);
+  auto* one = r->add_option("--cell", c->cell, "cell index (cells.jsonl)")
+      ->check(integer_in(0, std::numeric_limits<int>::max()));
   auto* many = r->add_option("--cells", c->cell_list, "cells A-B,C,... run in order by one worker process");
   one->excludes(many);
   many->excludes(one);
@@ -381,12 +463,7 @@ int run_sweep_commands(const SweepCommands& c, int argc, char** argv, bool& hand
       }
       return run_cell(c.cell_dir_arg, c.cell, opts);
     }
-    try {
-      return run_cells(c.cell_dir_arg, parse_cell_list(c.cell_list), opts);
-    } catch (const std::invalid_argument& e) {
-      std::cerr << "error: --cells " << e.what() << "\n";
-      return 2;
-    }
+    return run_cell_list(c.cell_dir_arg, c.cell_list, opts);
   }
   if (c.collect->parsed()) return cmd_collect(c);
   handled = false;

@@ -77,6 +77,7 @@ Number number(const std::string& text, const std::string& what, const char* arg)
   Number n;
   const std::string t = trim(text);
   std::size_t used = 0;
+  bool too_large = false;
   try {
     if (t.find_first_of(".eE") == std::string::npos && t.find("inf") == std::string::npos) {
       n.i = std::stoll(t, &used);
@@ -85,9 +86,14 @@ Number number(const std::string& text, const std::string& what, const char* arg)
       n.integer = false;
       n.d = std::stod(t, &used);
     }
-  } catch (const std::logic_error&) {
+  } catch (const std::out_of_range&) {
+    too_large = true;
+  } catch (const std::invalid_argument&) {
     used = 0;
   }
+  if (too_large)
+    throw GridError(what + ": range(...): " + arg + " '" + t +
+                    "' is out of range (integers must fit 64 bits, floats must be finite)");
   if (t.empty() || used != t.size() || !std::isfinite(n.d))
     throw GridError(what + ": range(...): " + arg + " must be a finite number, not '" + t + "'");
   return n;
@@ -101,7 +107,16 @@ std::string format_double(double x) {
   return s;
 }
 
-std::vector<std::string> expand_range(const Call& c, const std::string& what) {
+// A value count for messages: exact up to 10^15, else "1.23e+18".
+std::string count_text(long double n) {
+  char buf[64];
+  if (!std::isfinite(n)) return "too many";
+  if (n <= 1e15L) std::snprintf(buf, sizeof buf, "%.0Lf", n);
+  else std::snprintf(buf, sizeof buf, "%.3Lg", n);
+  return buf;
+}
+
+std::vector<std::string> expand_range(const Call& c, const std::string& what, long long max_values) {
   std::string start, stop, step = "1";
   const std::size_t given = c.positional.size() + c.keyword.size();
   if (given < 1 || given > 3)
@@ -124,19 +139,40 @@ std::vector<std::string> expand_range(const Call& c, const std::string& what) {
   }
   const Number a = number(start, what, "start"), b = number(stop, what, "stop"), s = number(step, what, "step");
   if (s.d == 0) throw GridError(what + ": range(...): step must not be 0");
-  std::vector<std::string> out;
-  if (a.integer && b.integer && s.integer) {
-    for (long long x = a.i; s.i > 0 ? x < b.i : x > b.i; x += s.i) {
-      out.push_back(std::to_string(x));
-      if (out.size() > 10'000'000) throw GridError(what + ": range(...) has more than 10^7 values");
-    }
+  const bool integer = a.integer && b.integer && s.integer;
+  // The number of values, known before any is built (a typo must not build 10^18 strings). In
+  // 128 bits / long double: stop - start and start + k * step overflow int64 for far bounds.
+  long double count = 0;
+  if (integer) {
+    const __int128 span = static_cast<__int128>(b.i) - a.i, st = s.i;
+    if (st > 0 && span > 0) count = static_cast<long double>((span + st - 1) / st);
+    if (st < 0 && span < 0) count = static_cast<long double>((-span - st - 1) / -st);
   } else {
     // x_k = start + k * step (no accumulated rounding), k < (stop - start) / step.
-    const double n = std::ceil((b.d - a.d) / s.d - 1e-9);
-    if (n > 1e7) throw GridError(what + ": range(...) has more than 10^7 values");
-    for (long long k = 0; k < static_cast<long long>(n); ++k) out.push_back(format_double(a.d + k * s.d));
+    const double n = std::ceil((b.d - a.d) / s.d - 1e-9);  // inf when stop - start overflows
+    count = std::max(0.0L, static_cast<long double>(n));
   }
-  if (out.empty()) throw GridError(what + ": " + trim(c.name) + "(" + start + ", " + stop + ", " + step + ") is empty");
+  const std::string call = trim(c.name) + "(" + start + ", " + stop + ", " + step + ")";
+  if (count > 1e7L)
+    throw GridError(what + ": " + call + " has " + count_text(count) + " values, more than 10^7");
+  if (count > static_cast<long double>(max_values))
+    throw GridError(what + ": " + call + " has " + count_text(count) + " values, more than the limit of " +
+                    std::to_string(max_values) + " cells (--max-cells N raises it)");
+  if (count == 0) throw GridError(what + ": " + call + " is empty");
+  const long long n = static_cast<long long>(count);
+  std::vector<std::string> out;
+  out.reserve(static_cast<std::size_t>(n));
+  for (long long k = 0; k < n; ++k) {
+    if (integer) {
+      out.push_back(std::to_string(static_cast<long long>(a.i + static_cast<__int128>(k) * s.i)));
+      continue;
+    }
+    out.push_back(format_double(a.d + static_cast<double>(k) * s.d));
+    // Values are monotonic, so two that print the same are neighbours.
+    if (k > 0 && out.back() == out[out.size() - 2])
+      throw GridError(what + ": " + call + ": the step is too small for these values: two of them print as " +
+                      out.back() + " (12 significant digits)");
+  }
   return out;
 }
 
@@ -242,10 +278,30 @@ std::vector<std::string> declared_choices(const std::string& key_in, const fs::p
 }
 
 std::optional<std::vector<std::string>> expand_sweep_function(const std::string& key, const std::string& value,
-                                                              const fs::path& pipeline, const std::string& what) {
+                                                              const fs::path& pipeline, const std::string& what,
+                                                              long long max_values) {
   const std::optional<Call> c = parse_call(value, what);
-  if (!c) return std::nullopt;
-  if (c->name == "range") return expand_range(*c, what);
+  if (!c) {
+    // Unquoted text that starts like one of our calls but is not one (a missing ')', text after
+    // it, a YAML flow list that split it at a comma) would otherwise be swept as a plain string
+    // and fail in every cell without naming where it was written.
+    const std::string v = trim(value);
+    for (const char* name : {"range", "choice", "glob"}) {
+      if (v.rfind(std::string(name) + "(", 0) != 0) continue;
+      std::string why = "text after its closing ')'";
+      try {
+        (void)split_top_level(v);
+      } catch (const std::invalid_argument& e) {
+        why = e.what();
+        // "range(0" without a comma: most likely the first piece of a call a flow list split.
+        if (v.find(',') == std::string::npos)
+          why += " (a YAML flow list [a, b] splits a call at its commas: write such a list one '- item' per line)";
+      }
+      throw GridError(what + ": '" + v + "' is not a complete " + name + "(...) call: " + why);
+    }
+    return std::nullopt;
+  }
+  if (c->name == "range") return expand_range(*c, what, max_values);
   if (c->name == "choice") {
     if (!c->keyword.empty() || c->positional.empty())
       throw GridError(what + ": choice(a, b, ...) takes one or more values");

@@ -20,10 +20,13 @@ namespace augplan::sweep {
 
 /// The values of `value` when it is a sweep function call, nullopt when it is a plain value.
 /// `pipeline` serves glob's declared choices. Throws GridError prefixed with `what` (bad
-/// arguments, empty results, unknown functions of Hydra's grammar that augplan does not offer).
+/// arguments, empty results, unknown functions of Hydra's grammar that augplan does not offer,
+/// a value that starts like range(/choice(/glob( but is not a complete call, a range of more
+/// than `max_values` or 10^7 values: counted before any value is built).
 std::optional<std::vector<std::string>> expand_sweep_function(const std::string& key, const std::string& value,
                                                               const std::filesystem::path& pipeline,
-                                                              const std::string& what);
+                                                              const std::string& what,
+                                                              long long max_values = 10'000'000);
 
 /// The declared choices of `key` (see above), sorted. Throws GridError when the key has none.
 std::vector<std::string> declared_choices(const std::string& key, const std::filesystem::path& pipeline);

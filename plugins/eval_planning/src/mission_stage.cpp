@@ -2,6 +2,7 @@
 #include <spdlog/spdlog.h>
 
 #include "augplan/eval_planning/mission_generator.hpp"
+#include "augplan/input_checks.hpp"
 #include "augplan/messages.hpp"
 #include "augplan/stage.hpp"
 
@@ -158,10 +159,12 @@ StageSpec mission_spec() {
       .latched_input<WorldHandle>("world", "the ground-truth world, for generated waypoints ('generate')", false)
       .output<Goal>("goal", "the current goal (id = index in the goal list, tolerance set)")
       .output<VehicleState>("start", "the start position (zero velocity), emitted once")
-      .param(ParamSpec::required("start", ParamType::DoubleList).make_optional().with_length(3).in("m").describe(
+      // Positions within kMaxCoordinate: one far outside the world reaches Embree's rays (which abort).
+      .param(ParamSpec::required("start", ParamType::DoubleList).make_optional().with_length(3)
+                 .range(-kMaxCoordinate, kMaxCoordinate).in("m").describe(
           "start [x, y, z] (required unless 'pair' is given)"))
-      .param(ParamSpec::matrix("waypoints").make_optional().with_length(3).in("m").describe(
-          "candidate start/goal points [[x, y, z], ...] for 'pair'"))
+      .param(ParamSpec::matrix("waypoints").make_optional().with_length(3).range(-kMaxCoordinate, kMaxCoordinate)
+                 .in("m").describe("candidate start/goal points [[x, y, z], ...] for 'pair'"))
       .param(ParamSpec::integer("pair", 0).make_optional().at_least(0).describe(
           "ordered pair k of the waypoints: start i = k / (n - 1), goal = the (k mod (n - 1))-th other one "
           "(n (n - 1) pairs, e.g. 42 for 7 waypoints)"))
@@ -175,9 +178,10 @@ StageSpec mission_spec() {
       .param(ParamSpec::real("waypoint_radius", 0.3).range(0.0, 10.0).in("m").describe(
           "collision radius every generated pair must be connected for"))
       .param(ParamSpec::integer("waypoint_seed", 1).at_least(0).describe("seed of the first generated waypoint"))
-      .param(ParamSpec::reals("goal", {}).make_optional().with_length(3).in("m").describe("a single goal [x, y, z]"))
-      .param(ParamSpec::matrix("goals").make_optional().with_length(3).in("m").describe(
-          "goals [[x, y, z], ...], after 'goal' when both are given"))
+      .param(ParamSpec::reals("goal", {}).make_optional().with_length(3).range(-kMaxCoordinate, kMaxCoordinate)
+                 .in("m").describe("a single goal [x, y, z]"))
+      .param(ParamSpec::matrix("goals").make_optional().with_length(3).range(-kMaxCoordinate, kMaxCoordinate)
+                 .in("m").describe("goals [[x, y, z], ...], after 'goal' when both are given"))
       .param(ParamSpec::real("tolerance", 1.0).range(1e-6, 1e3).in("m").describe("a goal is reached within this distance"))
       .param(ParamSpec::string("mode", "once").one_of({"once", "sequence"}).describe(
           "once: every goal on its own tick; sequence: the next goal when the current one is reached"))

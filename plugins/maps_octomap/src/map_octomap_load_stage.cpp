@@ -36,7 +36,9 @@ std::shared_ptr<const OctomapSnapshot> load_snapshot(const Params& p, spdlog::lo
     try {
       grid = compute_distance_grid(*tree, box, p.real("max_distance"), p.boolean("unknown_is_occupied"));
     } catch (const std::invalid_argument& e) {
-      throw ParamError(p.has("edt_bounds") ? "edt_bounds" : "file", e.what());
+      // The file's resolution sizes the grid: name it (and the resolution) in either case.
+      throw ParamError(p.has("edt_bounds") ? "edt_bounds" : "file",
+                       fmt::format("{} (resolution {} m): {}", path, tree->getResolution(), e.what()));
     }
   }
   log.info("loaded {}: {} nodes, resolution {} m{}", path, tree->size(), tree->getResolution(),

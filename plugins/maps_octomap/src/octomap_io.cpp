@@ -8,6 +8,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "augplan/input_checks.hpp"
+
 namespace augplan::octo {
 
 namespace {
@@ -18,14 +20,23 @@ namespace fs = std::filesystem;
 constexpr const char* kFullHeader = "# Octomap OcTree file";
 constexpr const char* kBinaryHeader = "# Octomap OcTree binary file";
 constexpr int kTreeDepth = 16;
+// Resolutions outside this range put voxel centres ((key - 32768) * res) at inf or beyond any
+// world, or overflow the metric -> key conversion.
+constexpr double kMinResolution = 1e-4, kMaxResolution = 1e3;  // m
 
 [[noreturn]] void fail(const std::string& path, const std::string& what) {
   throw OctomapFileError(path + ": " + what);
 }
 
-std::string read_all(const std::string& path) {
+/// A readable regular file, else OctomapFileError saying what is there instead.
+void check_is_file(const std::string& path) {
   std::error_code ec;
+  if (fs::is_directory(path, ec)) fail(path, "is a folder, not a file (expected an OctoMap .bt or .ot file)");
   if (!fs::is_regular_file(path, ec)) fail(path, "no such file (expected an OctoMap .bt or .ot file)");
+}
+
+std::string read_all(const std::string& path) {
+  check_is_file(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) fail(path, "cannot open for reading");
   std::ostringstream s;
@@ -51,6 +62,7 @@ OctomapFileInfo parse_header(const std::string& text, const std::string& path) {
   bool have_size = false, have_res = false, have_data = false;
   ++pos;
   for (int lines = 0; pos < text.size() && lines < 1000; ++lines) {
+    const int line_no = lines + 2;  // 1-based; the first line was read above
     const std::size_t eol = text.find('\n', pos);
     if (eol == std::string::npos) break;
     std::string line = text.substr(pos, eol - pos);
@@ -72,8 +84,14 @@ OctomapFileInfo parse_header(const std::string& text, const std::string& path) {
       info.size = static_cast<std::size_t>(n);
       have_size = true;
     } else if (key == "res") {
-      if (!(ls >> info.resolution) || !(info.resolution > 0) || !std::isfinite(info.resolution))
+      if (!(ls >> info.resolution))
         fail(path, "header line '" + line + "': expected 'res <positive resolution in m>'");
+      try {
+        check_in_range(info.resolution, kMinResolution, kMaxResolution, InputSource{path, line_no, "res"},
+                       "m (a positive resolution)");
+      } catch (const InputError& e) {
+        throw OctomapFileError(e.what());
+      }
       have_res = true;
     }  // other keywords are skipped, as OctoMap does
   }
@@ -102,6 +120,8 @@ class DataChecker {
     full_node(0);
     return created_;
   }
+  /// Bytes after the node data walked so far.
+  std::size_t remaining() const { return static_cast<std::size_t>(end_ - p_); }
 
  private:
   unsigned char byte() {
@@ -142,8 +162,7 @@ class DataChecker {
 
 OctomapFileInfo read_octomap_header(const std::string& path) {
   // Only the header is needed, but it is short and the files are read whole anyway.
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) fail(path, "no such file (expected an OctoMap .bt or .ot file)");
+  check_is_file(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) fail(path, "cannot open for reading");
   std::string head(4096, '\0');
@@ -155,12 +174,26 @@ OctomapFileInfo read_octomap_header(const std::string& path) {
 std::unique_ptr<octomap::OcTree> load_octomap(const std::string& path) {
   const std::string text = read_all(path);
   const OctomapFileInfo info = parse_header(text, path);
+  // An empty tree (size 0) is written as the header alone: no node data at all.
+  if (info.size == 0 && info.data_offset == text.size()) return std::make_unique<octomap::OcTree>(info.resolution);
   DataChecker check(text, info.data_offset, path);
-  const std::size_t nodes = info.format == OctomapFormat::Binary ? check.binary() : check.full();
-  if (info.size != 0 && nodes != info.size)
-    fail(path, "header says " + std::to_string(info.size) + " nodes but the data holds " + std::to_string(nodes));
+  std::size_t nodes = 0;
+  try {
+    nodes = info.format == OctomapFormat::Binary ? check.binary() : check.full();
+  } catch (const OctomapFileError&) {
+    if (info.size != 0) throw;
+    fail(path, "header says 0 nodes (an empty map) but " + std::to_string(text.size() - info.data_offset) +
+                   " bytes follow the header (expected none)");
+  }
+  if (nodes != info.size)
+    fail(path, "header says " + std::to_string(info.size) + " nodes" + (info.size == 0 ? " (an empty map)" : "") +
+                   " but the data holds " + std::to_string(nodes));
+  // OctoMap stops reading after the last node; anything after it (a second tree, a bad copy)
+  // would be dropped silently.
+  if (check.remaining() != 0)
+    fail(path, std::to_string(check.remaining()) + " bytes after the node data (expected the file to end after " +
+                   std::to_string(nodes) + " nodes)");
   auto tree = std::make_unique<octomap::OcTree>(info.resolution);
-  if (info.size == 0) return tree;  // an empty map
   std::istringstream s(text);
   s.seekg(static_cast<std::streamoff>(info.data_offset));
   if (info.format == OctomapFormat::Binary)

@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -68,9 +69,14 @@ std::shared_ptr<const DistanceGrid> extract_grid(const DynamicEDTOctomap& edt, c
 void check_box(const Eigen::AlignedBox3d& box, double res) {
   if (box.isEmpty()) throw std::invalid_argument("distance-field box is empty");
   const double cells = (box.sizes() / res).array().ceil().prod();
-  if (cells > 2.0e8)
-    throw std::invalid_argument("distance-field box of " + std::to_string(static_cast<long long>(cells)) +
+  // Written so that NaN fails too; the count is printed as a double: a tiny resolution makes it
+  // inf, which no integer type holds.
+  if (!(cells <= 2.0e8)) {
+    char count[32];
+    std::snprintf(count, sizeof count, "%.3g", cells);
+    throw std::invalid_argument(std::string("distance-field box of ") + count +
                                 " voxels is too large (limit 2e8); give a smaller box or a coarser resolution");
+  }
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <map>
 #include <sstream>
 
+#include "augplan/input_checks.hpp"
 #include "augplan/rng.hpp"
 #include "augplan/runtime/config_node.hpp"
 #include "augplan/runtime/diagnostics.hpp"
@@ -24,6 +25,11 @@ namespace fs = std::filesystem;
 using Eigen::Vector2d;
 using Eigen::Vector3d;
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
+// Object sizes are bounded like positions: an indoor object larger than 1 km is a typo, and a
+// shelf or railing that large fills with billions of parts.
+constexpr double kMaxObjectSize = 1e3;  // m
+constexpr int kMaxClutterCount = 10000;
+constexpr int kMaxRailingPosts = 10000;
 
 Eigen::Matrix3d rot_z(double yaw) { return Eigen::AngleAxisd(yaw, Vector3d::UnitZ()).toRotationMatrix(); }
 Eigen::Matrix3d rot_rpy(const Vector3d& rpy) {
@@ -69,7 +75,8 @@ class LayoutParser {
     if (auto* n = root.find("keep_clear")) {
       for (const auto& item : seq(*n, "keep_clear")) {
         check_keys(item, {"min", "max"}, "a keep_clear box");
-        const Vector3d lo = vec3(need(item, "min"), "min"), hi = vec3(need(item, "max"), "max");
+        const Vector3d lo = position(need(item, "min"), "min"), hi = position(need(item, "max"), "max");
+        if (!((hi - lo).array() > 0).all()) fail(item, "keep_clear: max must exceed min in x, y and z");
         keep_out_.emplace_back(lo, hi);
       }
     }
@@ -93,7 +100,7 @@ class LayoutParser {
       for (const auto& l : seq(*n, "lights")) {
         check_keys(l, {"position", "intensity", "falloff"}, "a light");
         PointLight light;
-        light.position = vec3(need(l, "position"), "position");
+        light.position = position(need(l, "position"), "position");
         if (auto* v = l.find("intensity")) light.intensity = number(*v, "intensity", 0.0, 10.0);
         if (auto* v = l.find("falloff")) light.falloff = number(*v, "falloff", 1e-3, 1e6);
         scene.lights.push_back(light);
@@ -112,6 +119,11 @@ class LayoutParser {
 
  private:
   // ---- errors and scalar conversion -------------------------------------------------------
+  static std::string num(double v) {
+    std::ostringstream ss;
+    ss << v;
+    return ss.str();
+  }
   [[noreturn]] void fail(const ConfigNode& n, const std::string& msg) const {
     throw LayoutError(n.location().str() + ": " + msg);
   }
@@ -173,19 +185,48 @@ class LayoutParser {
     for (const auto& i : n.items()) out.push_back(number(i, what));
     return out;
   }
+  /// A whole number in [lo, hi]: a count of 2.5 is an error, not 2.
+  int integer(const ConfigNode& n, const std::string& what, int lo, int hi) const {
+    const double v = number(n, what, lo, hi);
+    if (v != std::floor(v)) fail(n, what + ": expected an integer, got '" + n.text() + "'");
+    return static_cast<int>(v);
+  }
   Vector3d vec3(const ConfigNode& n, const std::string& what) const {
     const auto v = numbers(n, what);
     if (v.size() != 3) fail(n, what + ": expected [x, y, z], got " + std::to_string(v.size()) + " numbers");
     return {v[0], v[1], v[2]};
   }
-  /// [x, y] (z = default_z) or [x, y, z].
+  InputSource source(const ConfigNode& n, const std::string& what) const {
+    return {n.location().file, n.location().line, what};
+  }
+  /// [x, y, z] within kMaxCoordinate (the shared check: geometry farther out aborts Embree).
+  Vector3d position(const ConfigNode& n, const std::string& what) const {
+    return check_position(vec3(n, what), source(n, what));
+  }
+  /// A position [x, y] (z = default_z) or [x, y, z].
   Vector3d point(const ConfigNode& n, const std::string& what, double default_z) const {
     const auto v = numbers(n, what);
-    if (v.size() == 2) return {v[0], v[1], default_z};
-    if (v.size() == 3) return {v[0], v[1], v[2]};
-    fail(n, what + ": expected [x, y] or [x, y, z], got " + std::to_string(v.size()) + " numbers");
+    if (v.size() != 2 && v.size() != 3)
+      fail(n, what + ": expected [x, y] or [x, y, z], got " + std::to_string(v.size()) + " numbers");
+    return check_position({v[0], v[1], v.size() == 3 ? v[2] : default_z}, source(n, what));
   }
-  double opt_number(const ConfigNode& map, const char* key, double def, double lo = -1e9, double hi = 1e9) const {
+  /// `count` extents, each in (0, kMaxObjectSize] m.
+  std::vector<double> extents(const ConfigNode& n, const std::string& what, std::size_t count) const {
+    const auto v = numbers(n, what);
+    if (v.size() != count)
+      fail(n, what + ": expected " + std::to_string(count) + " numbers, got " + std::to_string(v.size()));
+    for (double x : v) {
+      if (!(x > 0)) fail(n, what + ": every extent must be positive, got " + num(x));
+      if (x > kMaxObjectSize) fail(n, what + ": " + num(x) + " m is out of range (0, " + num(kMaxObjectSize) + "] m");
+    }
+    return v;
+  }
+  Vector3d size3(const ConfigNode& n) const {
+    const auto v = extents(n, "size", 3);
+    return {v[0], v[1], v[2]};
+  }
+  double opt_number(const ConfigNode& map, const char* key, double def, double lo = -kMaxCoordinate,
+                    double hi = kMaxCoordinate) const {
     const ConfigNode* n = map.find(key);
     return n ? number(*n, key, lo, hi) : def;
   }
@@ -316,7 +357,7 @@ class LayoutParser {
 
   void parse_shell(const ConfigNode& n, Scene& scene) {
     check_keys(n, {"min", "max", "thickness", "floor", "ceiling", "walls"}, "'shell'");
-    const Vector3d lo = vec3(need(n, "min"), "min"), hi = vec3(need(n, "max"), "max");
+    const Vector3d lo = position(need(n, "min"), "min"), hi = position(need(n, "max"), "max");
     if (!((hi - lo).array() > 0).all()) fail(n, "shell: max must exceed min in x, y and z");
     const double t = opt_number(n, "thickness", 0.2, 0.01, 10.0);
     floor_z_ = lo.z();
@@ -542,9 +583,8 @@ class LayoutParser {
       Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
       if (auto* r = n.find("rpy")) R = rot_rpy(vec3(*r, "rpy") * kDeg);
       else if (auto* y = n.find("yaw")) R = rot_z(number(*y, "yaw") * kDeg);
-      const Vector3d size = vec3(need(n, "size"), "size");
-      if ((size.array() <= 0).any()) fail(*n.find("size"), "size: every extent must be positive");
-      parts.add(make_box(vec3(need(n, "center"), "center"), size, R), s);
+      const Vector3d size = size3(need(n, "size"));
+      parts.add(make_box(position(need(n, "center"), "center"), size, R), s);
     } else if (type == "cylinder") {
       const double r = number(need(n, "radius"), "radius", 1e-4, 1e3);
       if (n.find("from") || n.find("to")) {
@@ -569,24 +609,34 @@ class LayoutParser {
       }
     } else if (type == "pole") {
       const Vector3d base = point(need(n, "position"), "position", fz);
+      if (!n.find("height") && !(ceiling_z_ - base.z() > 0))
+        fail(n, "pole: its default height (up to the ceiling at z = " + num(ceiling_z_) +
+                    " m) is not positive: it stands at or above the ceiling; give 'height'");
       const double h = opt_number(n, "height", ceiling_z_ - base.z(), 1e-3, 1e3);
       parts.add(make_cylinder(base, base + Vector3d(0, 0, h), opt_number(n, "radius", 0.05, 1e-3, 10)), s);
     } else if (type == "table") {
-      const Vector3d size = n.find("size") ? vec3(*n.find("size"), "size") : Vector3d(1.2, 0.8, 0.75);
+      const Vector3d size = n.find("size") ? size3(*n.find("size")) : Vector3d(1.2, 0.8, 0.75);
+      const double top = opt_number(n, "top_thickness", 0.04, 0.005, 1.0);
+      if (!(size.z() > top))
+        fail(n.find("size") ? *n.find("size") : n,
+             "table: the height (size z) must exceed top_thickness (" + num(top) + " m), or the legs have no length");
       Surface leg_s = surface(n, rng, s, "leg_appearance", "leg_material");
       build_table(&n, parts, point(need(n, "position"), "position", fz), opt_number(n, "yaw", 0) * kDeg, size, s,
-                  leg_s, opt_number(n, "top_thickness", 0.04, 0.005, 1.0), opt_number(n, "leg", 0.05, 0.005, 1.0));
+                  leg_s, top, opt_number(n, "leg", 0.05, 0.005, 1.0));
     } else if (type == "chair") {
       Surface frame_s = surface(n, rng, {{Pattern::Paint, {60, 60, 60}, 1.0, 0}, {}}, "frame_appearance", "frame_material");
       build_chair(parts, point(need(n, "position"), "position", fz), opt_number(n, "yaw", 0) * kDeg,
                   opt_number(n, "seat_height", 0.45, 0.1, 2), opt_number(n, "width", 0.45, 0.1, 2),
                   opt_number(n, "back_height", 0.45, 0.05, 2), s, frame_s);
     } else if (type == "shelf") {
-      const Vector3d size = n.find("size") ? vec3(*n.find("size"), "size") : Vector3d(1.0, 0.35, 1.8);
+      const Vector3d size = n.find("size") ? size3(*n.find("size")) : Vector3d(1.0, 0.35, 1.8);
+      const int shelves = n.find("shelves") ? integer(*n.find("shelves"), "shelves", 1, 20) : 4;
+      if (!(size.x() > 0.05 && size.z() > 0.02 * (shelves + 1)))  // 2 cm side panels and boards
+        fail(n, "shelf: size leaves no room for the side panels and boards (expected width > 0.05 m and "
+                "height > 0.02 m x (shelves + 1))");
       Rng items(derive_seed(seed_, "shelf_items." + std::to_string(index)));
       build_shelf(parts, point(need(n, "position"), "position", fz), opt_number(n, "yaw", 0) * kDeg, size,
-                  static_cast<int>(opt_number(n, "shelves", 4, 1, 20)), opt_number(n, "fill", 0.6, 0, 1), s,
-                  n.find("item_appearances"), items);
+                  shelves, opt_number(n, "fill", 0.6, 0, 1), s, n.find("item_appearances"), items);
     } else if (type == "ladder") {
       build_ladder(parts, point(need(n, "position"), "position", fz), opt_number(n, "yaw", 0) * kDeg,
                    opt_number(n, "height", 3.0, 0.2, 100), opt_number(n, "width", 0.5, 0.1, 5),
@@ -595,33 +645,38 @@ class LayoutParser {
     } else if (type == "railing") {
       const Vector3d a = point(need(n, "from"), "from", fz), b = point(need(n, "to"), "to", fz);
       if ((b - a).norm() < 1e-3) fail(n, "railing: 'from' and 'to' coincide");
-      build_railing(parts, a, b, opt_number(n, "height", 1.0, 0.1, 10), opt_number(n, "post_spacing", 1.2, 0.1, 100),
+      const double spacing = opt_number(n, "post_spacing", 1.2, 0.1, 100);
+      if ((b - a).norm() / spacing > kMaxRailingPosts)
+        fail(n, "railing: more than " + std::to_string(kMaxRailingPosts) + " posts (length / post_spacing)");
+      build_railing(parts, a, b, opt_number(n, "height", 1.0, 0.1, 10), spacing,
                     opt_number(n, "post_radius", 0.025, 0.002, 1), opt_number(n, "rail_radius", 0.02, 0.002, 1),
                     n.find("mid_rail") ? boolean(*n.find("mid_rail"), "mid_rail") : true, s);
     } else if (type == "poster") {
-      const auto sz = numbers(need(n, "size"), "size");
-      if (sz.size() != 2) fail(*n.find("size"), "size: expected [width, height]");
+      const auto sz = extents(need(n, "size"), "size", 2);  // [width, height]
       const std::string facing = n.find("facing") ? str(*n.find("facing")) : "+x";
       const double th = opt_number(n, "thickness", 0.01, 0.001, 1);
       Vector3d size;
       if (facing == "+x" || facing == "-x") size = {th, sz[0], sz[1]};
       else if (facing == "+y" || facing == "-y") size = {sz[0], th, sz[1]};
       else fail(*n.find("facing"), "facing: expected +x, -x, +y or -y, got '" + facing + "'");
-      parts.add(make_box(vec3(need(n, "center"), "center"), size), s);
+      parts.add(make_box(position(need(n, "center"), "center"), size), s);
     } else if (type == "mesh") {
       const ConfigNode& f = need(n, "file");
       fs::path file = str(f);
       if (file.is_relative()) file = base_dir_ / file;
-      TriangleMesh mesh;
-      try {
-        mesh = load_mesh(file);
-      } catch (const MeshError& e) {
-        fail(f, e.what());
-      }
       const double scale = opt_number(n, "scale", 1.0, 1e-6, 1e6);
       const Eigen::Matrix3d R = n.find("rpy") ? rot_rpy(vec3(*n.find("rpy"), "rpy") * kDeg) : Eigen::Matrix3d::Identity();
       const Vector3d t = n.find("position") ? point(*n.find("position"), "position", fz) : Vector3d::Zero();
-      for (auto& v : mesh.vertices) v = (R * (scale * v.cast<double>()) + t).cast<float>();
+      Eigen::Affine3d T = Eigen::Affine3d::Identity();
+      T.linear() = scale * R;
+      T.translation() = t;
+      TriangleMesh mesh;
+      try {
+        mesh = load_mesh(file);
+        transform_mesh(mesh, T, file, "after the object's scale, rpy and position");
+      } catch (const MeshError& e) {
+        fail(f, e.what());
+      }
       const bool closed = mesh.is_closed();
       const bool solid = n.find("solid") ? boolean(*n.find("solid"), "solid") : closed;
       if (solid && !closed) fail(*n.find("solid"), "solid: true needs a closed mesh (every edge shared by two faces); " + file.string() + " is open");
@@ -656,7 +711,7 @@ class LayoutParser {
     double dyaw = 0;
     if (auto* p = j->find("position")) {
       if (p->is_scalar()) dp = Vector3d(1, 1, 0) * number(*p, "position", 0, 100);
-      else dp = vec3(*p, "position");
+      else dp = position(*p, "position");
     }
     if (auto* y = j->find("yaw")) dyaw = number(*y, "yaw", 0, 360) * kDeg;
     if (canonical_ || parts.items.empty()) return;
@@ -688,11 +743,13 @@ class LayoutParser {
     int count = 5;
     if (auto* c = n.find("count")) {
       if (c->is_sequence()) {
-        const auto v = numbers(*c, "count");
-        if (v.size() != 2 || v[0] < 0 || v[1] < v[0]) fail(*c, "count: expected n or [min, max] with 0 <= min <= max");
-        count = static_cast<int>(v[0] + rng.below(static_cast<std::uint64_t>(v[1] - v[0] + 1)));
+        if (c->items().size() != 2) fail(*c, "count: expected n or [min, max] with 0 <= min <= max");
+        const int lo_n = integer(c->items()[0], "count", 0, kMaxClutterCount);
+        const int hi_n = integer(c->items()[1], "count", 0, kMaxClutterCount);
+        if (hi_n < lo_n) fail(*c, "count: expected n or [min, max] with 0 <= min <= max");
+        count = lo_n + static_cast<int>(rng.below(static_cast<std::uint64_t>(hi_n - lo_n + 1)));
       } else {
-        count = static_cast<int>(number(*c, "count", 0, 10000));
+        count = integer(*c, "count", 0, kMaxClutterCount);
       }
     }
     std::vector<std::string> types = {"box", "cylinder"};
@@ -711,7 +768,8 @@ class LayoutParser {
     double smin = 0.2, smax = 0.6;
     if (auto* s = n.find("size")) {
       const auto v = numbers(*s, "size");
-      if (v.size() != 2 || v[0] <= 0 || v[1] < v[0]) fail(*s, "size: expected [min, max] with 0 < min <= max");
+      if (v.size() != 2 || v[0] <= 0 || v[1] < v[0] || v[1] > kMaxObjectSize)
+        fail(*s, "size: expected [min, max] with 0 < min <= max <= " + num(kMaxObjectSize) + " (m)");
       smin = v[0];
       smax = v[1];
     }
@@ -836,10 +894,16 @@ std::string builtin_layout_text(std::string_view name) {
 
 Scene parse_layout(const std::string& yaml_text, const std::string& source, std::uint64_t seed,
                    const fs::path& base_dir) {
-  return LayoutParser(source, seed, base_dir).parse(yaml_text);
+  try {
+    return LayoutParser(source, seed, base_dir).parse(yaml_text);
+  } catch (const InputError& e) {  // the shared checks; callers expect LayoutError
+    throw LayoutError(e.what());
+  }
 }
 
 Scene load_layout_file(const fs::path& file, std::uint64_t seed) {
+  std::error_code ec;
+  if (fs::is_directory(file, ec)) throw LayoutError(file.string() + ": is a directory (expected a layout file)");
   std::ifstream in(file);
   if (!in) throw LayoutError(file.string() + ": cannot open the layout file");
   std::stringstream ss;
@@ -849,8 +913,11 @@ Scene load_layout_file(const fs::path& file, std::uint64_t seed) {
 
 Scene mesh_world(const fs::path& file, std::uint64_t seed, const MeshWorldOptions& options) {
   TriangleMesh mesh = load_mesh(file);
-  if (options.scale != 1.0)
-    for (auto& v : mesh.vertices) v *= static_cast<float>(options.scale);
+  if (options.scale != 1.0) {
+    std::ostringstream what;
+    what << "after mesh_scale " << options.scale;
+    transform_mesh(mesh, Eigen::Affine3d(Eigen::Scaling(options.scale)), file, what.str());
+  }
   const bool closed = mesh.is_closed();
   Scene scene;
   scene.name = file.stem().string();

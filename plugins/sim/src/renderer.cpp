@@ -1,6 +1,7 @@
 // Ray-cast RGB-D rendering: one ray per pixel centre, z-depth, Lambert shading.
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <thread>
 #include <vector>
 
@@ -116,11 +117,22 @@ void render(const WorldModel& world, const CameraModel& camera, const Eigen::Iso
     rows(0, camera.height);
     return;
   }
+  // A ray the world refuses throws (SimWorld::intersect); an exception escaping a thread would
+  // terminate the process, so each worker keeps its own and the first is rethrown here.
+  std::vector<std::exception_ptr> errors(threads);
+  auto guarded = [&](int k) {
+    try {
+      rows(k * camera.height / threads, (k + 1) * camera.height / threads);
+    } catch (...) {
+      errors[k] = std::current_exception();
+    }
+  };
   std::vector<std::thread> pool;
-  for (int k = 1; k < threads; ++k)
-    pool.emplace_back(rows, k * camera.height / threads, (k + 1) * camera.height / threads);
-  rows(0, camera.height / threads);
+  for (int k = 1; k < threads; ++k) pool.emplace_back(guarded, k);
+  guarded(0);
   for (auto& t : pool) t.join();
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
 }
 
 }  // namespace augplan::sim

@@ -1,12 +1,16 @@
 // sim.rgbd_camera — renders colour, z-depth and material labels of a world from a pose.
 #include <cmath>
 
+#include "augplan/input_checks.hpp"
 #include "augplan/messages.hpp"
 #include "augplan/sim/renderer.hpp"
 #include "sim_stages.hpp"
 
 namespace augplan::sim {
 namespace {
+
+// A principal point far outside the image (1e308) makes ray directions infinite.
+constexpr double kMaxPrincipalPoint = 1e5;  // px
 
 CameraModel camera_from(const Params& p) {
   const int w = static_cast<int>(p.integer("width")), h = static_cast<int>(p.integer("height"));
@@ -118,14 +122,17 @@ StageSpec rgbd_camera_spec() {
                  .describe("horizontal field of view when fx is not given (square pixels, centred principal point)"))
       .param(ParamSpec::real("fx", 0).make_optional().range(1e-3, 1e6).in("px").describe("focal length x (overrides hfov_deg)"))
       .param(ParamSpec::real("fy", 0).make_optional().range(1e-3, 1e6).in("px").describe("focal length y (default fx)"))
-      .param(ParamSpec::real("cx", 0).make_optional().in("px").describe("principal point x (default (width-1)/2)"))
-      .param(ParamSpec::real("cy", 0).make_optional().in("px").describe("principal point y (default (height-1)/2)"))
+      .param(ParamSpec::real("cx", 0).make_optional().range(-kMaxPrincipalPoint, kMaxPrincipalPoint).in("px").describe(
+          "principal point x (default (width-1)/2)"))
+      .param(ParamSpec::real("cy", 0).make_optional().range(-kMaxPrincipalPoint, kMaxPrincipalPoint).in("px").describe(
+          "principal point y (default (height-1)/2)"))
       .param(ParamSpec::real("max_depth", 40.0).range(0.01, 1e4).in("m").describe("surfaces beyond this z-depth are not seen"))
       .param(ParamSpec::string("pose_frame", "optical")
                  .one_of({"optical", "body"})
                  .describe("what the 'pose' input is: the optical frame or the vehicle body (then camera_offset/pitch apply)"))
       .param(ParamSpec::reals("camera_offset", {0.0, 0.0, 0.0})
                  .with_length(3)
+                 .range(-kMaxCoordinate, kMaxCoordinate)
                  .in("m")
                  .describe("pose_frame=body: camera position in the body frame"))
       .param(ParamSpec::real("camera_pitch_deg", 0.0)

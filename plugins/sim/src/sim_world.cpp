@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -16,6 +17,23 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr float kInfF = std::numeric_limits<float>::infinity();
+
+// Embree asserts (aborts the process) on a ray whose origin or direction is NaN or beyond
+// ~1.8e18. Worlds and poses are checked to kMaxCoordinate (1e5 m) where they are read; a ray
+// past these limits is a bug upstream and is refused with an exception instead.
+constexpr double kMaxRayOrigin = 1e6;      // m
+constexpr double kMaxRayDirection = 1e12;  // batch directions need not be unit (camera z = 1)
+
+/// Throws std::invalid_argument unless the origin and direction are within the limits above.
+void check_ray(const Eigen::Vector3d& o, const Eigen::Vector3d& d) {
+  if ((o.array().abs() <= kMaxRayOrigin).all() && (d.array().abs() <= kMaxRayDirection).all()) return;
+  const Eigen::IOFormat row(Eigen::StreamPrecision, Eigen::DontAlignCols, ", ", ", ");
+  std::ostringstream s;
+  s << "ray cast with origin (" << o.transpose().format(row) << ") and direction (" << d.transpose().format(row)
+    << "): expected a finite origin within " << kMaxRayOrigin << " m of the world origin and a finite direction "
+    << "(components within " << kMaxRayDirection << "); a pose or camera far outside any world reached the ray caster";
+  throw std::invalid_argument(s.str());
+}
 
 double box_sdf(const Eigen::Vector3d& p, const Eigen::Vector3d& h) {
   const Eigen::Vector3d q = p.cwiseAbs() - h;
@@ -474,8 +492,12 @@ void SimWorld::intersect(const BatchRay* rays, BatchHit* hits, int n, bool coher
     const int m = std::min(P, n - start);
     alignas(32) int valid[P];
     alignas(32) RTCRayHit8 rh;
+    bool ok = true;  // one branch per packet; the comparisons are false for NaN
     for (int i = 0; i < P; ++i) {
       const BatchRay& r = rays[start + std::min(i, m - 1)];
+      ok &= (std::abs(r.ox) <= kMaxRayOrigin) & (std::abs(r.oy) <= kMaxRayOrigin) & (std::abs(r.oz) <= kMaxRayOrigin) &
+            (std::abs(r.dx) <= kMaxRayDirection) & (std::abs(r.dy) <= kMaxRayDirection) &
+            (std::abs(r.dz) <= kMaxRayDirection) & (r.tfar >= 0);
       valid[i] = i < m ? -1 : 0;
       rh.ray.org_x[i] = r.ox;
       rh.ray.org_y[i] = r.oy;
@@ -491,6 +513,14 @@ void SimWorld::intersect(const BatchRay* rays, BatchHit* hits, int n, bool coher
       rh.ray.flags[i] = 0;
       rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
       rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+    }
+    if (!ok) {
+      for (int i = 0; i < m; ++i) {
+        const BatchRay& r = rays[start + i];
+        if (!(r.tfar >= 0))
+          throw std::invalid_argument("ray cast with tfar " + std::to_string(r.tfar) + ": expected >= 0");
+        check_ray(Eigen::Vector3f(r.ox, r.oy, r.oz).cast<double>(), Eigen::Vector3f(r.dx, r.dy, r.dz).cast<double>());
+      }
     }
     rtcIntersect8(valid, impl_->ray_scene, &ctx, &rh);
     for (int i = 0; i < m; ++i) {
@@ -550,6 +580,7 @@ Bgr SimWorld::albedo(std::uint32_t object, const Eigen::Vector3d& p,
 
 std::optional<RayHit> SimWorld::raycast(const Eigen::Vector3d& origin,
                                         const Eigen::Vector3d& direction, double max_range) const {
+  check_ray(origin, direction);  // before normalising: an infinite direction would become NaN
   const double len = direction.norm();
   if (!(len > 0) || !(max_range > 0)) return std::nullopt;
   const Eigen::Vector3d d = direction / len;

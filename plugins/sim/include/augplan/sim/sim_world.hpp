@@ -18,6 +18,9 @@ namespace augplan::sim {
 /// objects. For a union of overlapping solids it is the minimum of the per-object signed
 /// distances: exact outside all solids; inside, its sign is exact and its magnitude is the
 /// depth inside the deepest solid (a lower bound of the true distance to the union's surface).
+///
+/// raycast() and intersect() throw std::invalid_argument for a ray with a non-finite origin or
+/// direction, or an origin beyond 1e6 m (Embree would abort the process on such rays).
 class SimWorld final : public WorldModel {
  public:
   explicit SimWorld(Scene scene);
