@@ -28,6 +28,13 @@ if(AUGPLAN_SANITIZE)
   add_link_options(-fsanitize=${AUGPLAN_SANITIZE})
 endif()
 
+# The fuzz build instruments everything it compiles for coverage (the fuzz_* executables link
+# libFuzzer itself, tools/fuzz), with AddressSanitizer and UndefinedBehaviorSanitizer.
+if(AUGPLAN_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 include(GNUInstallDirs)
 # The build tree mirrors the install layout: bin/augplan, lib/libaugplan.so,
 # lib/augplan/plugins/*.so — so that plugin discovery works the same in both.
@@ -45,6 +52,10 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 
 include(cmake/AugplanPlugin.cmake)
+
+if(AUGPLAN_BUILD_TESTS)
+  enable_testing()  # before tools/: tools/fuzz adds the corpus replays
+endif()
 
 add_subdirectory(framework)
 
@@ -66,7 +77,6 @@ endif()
 add_subdirectory(tools)
 
 if(AUGPLAN_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()
 

@@ -12,6 +12,7 @@ endif()
 if(AUGPLAN_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
-if(AUGPLAN_FUZZ)
+# The fuzz harnesses: libFuzzer targets with AUGPLAN_FUZZ, corpus replays in the test build.
+if(AUGPLAN_FUZZ OR AUGPLAN_BUILD_TESTS)
   add_subdirectory(fuzz)
 endif()

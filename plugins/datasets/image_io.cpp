@@ -1,12 +1,16 @@
 #include "image_io.hpp"
 
 #include <cctype>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <opencv2/core/utils/logger.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
+#include "augplan/input_checks.hpp"
 #include "augplan/opencv_bridge.hpp"
 #include "augplan/runtime/runner.hpp"
 #include "dataset_error.hpp"
@@ -111,7 +115,44 @@ Image<std::uint16_t> pnm16(const std::string& b, const Pnm& h, ByteOrder order) 
 
 // OpenCV's decoders throw cv::Exception for some bad files (e.g. a header with more pixels
 // than CV_IO_MAX_IMAGE_PIXELS); its text names neither our file nor what was expected.
+//
+// OpenCV allocates the pixels a header declares before it reads them, so a few bytes claiming
+// 900 x 900000 px cost gigabytes (found by tools/fuzz). The image side is bounded here for the
+// formats whose header is easy to read (PNG; PNM variants other than P5/P6 are refused), and
+// OpenCV's own pixel limit is lowered (unless the user set one) for the rest.
+constexpr std::uint32_t kMaxDecodedSide = augplan::kMaxImageSide;
+void check_declared_size(const std::string& bytes, const std::string& path) {
+  if (bytes.size() >= 2 && bytes[0] == 'P' && std::strchr("12347", bytes[1]) && bytes[1] != '\0')
+    throw DatasetError(path + ": cannot decode: ASCII or PAM netpbm files (P1-P4, P7) are not supported, expected binary P5/P6 or PNG");
+  // Only the formats the file lists accept (file_lists.cpp) reach OpenCV: its other decoders
+  // (GDAL, JPEG 2000, ...) are a large surface for files that are not images of a data set.
+  static const unsigned char kPng[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  auto starts = [&](const char* sig, std::size_t n) { return bytes.size() >= n && std::memcmp(bytes.data(), sig, n) == 0; };
+  const bool png = starts(reinterpret_cast<const char*>(kPng), 8);
+  if (!png && !starts("\xff\xd8\xff", 3) && !starts("BM", 2) && !starts("II*\0", 4) && !starts("MM\0*", 4))
+    throw DatasetError(path + ": cannot decode: not a PNG, JPEG, BMP or TIFF file (by its first bytes), expected an image of one of these formats");
+  if (png && bytes.size() >= 24) {
+    auto be32 = [&](std::size_t at) {
+      const auto* u = reinterpret_cast<const unsigned char*>(bytes.data() + at);
+      return (std::uint32_t{u[0]} << 24) | (std::uint32_t{u[1]} << 16) | (std::uint32_t{u[2]} << 8) | u[3];
+    };
+    const std::uint32_t w = be32(16), h = be32(20);
+    if (w == 0 || h == 0 || w > kMaxDecodedSide || h > kMaxDecodedSide)
+      throw DatasetError(path + ": cannot decode: the PNG header declares " + std::to_string(w) + "x" + std::to_string(h) +
+                         " px, expected width and height in [1, " + std::to_string(kMaxDecodedSide) + "]");
+  }
+  static const bool limited = [] {
+    ::setenv("OPENCV_IO_MAX_IMAGE_PIXELS", "67108864", 0);  // 8192 x 8192; 0: keep the user's value
+    // The decoders log their own complaints ("OpenJPEG2000: Stream too short") to stderr; the
+    // DatasetError below says what is wrong, naming the file.
+    cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
+    return true;
+  }();
+  (void)limited;
+}
+
 cv::Mat decode(const std::string& bytes, const std::string& path, const char* expected) {
+  check_declared_size(bytes, path);
   const std::vector<uchar> buf(bytes.begin(), bytes.end());
   cv::Mat m;
   try {

@@ -272,7 +272,9 @@ class Generator {
       ++added;
       links_.push_back({a, b, wide_ok(a, b) && rng_.bernoulli(0.4)});
     }
-    for (const auto& [a, b] : edges) {
+    for (const auto& edge : edges) {
+      // Plain names, not a structured binding: clang before 16 cannot capture bindings.
+      const auto a = edge.first, b = edge.second;
       const bool linked = std::any_of(links_.begin(), links_.end(), [&](const Link& l) {
         return (l.a == a && l.b == b) || (l.a == b && l.b == a);
       });

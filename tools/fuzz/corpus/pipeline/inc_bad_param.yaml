@@ -1,0 +1,5 @@
+stages:
+  p:
+    type: test.params
+    params:
+      count: 1000

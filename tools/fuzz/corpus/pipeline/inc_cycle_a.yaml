@@ -1,0 +1,1 @@
+include: inc_cycle_b.yaml

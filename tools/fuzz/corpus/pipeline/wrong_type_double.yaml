@@ -1,0 +1,9 @@
+# expect-line: 9
+# expect-column: 35
+# expect-stage: p
+# expect-key: params.voxel_size
+# expect-message: expected a number, got 'small'
+stages:
+  p:
+    type: test.params
+    params: {name: x, voxel_size: small}
