@@ -4,6 +4,8 @@
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
+
+#include <fstream>
 #include <chrono>
 #include <cstdio>
 #include <thread>
@@ -131,6 +133,20 @@ TEST_CASE("plugins, inspect, graph, config and help", "[cli]") {
   CHECK(augplan_cli("--version").out.find("augplan 0.1.0") != std::string::npos);
 }
 
+namespace {
+// Whether process `pid` runs augplan (it has exec'd: the forked test process still has Catch2's
+// handlers) and has a handler for `sig` (the SigCgt mask of /proc/<pid>/status).
+bool catches_signal(pid_t pid, int sig) {
+  std::error_code ec;
+  if (fs::read_symlink("/proc/" + std::to_string(pid) + "/exe", ec).filename() != "augplan") return false;
+  std::ifstream in("/proc/" + std::to_string(pid) + "/status");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("SigCgt:", 0) == 0) return (std::stoull(line.substr(7), nullptr, 16) >> (sig - 1)) & 1u;
+  return false;
+}
+}  // namespace
+
 TEST_CASE("SIGTERM / SIGINT during augplan run keep the results: metrics.json says interrupted", "[cli]") {
   const fs::path d = test::temp_dir("cli_interrupt");
   // A source that never ends (about 1 us per tick), as the sweep tests' slow pipeline.
@@ -153,7 +169,11 @@ stages:
             static_cast<char*>(nullptr));
       _exit(127);
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(700));  // plugins loaded, ticking
+    // Wait until the run has installed its handler (SigCgt in /proc: slow under sanitizers),
+    // then let it tick a little.
+    for (int i = 0; i < 400 && !catches_signal(pid, sig); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    REQUIRE(catches_signal(pid, sig));
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
     kill(pid, sig);
     int status = 0;
     waitpid(pid, &status, 0);
