@@ -107,7 +107,7 @@ def write_files(root: pathlib.Path, files: dict) -> None:
             p.write_bytes(content)
 
 
-def judge(case: Case, augplan: str, keep: pathlib.Path | None) -> Verdict:
+def judge(case: Case, augplan: str, keep: pathlib.Path | None, timeout_scale: float = 1.0) -> Verdict:
     root = pathlib.Path(tempfile.mkdtemp(prefix="augplan-malformed-"))
     try:
         write_files(root, case.files)
@@ -115,10 +115,10 @@ def judge(case: Case, augplan: str, keep: pathlib.Path | None) -> Verdict:
         t0 = time.monotonic()
         try:
             p = subprocess.run([augplan] + case.argv, cwd=root, env=env, stdout=subprocess.PIPE,
-                               stderr=subprocess.STDOUT, timeout=case.timeout)
+                               stderr=subprocess.STDOUT, timeout=case.timeout * timeout_scale)
         except subprocess.TimeoutExpired as e:
             out = (e.stdout or b"").decode("utf-8", "replace")
-            return Verdict(case, "hang", time.monotonic() - t0, f"no answer in {case.timeout:g} s", out)
+            return Verdict(case, "hang", time.monotonic() - t0, f"no answer in {case.timeout * timeout_scale:g} s", out)
         seconds = time.monotonic() - t0
         out = p.stdout.decode("utf-8", "replace")
         if p.returncode < 0 or p.returncode >= 128:
@@ -168,6 +168,8 @@ def main() -> int:
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--verbose", action="store_true")
     ap.add_argument("--list", action="store_true")
+    ap.add_argument("--timeout-scale", type=float, default=1.0,
+                    help="multiply every case's time limit (sanitizer builds run several times slower)")
     ap.add_argument("--keep", help="copy each case's folder here (to reproduce a case by hand)")
     args = ap.parse_args()
 
@@ -185,7 +187,7 @@ def main() -> int:
     keep = pathlib.Path(args.keep).resolve() if args.keep else None
 
     with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
-        verdicts = list(pool.map(lambda c: judge(c, augplan, keep), cases))
+        verdicts = list(pool.map(lambda c: judge(c, augplan, keep, args.timeout_scale), cases))
 
     known = load_known_defects()
     kinds = ["ok", "crash", "hang", "silent", "unclear", "message"]

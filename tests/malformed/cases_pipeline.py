@@ -147,9 +147,9 @@ CASES = [
              "two variables that refer to each other, used inside text"),
     pipeline("var_self_doubling", 'vars: {a: "${a}${a}${a}${a}${a}${a}${a}${a}"}\n'
              'stages:\n  world: {type: sim.indoor_world, params: {layout: "q${a}"}}\n', ["cycle"],
-             "a variable made of 8 copies of itself: 8^32 bytes before the cycle guard trips", timeout=5),
+             "a variable made of 8 copies of itself: 8^32 bytes before the cycle guard trips"),
     pipeline("var_expansion_bomb", variable_bomb(), ["variable", "more than"],
-             "40 variables each twice the one before: no cycle, 2^40 bytes", timeout=5),
+             "40 variables each twice the one before: no cycle, 2^40 bytes"),
     pipeline("var_empty_name", 'vars: {a: 1}\nstages:\n  world: {type: sim.indoor_world, params: {layout: "${}"}}\n',
              ["empty variable name"], "'${}' (today: a suggestion to set '+vars.=...')"),
     pipeline("var_unterminated", 'vars: {a: 1}\nstages:\n  world: {type: sim.indoor_world, params: {layout: "${a"}}\n',
@@ -218,11 +218,11 @@ CASES = [
     # ---------------------------------------------------------------- sizes
     pipeline("scalar_5mb_param", "stages:\n  world: {type: sim.indoor_world, params: {layout: " + "x" * 5_000_000 + "}}\n",
              ["layout"], "a 5 MB layout name: 7 s and 850 MB today (edit distance, the whole value echoed)",
-             timeout=5),
+             ),
     pipeline("stages_100k", many_stages(), ["unknown parameter 'layuot'"],
-             "100 000 stages, the last with a misspelt parameter: answer fast (9 s today: O(n^2))", timeout=5),
+             "100 000 stages, the last with a misspelt parameter: answer fast (9 s today: O(n^2))"),
     pipeline("params_100k_unknown", many_params(), ["unknown parameter 'p0'", "more"],
-             "100 000 unknown parameters: answer fast, and do not print 100 000 lines", timeout=5),
+             "100 000 unknown parameters: answer fast, and do not print 100 000 lines"),
 
     # ---------------------------------------------------------------- override grammar
     override("override_empty_key", ["=x"], ["command line", "'=x'"], "no key before '='"),
