@@ -25,4 +25,14 @@ done
 grep -q "resumed .* at step 10" "$DATA/run2.log" || { echo "FAIL: no resume"; cat "$DATA/run2.log"; exit 1; }
 "$PY" -c "import json,sys; s=json.load(open(sys.argv[1])); assert s['steps'] == 15, s['steps']" "$DATA/model/train_log.json"
 test -s "$DATA/model/augplan_completion.onnx"
-echo "PASS: dataset with generated worlds, smoke training, checkpoint/resume"
+# Fine-tuning start: the shipped model read back (0 steps) exports to the same bytes, and a few
+# steps from it run with frozen BatchNorm statistics.
+"$PY" tools/train/train.py --data "$DATA" --minutes 0 --threads 1 --init-onnx models/augplan_completion.onnx \
+  --out "$DATA/init0" > "$DATA/init0.log"
+cmp models/augplan_completion.onnx "$DATA/init0/augplan_completion.onnx" ||
+  { echo "FAIL: the shipped model read back by --init-onnx exports different bytes"; exit 1; }
+"$PY" tools/train/train.py --data "$DATA" --steps 5 --batch 2 --crop 64 96 --threads 1 \
+  --init-onnx models/augplan_completion.onnx --out "$DATA/init5" > "$DATA/init5.log"
+grep -q "initialised 25 convolutions" "$DATA/init5.log" || { echo "FAIL: no init"; cat "$DATA/init5.log"; exit 1; }
+"$PY" -c "import json,sys; s=json.load(open(sys.argv[1])); assert s['freeze_bn'] and s['steps'] == 5, s" "$DATA/init5/train_log.json"
+echo "PASS: dataset with generated worlds, smoke training, checkpoint/resume, fine-tuning from ONNX"

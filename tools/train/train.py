@@ -24,6 +24,7 @@ import torch
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from model import CompletionNet, count_params  # noqa: E402
+import onnx_weights  # noqa: E402
 
 Z_MAX = 10.0  # m, scale of the depth channels (card z_max)
 MEAN = np.array([0.485, 0.456, 0.406], np.float32)  # R, G, B (ImageNet)
@@ -158,7 +159,18 @@ def loss_fn(pred, b, gt_m, weighting="relative"):
     return l1 + nll, e.mean().item()
 
 
-def evaluate(model, data, max_frames=96):
+def train_mode(model, freeze_bn):
+    """Training mode; with freeze_bn the BatchNorms keep using (and no longer update) their
+    running statistics: required after --init-onnx, whose BatchNorms carry the folded statistics
+    (onnx_weights.py), and the usual choice when fine-tuning with batches of 8."""
+    model.train()
+    if freeze_bn:
+        for m in model.modules():
+            if isinstance(m, torch.nn.BatchNorm2d):
+                m.eval()
+
+
+def evaluate(model, data, max_frames=96, freeze_bn=False):
     """Pixel-weighted RMSE / MAE (m) over valid truth <= TRUTH_MAX, full frames, gradient input."""
     model.eval()
     se = ae = cnt = rel = 0.0
@@ -183,7 +195,7 @@ def evaluate(model, data, max_frames=96):
             near = (gt > 0) & (gt <= 6.0)
             se_near += float(((pred - gt)[near] ** 2).sum()); cnt_near += int(near.sum())
             se_prior_near += float(((pr - gt)[near] ** 2).sum())
-    model.train()
+    train_mode(model, freeze_bn)
     return {"rmse": (se / cnt) ** 0.5, "mae": ae / cnt, "rel": rel / cnt,
             "near_rmse": (se_near / cnt_near) ** 0.5,
             "nearest_rmse": (se_prior / cnt) ** 0.5, "nearest_mae": ae_prior / cnt,
@@ -222,6 +234,11 @@ def main():
     ap.add_argument("--smoke", action="store_true", help="CI check: assert the loss decreases, export nothing")
     ap.add_argument("--checkpoint", default=None,
                     help="file the training state is saved to every 500 steps (atomically) and at the end")
+    ap.add_argument("--init-onnx", default=None, metavar="ONNX",
+                    help="start from the weights of an ONNX model exported by this script (e.g. the shipped "
+                         "models/augplan_completion.onnx: fine-tuning); implies --freeze-bn")
+    ap.add_argument("--freeze-bn", action="store_true",
+                    help="BatchNorms use their running statistics during training (see train_mode)")
     ap.add_argument("--resume", action="store_true",
                     help="continue from --checkpoint: model, optimiser, step, elapsed time and rng; "
                          "--minutes / --steps are then the totals over all runs")
@@ -235,7 +252,14 @@ def main():
     val_dir = os.path.join(args.data, "val")
     val = load_split(val_dir)[0] if os.path.isdir(val_dir) and not args.smoke else None
     model = CompletionNet()
+    freeze_bn = args.freeze_bn or args.init_onnx is not None
+    if args.init_onnx:
+        n = onnx_weights.load_into(model, args.init_onnx)
+        print(f"initialised {n} convolutions from {args.init_onnx}; BatchNorm statistics frozen", flush=True)
+    train_mode(model, freeze_bn)
     print(f"{len(files)} worlds, {len(data['truth'])} frames; model {count_params(model)} parameters", flush=True)
+    if args.init_onnx and val is not None and not args.resume:
+        print("val at step 0 (the initial model)", json.dumps(evaluate(model, val, freeze_bn=True)), flush=True)
     opt = torch.optim.Adam(model.parameters(), lr=args.lr, weight_decay=1e-4)
 
     if args.smoke:  # overfit one fixed batch (random batches are too noisy to compare over a few steps)
@@ -271,7 +295,9 @@ def main():
         os.replace(tmp, args.checkpoint)  # atomic: an interrupted save keeps the previous state
 
     def progress():
-        return step / args.steps if args.steps else (time.time() - t0) / budget
+        if args.steps:
+            return step / args.steps
+        return (time.time() - t0) / budget if budget > 0 else 1.0  # --minutes 0: export only
 
     while progress() < 1.0:
         # Step LR on the fraction of the budget used (x0.3 at 60 % and 85 %).
@@ -293,7 +319,7 @@ def main():
             l, a = np.mean(losses[-100:], 0)
             rec = {"step": step, "s": round(time.time() - t0, 1), "loss": float(l), "l1": float(a)}
             if val is not None and step % 500 == 0:
-                rec["val"] = evaluate(model, val)
+                rec["val"] = evaluate(model, val, freeze_bn=freeze_bn)
             log.append(rec)
             print(json.dumps(rec), flush=True)
         if args.checkpoint and not args.smoke and step % 500 == 0:
@@ -313,9 +339,10 @@ def main():
     summary = {"steps": step, "seconds": round(elapsed, 1), "samples": step * args.batch,
                "frames": int(len(data["truth"])), "worlds": len(files), "batch": args.batch,
                "crop": args.crop, "lr": args.lr, "threads": args.threads, "weighting": args.weighting,
-               "parameters": count_params(model), "log": log}
+               "parameters": count_params(model), "init_onnx": args.init_onnx, "freeze_bn": freeze_bn,
+               "log": log}
     if val is not None:
-        summary["val"] = evaluate(model, val, max_frames=len(val["truth"]))
+        summary["val"] = evaluate(model, val, max_frames=len(val["truth"]), freeze_bn=freeze_bn)
         print("val", json.dumps(summary["val"]))
     out = args.out or os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "models")
     os.makedirs(out, exist_ok=True)
