@@ -5,6 +5,8 @@
 #include <string>
 
 #include "augplan/messages.hpp"
+#include "augplan/param_set.hpp"
+#include "augplan/ports.hpp"
 #include "gradient_sparsifier.hpp"
 #include "range_sparsifier.hpp"
 #include "uniform_sparsifier.hpp"
@@ -12,8 +14,70 @@
 namespace augplan::sparsify {
 namespace {
 
-void check_range(const Params& p) {
-  if (!(p.real("z_max") > p.real("z_min"))) throw ParamError("z_max", "must be greater than z_min");
+// Ports shared by the three sparsifiers, so that they stay interchangeable.
+constexpr Input<RgbImage> kRgb{"rgb"};
+constexpr Input<DepthImage> kDepthIn{"depth"};
+constexpr Output<DepthImage> kDepthOut{"depth"};
+constexpr Output<Metrics> kMetrics{"metrics"};
+
+/// A depth range [z_min, z_max] (m), the option struct of sparsify.uniform's and .range's limits.
+struct UniformParams {
+  std::int64_t samples = 200;
+  double z_min = 0.0;
+  double z_max = 1e6;
+  void validate() const {
+    if (!(z_max > z_min)) throw ParamError("z_max", "must be greater than z_min");
+  }
+};
+
+struct RangeParams {
+  double z_min = 0.0;
+  double z_max = 10.0;
+  void validate() const {
+    if (!(z_max > z_min)) throw ParamError("z_max", "must be greater than z_min");
+  }
+};
+
+const ParamSet<GradientSparsifyParams>& gradient_params() {
+  using P = GradientSparsifyParams;
+  static const ParamSet<P> set = ParamSet<P>()
+      .bind("phi", &P::phi).range(0, 1)
+      .describe("fraction of all image pixels kept by the gradient threshold, before dilation (paper: 0.25)")
+      .bind("blur_sigma", &P::blur_sigma).range(0, 20).in("px")
+      .describe("sigma of the Gaussian blur before the Sobel (0 with blur_kernel 0: no blur)")
+      .bind("blur_kernel", &P::blur_kernel).range(0, 31).in("px").describe("odd blur kernel size; 0 = 2 ceil(3 sigma) + 1")
+      .bind("dilate", &P::dilate).describe("dilate the gradient mask (paper: 3x3)")
+      .bind("dilation_kernel", &P::dilation_kernel).range(1, 15).in("px").describe("odd size of the square dilation kernel")
+      .bind("z_min", &P::z_min).at_least(0).in("m").describe("drop depth below this")
+      .bind("z_max", &P::z_max).at_least(0).in("m").describe("hard cut: drop depth above this (paper: 6 m)");
+  return set;
+}
+
+const ParamSet<UniformParams>& uniform_params() {
+  using P = UniformParams;
+  static const ParamSet<P> set = ParamSet<P>()
+      .bind("samples", &P::samples).at_least(0).describe("number of pixels to keep")
+      .bind("z_min", &P::z_min).at_least(0).in("m").describe("sample only depth >= z_min")
+      .bind("z_max", &P::z_max).at_least(0).in("m").describe("sample only depth <= z_max");
+  return set;
+}
+
+const ParamSet<RangeParams>& range_params() {
+  using P = RangeParams;
+  static const ParamSet<P> set = ParamSet<P>()
+      .bind("z_min", &P::z_min).at_least(0).in("m").describe("drop depth below this")
+      .bind("z_max", &P::z_max).at_least(0).in("m").describe("drop depth above this");
+  return set;
+}
+
+/// The spec's ports, parameters and check hook (the ParamSet's read() runs validate()).
+template <typename P>
+StageSpec& with(StageSpec& spec, const ParamSet<P>& params, std::string depth_doc, std::string metrics_doc) {
+  spec.outputs.push_back(kDepthOut.declare(std::move(depth_doc)));
+  spec.outputs.push_back(kMetrics.declare(std::move(metrics_doc)));
+  add_params(spec, params);
+  spec.checked_by([&params](const Params& p, PortTypes&) { params.read(p); });
+  return spec;
 }
 
 std::shared_ptr<DepthImage> like(Io& io, const DepthImage& in, Image<float> depth) {
@@ -30,30 +94,12 @@ std::shared_ptr<DepthImage> like(Io& io, const DepthImage& in, Image<float> dept
   return out;
 }
 
-void emit(Io& io, std::shared_ptr<DepthImage> depth, std::shared_ptr<Metrics> metrics) {
-  io.emit("depth", std::shared_ptr<const DepthImage>(std::move(depth)));
-  io.emit("metrics", std::shared_ptr<const Metrics>(std::move(metrics)));
-}
-
-GradientSparsifyParams gradient_params(const Params& p) {
-  GradientSparsifyParams g;
-  g.phi = p.real("phi");
-  g.blur_sigma = p.real("blur_sigma");
-  g.blur_kernel = static_cast<int>(p.integer("blur_kernel"));
-  g.dilate = p.boolean("dilate");
-  g.dilation_kernel = static_cast<int>(p.integer("dilation_kernel"));
-  g.z_min = p.real("z_min");
-  g.z_max = p.real("z_max");
-  g.validate();
-  return g;
-}
-
 class Gradient final : public Stage {
  public:
-  explicit Gradient(StageContext& ctx) : params_(gradient_params(ctx.params())), seed_(ctx.seed()) {}
+  explicit Gradient(StageContext& ctx) : params_(gradient_params().read(ctx.params())), seed_(ctx.seed()) {}
   void process(Io& io) override {
-    auto rgb = io.input<RgbImage>("rgb");
-    auto depth = io.input<DepthImage>("depth");
+    auto rgb = kRgb(io);
+    auto depth = kDepthIn(io);
     if (!rgb || !depth) return;
     GradientSparsifyResult r = gradient_sparsify(rgb->image, depth->depth, params_, seed_);
     auto m = io.make<Metrics>();
@@ -62,7 +108,8 @@ class Gradient final : public Stage {
         .set("kept_fraction", r.kept_fraction)
         .set("kept_of_valid", r.kept_of_valid)
         .set("threshold", r.threshold);
-    emit(io, like(io, *depth, std::move(r.depth)), m);
+    kDepthOut.emit(io, like(io, *depth, std::move(r.depth)));
+    kMetrics.emit(io, m);
   }
 
  private:
@@ -72,103 +119,78 @@ class Gradient final : public Stage {
 
 class Uniform final : public Stage {
  public:
-  explicit Uniform(StageContext& ctx)
-      : ctx_(ctx), samples_(static_cast<std::size_t>(ctx.params().integer("samples"))),
-        z_min_(ctx.params().real("z_min")), z_max_(ctx.params().real("z_max")) {}
+  explicit Uniform(StageContext& ctx) : ctx_(ctx), params_(uniform_params().read(ctx.params())) {}
   void process(Io& io) override {
-    auto depth = io.input<DepthImage>("depth");
+    auto depth = kDepthIn(io);
     if (!depth) return;
-    UniformSparsifyResult r = uniform_sparsify(depth->depth, samples_, z_min_, z_max_, ctx_.rng());
+    UniformSparsifyResult r = uniform_sparsify(depth->depth, static_cast<std::size_t>(params_.samples),
+                                               params_.z_min, params_.z_max, ctx_.rng());
     const double n = static_cast<double>(depth->depth.size());
     auto m = io.make<Metrics>();
     m->set("samples", static_cast<double>(r.samples))
         .set("candidates", static_cast<double>(r.candidates))
         .set("kept_fraction", n > 0 ? r.samples / n : 0.0);
-    emit(io, like(io, *depth, std::move(r.depth)), m);
+    kDepthOut.emit(io, like(io, *depth, std::move(r.depth)));
+    kMetrics.emit(io, m);
   }
 
  private:
   StageContext& ctx_;
-  std::size_t samples_;
-  double z_min_, z_max_;
+  UniformParams params_;
 };
 
 class Range final : public Stage {
  public:
-  explicit Range(StageContext& ctx) : z_min_(ctx.params().real("z_min")), z_max_(ctx.params().real("z_max")) {}
+  explicit Range(StageContext& ctx) : params_(range_params().read(ctx.params())) {}
   void process(Io& io) override {
-    auto depth = io.input<DepthImage>("depth");
+    auto depth = kDepthIn(io);
     if (!depth) return;
-    RangeCutResult r = range_cut(depth->depth, z_min_, z_max_);
+    RangeCutResult r = range_cut(depth->depth, params_.z_min, params_.z_max);
     const double n = static_cast<double>(depth->depth.size());
     auto m = io.make<Metrics>();
     m->set("kept_fraction", n > 0 ? r.kept / n : 0.0)
         .set("kept_of_valid", r.valid_in ? static_cast<double>(r.kept) / r.valid_in : 0.0);
-    emit(io, like(io, *depth, std::move(r.depth)), m);
+    kDepthOut.emit(io, like(io, *depth, std::move(r.depth)));
+    kMetrics.emit(io, m);
   }
 
  private:
-  double z_min_, z_max_;
+  RangeParams params_;
 };
 
 }  // namespace
 
 StageSpec gradient_spec() {
-  const GradientSparsifyParams d;
-  return StageSpec::of<Gradient>(
-             "sparsify.gradient",
-             "Keeps depth only where the image gradient is large (Fehr, Taubner et al., Sec. Depth "
-             "Map Augmentation): Gaussian blur of the grey image, Sobel gradient magnitude, the "
-             "round(phi N) pixels of largest magnitude (ties broken by a seeded hash), 3x3 dilation "
-             "of that mask, then a hard cut at z_max. phi counts all image pixels before dilation; "
-             "metrics report the fractions before (mask_fraction) and after (dilated_fraction) "
-             "dilation and of the output (kept_fraction).")
-      .input<RgbImage>("rgb", "colour image (BGR); resized to the depth size when it differs")
-      .input<DepthImage>("depth", "dense z-depth (m, 0 = invalid)")
-      .output<DepthImage>("depth", "sparse z-depth (m, 0 = dropped)")
-      .output<Metrics>("metrics", "mask_fraction, dilated_fraction, kept_fraction, kept_of_valid, threshold")
-      .param(ParamSpec::real("phi", d.phi).range(0, 1).describe(
-          "fraction of all image pixels kept by the gradient threshold, before dilation (paper: 0.25)"))
-      .param(ParamSpec::real("blur_sigma", d.blur_sigma).range(0, 20).in("px").describe(
-          "sigma of the Gaussian blur before the Sobel (0 with blur_kernel 0: no blur)"))
-      .param(ParamSpec::integer("blur_kernel", d.blur_kernel).range(0, 31).in("px").describe(
-          "odd blur kernel size; 0 = 2 ceil(3 sigma) + 1"))
-      .param(ParamSpec::boolean("dilate", d.dilate).describe("dilate the gradient mask (paper: 3x3)"))
-      .param(ParamSpec::integer("dilation_kernel", d.dilation_kernel).range(1, 15).in("px").describe(
-          "odd size of the square dilation kernel"))
-      .param(ParamSpec::real("z_min", d.z_min).at_least(0).in("m").describe("drop depth below this"))
-      .param(ParamSpec::real("z_max", d.z_max).at_least(0).in("m").describe(
-          "hard cut: drop depth above this (paper: 6 m)"))
-      .checked_by([](const Params& p, PortTypes&) { gradient_params(p); });
+  StageSpec s = StageSpec::of<Gradient>(
+      "sparsify.gradient",
+      "Keeps depth only where the image gradient is large (Fehr, Taubner et al., Sec. Depth "
+      "Map Augmentation): Gaussian blur of the grey image, Sobel gradient magnitude, the "
+      "round(phi N) pixels of largest magnitude (ties broken by a seeded hash), 3x3 dilation "
+      "of that mask, then a hard cut at z_max. phi counts all image pixels before dilation; "
+      "metrics report the fractions before (mask_fraction) and after (dilated_fraction) "
+      "dilation and of the output (kept_fraction).");
+  s.inputs = {kRgb.declare("colour image (BGR); resized to the depth size when it differs"),
+              kDepthIn.declare("dense z-depth (m, 0 = invalid)")};
+  return with(s, gradient_params(), "sparse z-depth (m, 0 = dropped)", "mask_fraction, dilated_fraction, kept_fraction, kept_of_valid, threshold");
 }
 
 StageSpec uniform_spec() {
-  return StageSpec::of<Uniform>(
-             "sparsify.uniform",
-             "Keeps `samples` depth pixels drawn uniformly without replacement among the valid "
-             "pixels in [z_min, z_max] (Ma & Karaman 2018 use 200 and 500), from the stage's "
-             "seeded generator.")
-      .optional_input<RgbImage>("rgb", "colour image (unused; accepted so sparsifiers are interchangeable)")
-      .input<DepthImage>("depth", "dense z-depth (m, 0 = invalid)")
-      .output<DepthImage>("depth", "sparse z-depth (m, 0 = not sampled)")
-      .output<Metrics>("metrics", "samples, candidates, kept_fraction")
-      .param(ParamSpec::integer("samples", 200).at_least(0).describe("number of pixels to keep"))
-      .param(ParamSpec::real("z_min", 0.0).at_least(0).in("m").describe("sample only depth >= z_min"))
-      .param(ParamSpec::real("z_max", 1e6).at_least(0).in("m").describe("sample only depth <= z_max"))
-      .checked_by([](const Params& p, PortTypes&) { check_range(p); });
+  StageSpec s = StageSpec::of<Uniform>(
+      "sparsify.uniform",
+      "Keeps `samples` depth pixels drawn uniformly without replacement among the valid "
+      "pixels in [z_min, z_max] (Ma & Karaman 2018 use 200 and 500), from the stage's "
+      "seeded generator.");
+  s.inputs = {kRgb.optional("colour image (unused; accepted so sparsifiers are interchangeable)"),
+              kDepthIn.declare("dense z-depth (m, 0 = invalid)")};
+  return with(s, uniform_params(), "sparse z-depth (m, 0 = not sampled)", "samples, candidates, kept_fraction");
 }
 
 StageSpec range_spec() {
-  return StageSpec::of<Range>(
-             "sparsify.range",
-             "Plain range cut: keeps valid depth in [z_min, z_max] (the paper's \"raw (< 10 m)\").")
-      .optional_input<RgbImage>("rgb", "colour image (unused; accepted so sparsifiers are interchangeable)")
-      .input<DepthImage>("depth", "z-depth (m, 0 = invalid)")
-      .output<DepthImage>("depth", "z-depth (m) with pixels outside the range set to 0")
-      .output<Metrics>("metrics", "kept_fraction, kept_of_valid")
-      .param(ParamSpec::real("z_min", 0.0).at_least(0).in("m").describe("drop depth below this"))
-      .param(ParamSpec::real("z_max", 10.0).at_least(0).in("m").describe("drop depth above this"))
-      .checked_by([](const Params& p, PortTypes&) { check_range(p); });
+  StageSpec s = StageSpec::of<Range>(
+      "sparsify.range", "Plain range cut: keeps valid depth in [z_min, z_max] (the paper's \"raw (< 10 m)\").");
+  s.inputs = {kRgb.optional("colour image (unused; accepted so sparsifiers are interchangeable)"),
+              kDepthIn.declare("z-depth (m, 0 = invalid)")};
+  return with(s, range_params(), "z-depth (m) with pixels outside the range set to 0", "kept_fraction, kept_of_valid");
 }
 
 }  // namespace augplan::sparsify

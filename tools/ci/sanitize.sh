@@ -1,17 +1,17 @@
 #!/usr/bin/env bash
-# Builds the framework and the plugin families that read files or take coordinates from outside
-# (sim, maps, datasets, complete and the stages between them), their tests, the sweep tools and
-# the fuzz-corpus replays with AddressSanitizer and UndefinedBehaviorSanitizer, and runs them.
-# The heavy planning/mapping families that read nothing from outside (OMPL, OctoMap, PCL) stay
-# out to keep CI within its hour; their inputs arrive through the readers checked here.
+# The whole test suite under AddressSanitizer + UndefinedBehaviorSanitizer: every plugin family,
+# every test (unit tests, pipeline and study scripts, the malformed-input campaign, the fuzz
+# corpus replays), in a Debug build (assertions on) compiled at -O1, the optimisation level ASan
+# is designed for: at -O0 the closed-loop flights ran 10x slower than in Release and the suite
+# did not fit CI's hour. Only the out-of-tree SDK test is left out (it builds against an install
+# of this tree, which would need the sanitizer runtime in the plugin's link too).
+#   tools/ci/sanitize.sh [ctest arguments...]     e.g. -L maps, or -R test_explore
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$PWD}
 dir=${BUILD_DIR:-build-asan}
-families="core;sim;eval_planning;maps;datasets;complete;eval_depth;sparsify;motion"
-cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DAUGPLAN_CORE_ONLY=OFF "-DAUGPLAN_FAMILIES=$families" \
-  -DAUGPLAN_BUILD_BENCH=OFF -DAUGPLAN_SANITIZE=address,undefined
+cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g" "-DCMAKE_C_FLAGS_DEBUG=-O1 -g" \
+  -DAUGPLAN_CORE_ONLY=OFF -DAUGPLAN_FAMILIES= -DAUGPLAN_BUILD_BENCH=OFF -DAUGPLAN_SANITIZE=address,undefined
 cmake --build "$dir" -j "$(nproc)"
-labels="^(${families//;/|}|sweep|fuzz)$"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir "$dir" -L "$labels" --output-on-failure -j "$(nproc)"
+  ctest --test-dir "$dir" --output-on-failure -j "$(nproc)" "$@"
