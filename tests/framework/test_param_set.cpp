@@ -161,6 +161,37 @@ TEST_CASE("read() fills the struct from validated Params and runs validate()", "
                     "value 1099511627776 does not fit this parameter's integer type");
 }
 
+TEST_CASE("include() binds a shared group to a nested member, with the outer struct's defaults", "[param_set]") {
+  struct MountParams {
+    double height = 0.1;
+    std::string frame = "camera";
+    void validate() const {
+      if (height > 1) throw ParamError("height", "must be <= 1 m");
+    }
+  };
+  struct CameraParams {
+    int width = 320;
+    MountParams mount{0.25, "optical"};  // this stage's own defaults for the shared group
+  };
+  static const ParamSet<MountParams> mount = ParamSet<MountParams>()
+      .bind("height", &MountParams::height).in("m").bind("frame", &MountParams::frame);
+  const ParamSet<CameraParams> camera =
+      ParamSet<CameraParams>().bind("width", &CameraParams::width).include(&CameraParams::mount, mount);
+  const auto specs = camera.specs();
+  REQUIRE(specs.size() == 3);
+  CHECK(std::get<double>(*spec_named(specs, "height").default_value) == 0.25);
+  CHECK(spec_named(specs, "height").unit == "m");
+  CHECK(std::get<std::string>(*spec_named(specs, "frame").default_value) == "optical");
+  std::map<std::string, ParamValue, std::less<>> v = {{"width", std::int64_t{64}}, {"height", 0.5},
+                                                      {"frame", std::string("x")}};
+  const CameraParams p = camera.read(Params(v));
+  CHECK(p.width == 64);
+  CHECK(p.mount.height == 0.5);
+  CHECK(p.mount.frame == "x");
+  v["height"] = 2.0;
+  CHECK_THROWS_WITH(camera.read(Params(v)), "must be <= 1 m");
+}
+
 TEST_CASE("a misuse of the builder is a programming error", "[param_set]") {
   struct P {
     int a = 0;

@@ -24,8 +24,9 @@
 // `.as_output_path()`); std::vector<double | std::int64_t | int | std::string>; DoubleMatrix;
 // Eigen::Vector3d (list of 3 numbers); std::optional<T> of any of these (an optional parameter
 // without default: absent stays std::nullopt). An enum member binds with `bind_choice` and a
-// name table. `read()` fills every bound member, then calls `validate()` when the struct has
-// one; the runtime reports a ParamError from it at the file, line and key it names.
+// name table; a nested struct shared by several stages binds with
+// `include(&P::mount, mount_params())`. `read()` fills every bound member, then calls `validate()`
+// (of included structs, then of P) when the struct has one; the runtime reports a ParamError from it at the file, line and key it names.
 //
 // The runtime has already checked types, ranges, choices and lengths against the specs before
 // read() runs (graph build), so read() converts and never re-validates single fields.
@@ -129,24 +130,46 @@ class ParamSet {
   template <typename T>
   ParamSet& bind(std::string name, T P::*member) {
     namespace d = param_set_detail;
-    const P defaults{};
     Field f;
     f.spec.name = name;
     if constexpr (d::is_optional<T>::value) {
       using V = typename d::is_optional<T>::value_type;
       f.spec.type = d::type_of<V>();
       f.spec.optional = true;
-      if ((defaults.*member).has_value()) f.spec.default_value = d::to_value(*(defaults.*member));
+      f.get = [member](const P& p) -> std::optional<ParamValue> {
+        if (!(p.*member).has_value()) return std::nullopt;
+        return d::to_value(*(p.*member));
+      };
       f.set = [member, name](P& p, const ParamValue& v) { p.*member = d::from_value<V>(v, name); };
     } else {
       f.spec.type = d::type_of<T>();
-      f.spec.default_value = d::to_value(defaults.*member);
+      f.get = [member](const P& p) -> std::optional<ParamValue> { return d::to_value(p.*member); };
       f.set = [member, name](P& p, const ParamValue& v) { p.*member = d::from_value<T>(v, name); };
     }
+    f.spec.default_value = f.get(P{});
     if constexpr (std::is_same_v<T, Eigen::Vector3d> || std::is_same_v<T, std::optional<Eigen::Vector3d>>)
       f.spec.length = 3;
     if constexpr (d::is_integer_v<T> && std::is_unsigned_v<T>) f.spec.min = 0.0;
     fields_.push_back(std::move(f));
+    return *this;
+  }
+
+  /// Binds every parameter of `inner` (the option struct of a shared group, e.g. a camera
+  /// mount) to the nested member `member`, under the same names. Defaults come from P's
+  /// initialiser of that member; `inner`'s validate() runs on it in read(), before P's.
+  template <typename Q>
+  ParamSet& include(Q P::*member, const ParamSet<Q>& inner) {
+    for (const auto& f : inner.fields_) {
+      Field g;
+      g.spec = f.spec;
+      g.get = [member, get = f.get](const P& p) { return get(p.*member); };
+      g.set = [member, set = f.set](P& p, const ParamValue& v) { set(p.*member, v); };
+      if (g.spec.default_value) g.spec.default_value = g.get(P{});
+      fields_.push_back(std::move(g));
+    }
+    for (const auto& check : inner.checks_) checks_.push_back([member, check](const P& p) { check(p.*member); });
+    if constexpr (param_set_detail::has_validate<Q>::value)
+      checks_.push_back([member](const P& p) { (p.*member).validate(); });
     return *this;
   }
 
@@ -164,6 +187,11 @@ class ParamSet {
     }
     if (!f.spec.default_value)
       throw std::logic_error("ParamSet: the default of '" + name + "' has no name in its table");
+    f.get = [member, table](const P& p) -> std::optional<ParamValue> {
+      for (const auto& [k, value] : table)
+        if (value == p.*member) return ParamValue(k);
+      return std::nullopt;
+    };
     f.set = [member, table = std::move(table)](P& p, const ParamValue& v) {
       const auto& key = std::get<std::string>(v);
       for (const auto& [k, value] : table)
@@ -206,13 +234,17 @@ class ParamSet {
     P p{};
     for (const Field& f : fields_)
       if (params.has(f.spec.name)) f.set(p, params.raw(f.spec.name));
+    for (const auto& check : checks_) check(p);
     if constexpr (param_set_detail::has_validate<P>::value) p.validate();
     return p;
   }
 
  private:
+  template <typename> friend class ParamSet;  // include() reads another set's fields
+
   struct Field {
     ParamSpec spec;
+    std::function<std::optional<ParamValue>(const P&)> get;  // the member as a value (none: absent)
     std::function<void(P&, const ParamValue&)> set;
   };
 
@@ -234,6 +266,7 @@ class ParamSet {
   }
 
   std::vector<Field> fields_;
+  std::vector<std::function<void(const P&)>> checks_;  // validate() of included groups
 };
 
 /// Appends a ParamSet's parameters to a stage's spec.
