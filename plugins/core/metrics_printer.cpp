@@ -9,19 +9,36 @@
 #include <sstream>
 
 #include "augplan/messages.hpp"
+#include "augplan/param_set.hpp"
+#include "augplan/ports.hpp"
 #include "augplan/stage.hpp"
 #include "core_stages.hpp"
 
 namespace augplan::core {
 namespace {
 
+constexpr Input<Metrics> kIn{"in"};
+
+struct MetricsPrinterParams {
+  std::int64_t every = 1;
+  std::vector<std::string> keys;
+};
+
+const ParamSet<MetricsPrinterParams>& metrics_printer_params() {
+  using P = MetricsPrinterParams;
+  static const ParamSet<P> set = ParamSet<P>()
+      .bind("every", &P::every).at_least(0).describe("log every n-th record (0: only the final table)")
+      .bind("keys", &P::keys).describe("values to show (empty: all)");
+  return set;
+}
+
 class MetricsPrinter final : public Stage {
  public:
   explicit MetricsPrinter(StageContext& ctx)
-      : ctx_(ctx), every_(ctx.params().integer("every")), keys_(ctx.params().get<std::vector<std::string>>("keys")) {}
+      : ctx_(ctx), params_(metrics_printer_params().read(ctx.params())) {}
 
   void process(Io& io) override {
-    auto m = io.input<Metrics>("in");
+    auto m = kIn(io);
     ++count_;
     for (const auto& [k, v] : m->values) {
       if (!wanted(k)) continue;
@@ -35,7 +52,7 @@ class MetricsPrinter final : public Stage {
         s.max = s.finite == 1 ? v : std::max(s.max, v);
       }
     }
-    if (every_ > 0 && (count_ - 1) % every_ == 0) {
+    if (params_.every > 0 && (count_ - 1) % params_.every == 0) {
       std::ostringstream line;
       line << "t=" << io.time() << "s";
       for (const auto& [k, v] : m->values)
@@ -72,11 +89,11 @@ class MetricsPrinter final : public Stage {
     double sum = 0, min = 0, max = 0;
   };
   bool wanted(const std::string& k) const {
-    return keys_.empty() || std::find(keys_.begin(), keys_.end(), k) != keys_.end();
+    const auto& keys = params_.keys;
+    return keys.empty() || std::find(keys.begin(), keys.end(), k) != keys.end();
   }
   StageContext& ctx_;
-  std::int64_t every_;
-  std::vector<std::string> keys_;
+  MetricsPrinterParams params_;
   std::int64_t count_ = 0;
   std::map<std::string, Stat> stats_;
   std::vector<std::string> order_;
@@ -85,14 +102,12 @@ class MetricsPrinter final : public Stage {
 }  // namespace
 
 StageSpec metrics_printer_spec() {
-  return StageSpec::of<MetricsPrinter>(
-             "core.metrics_printer",
-             "Logs metrics records as they arrive and prints a table (count, mean, min, max per "
-             "value) when the run ends.")
-      .input<Metrics>("in", "metrics records")
-      .param(ParamSpec::integer("every", 1).at_least(0).describe(
-          "log every n-th record (0: only the final table)"))
-      .param(ParamSpec::strings("keys", {}).describe("values to show (empty: all)"));
+  StageSpec s = StageSpec::of<MetricsPrinter>(
+      "core.metrics_printer",
+      "Logs metrics records as they arrive and prints a table (count, mean, min, max per "
+      "value) when the run ends.");
+  s.inputs = {kIn.declare("metrics records")};
+  return add_params(s, metrics_printer_params());
 }
 
 }  // namespace augplan::core

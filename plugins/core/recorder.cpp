@@ -5,6 +5,8 @@
 #include <fstream>
 
 #include "augplan/codec.hpp"
+#include "augplan/param_set.hpp"
+#include "augplan/ports.hpp"
 #include "augplan/stage.hpp"
 #include "core_stages.hpp"
 #include "recording_format.hpp"
@@ -12,14 +14,27 @@
 namespace augplan::core {
 namespace {
 
+constexpr AnyInput kIn{"in"};
+
+struct RecorderParams {
+  std::string file = "recording.aprec";
+};
+
+const ParamSet<RecorderParams>& recorder_params() {
+  static const ParamSet<RecorderParams> set = ParamSet<RecorderParams>()
+      .bind("file", &RecorderParams::file).as_output_path()
+      .describe("recording to write; relative to --output-dir");
+  return set;
+}
+
 class Recorder final : public Stage {
  public:
   explicit Recorder(StageContext& ctx)
-      : ctx_(ctx), path_(ctx.params().str("file")), tmp_(path_ + ".partial") {
+      : ctx_(ctx), path_(recorder_params().read(ctx.params()).file), tmp_(path_ + ".partial") {
     std::filesystem::create_directories(std::filesystem::path(path_).parent_path());
     out_.open(tmp_, std::ios::binary | std::ios::trunc);
     if (!out_) throw ParamError("file", "cannot write " + tmp_);
-    const std::string& type = ctx.port_types().inputs.at("in");
+    const std::string& type = ctx.port_types().inputs.at(std::string(kIn.name()));
     out_.write(kRecordingMagic, 8);
     const std::uint64_t n = type.size();
     out_.write(reinterpret_cast<const char*>(&n), sizeof n);
@@ -27,7 +42,7 @@ class Recorder final : public Stage {
   }
 
   void process(Io& io) override {
-    auto msg = io.input<Message>("in");
+    auto msg = kIn(io);
     buffer_.clear();
     encode_message(*msg, buffer_);
     const std::int64_t tick = io.tick();
@@ -57,20 +72,19 @@ class Recorder final : public Stage {
 }  // namespace
 
 StageSpec recorder_spec() {
-  return StageSpec::of<Recorder>(
-             "core.recorder",
-             "Writes every packet of its input stream to an .aprec recording (replay it with "
-             "core.replay). The file is written under a temporary name and renamed when the run "
-             "ends, so a recording that exists is complete.")
-      .any_input("in", "packets to record (any recordable message type)")
-      .param(ParamSpec::output_path("file", "recording.aprec")
-                 .describe("recording to write; relative to --output-dir"))
-      .checked_by([](const Params&, PortTypes& types) {
-        const std::string& t = types.inputs.at("in");
-        if (!is_recordable(t))
-          throw std::invalid_argument("core.recorder cannot record messages of type " + t +
-                                      " (handles to live objects have no file form)");
-      });
+  StageSpec s = StageSpec::of<Recorder>(
+      "core.recorder",
+      "Writes every packet of its input stream to an .aprec recording (replay it with "
+      "core.replay). The file is written under a temporary name and renamed when the run "
+      "ends, so a recording that exists is complete.");
+  s.inputs = {kIn.declare("packets to record (any recordable message type)")};
+  add_params(s, recorder_params());
+  return s.checked_by([](const Params&, PortTypes& types) {
+    const std::string& t = types.inputs.at(std::string(kIn.name()));
+    if (!is_recordable(t))
+      throw std::invalid_argument("core.recorder cannot record messages of type " + t +
+                                  " (handles to live objects have no file form)");
+  });
 }
 
 }  // namespace augplan::core

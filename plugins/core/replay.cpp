@@ -4,12 +4,34 @@
 
 #include "augplan/codec.hpp"
 #include "augplan/input_checks.hpp"
+#include "augplan/param_set.hpp"
+#include "augplan/ports.hpp"
 #include "augplan/stage.hpp"
 #include "core_stages.hpp"
 #include "recording_format.hpp"
 
 namespace augplan::core {
 namespace {
+
+constexpr AnyOutput kOut{"out"};
+
+enum class Timing { Stamps, Ticks };
+
+struct ReplayParams {
+  std::string file;
+  Timing timing = Timing::Stamps;
+  bool loop = false;
+};
+
+const ParamSet<ReplayParams>& replay_params() {
+  using P = ReplayParams;
+  static const ParamSet<P> set = ParamSet<P>()
+      .bind("file", &P::file).as_path().describe("recording to play")
+      .bind_choice("timing", &P::timing, {{"stamps", Timing::Stamps}, {"ticks", Timing::Ticks}})
+      .describe("stamps: emit when the recorded time is reached; ticks: one packet per tick")
+      .bind("loop", &P::loop).describe("start over at the end instead of ending");
+  return set;
+}
 
 // Largest record payload accepted (a 16384^2 float image with confidence is ~2 GiB).
 constexpr std::uint64_t kMaxRecordBytes = std::uint64_t{1} << 32;
@@ -25,11 +47,7 @@ std::string open_recording(std::ifstream& in, const std::string& path) {
 
 class Replay final : public Stage {
  public:
-  explicit Replay(StageContext& ctx)
-      : path_(ctx.params().str("file")), by_stamp_(ctx.params().str("timing") == "stamps"),
-        loop_(ctx.params().boolean("loop")) {
-    open();
-  }
+  explicit Replay(StageContext& ctx) : Replay(replay_params().read(ctx.params())) {}
 
   void process(Io& io) override {
     if (!pending_ && !read_next()) {
@@ -41,11 +59,15 @@ class Replay final : public Stage {
       if (!t0_) t0_ = pending_->stamp - io.time();
       if (pending_->stamp - *t0_ > io.time() + 1e-9) return;
     }
-    io.emit("out", std::move(pending_));
+    kOut.emit(io, std::move(pending_));
     pending_.reset();
   }
 
  private:
+  explicit Replay(const ReplayParams& p) : path_(p.file), by_stamp_(p.timing == Timing::Stamps), loop_(p.loop) {
+    open();
+  }
+
   void open() {
     in_ = std::ifstream(path_, std::ios::binary);
     type_ = open_recording(in_, path_);
@@ -106,24 +128,21 @@ class Replay final : public Stage {
 }  // namespace
 
 StageSpec replay_spec() {
-  return StageSpec::of<Replay>(
-             "core.replay",
-             "Plays back an .aprec recording made by core.recorder. The output type is the "
-             "recorded type, known when the pipeline is validated.")
-      .any_output("out", "the recorded packets")
-      .param(ParamSpec::path("file").describe("recording to play"))
-      .param(ParamSpec::string("timing", "stamps")
-                 .one_of({"stamps", "ticks"})
-                 .describe("stamps: emit when the recorded time is reached; ticks: one packet per tick"))
-      .param(ParamSpec::boolean("loop", false).describe("start over at the end instead of ending"))
-      .checked_by([](const Params& p, PortTypes& types) {
-        std::ifstream in(p.str("file"), std::ios::binary);
-        try {
-          types.outputs["out"] = open_recording(in, p.str("file"));
-        } catch (const std::exception& e) {
-          throw ParamError("file", e.what());
-        }
-      });
+  StageSpec s = StageSpec::of<Replay>(
+      "core.replay",
+      "Plays back an .aprec recording made by core.recorder. The output type is the "
+      "recorded type, known when the pipeline is validated.");
+  s.outputs = {kOut.declare("the recorded packets")};
+  add_params(s, replay_params());
+  return s.checked_by([](const Params& p, PortTypes& types) {
+    const std::string file = replay_params().read(p).file;
+    std::ifstream in(file, std::ios::binary);
+    try {
+      types.outputs[std::string(kOut.name())] = open_recording(in, file);
+    } catch (const std::exception& e) {
+      throw ParamError("file", e.what());
+    }
+  });
 }
 
 }  // namespace augplan::core

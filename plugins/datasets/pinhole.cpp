@@ -6,12 +6,6 @@
 
 namespace augplan::datasets {
 
-CropMode parse_crop_mode(const std::string& text) {
-  if (text == "center") return CropMode::Center;
-  if (text == "none") return CropMode::None;
-  throw std::invalid_argument("crop mode must be 'center' or 'none', got '" + text + "'");
-}
-
 int ResizePlan::source_u(int u) const {
   const int s = static_cast<int>(std::floor((u + 0.5) / scale_x()));
   return crop_x + std::clamp(s, 0, crop_w - 1);

@@ -5,8 +5,6 @@
 // u' = (u - x0 + 0.5) * s - 0.5, which is the convention of OpenCV's INTER_LINEAR/INTER_AREA.
 #pragma once
 
-#include <string>
-
 namespace augplan::datasets {
 
 /// Pinhole camera without distortion; focal lengths and principal point in pixels.
@@ -20,9 +18,6 @@ enum class CropMode {
   Center,  // crop the largest centred window of the target aspect ratio, then scale
   None,    // scale the whole image (fx and fy scale differently when the aspect changes)
 };
-
-/// Parses "center" / "none"; throws std::invalid_argument otherwise.
-CropMode parse_crop_mode(const std::string& text);
 
 /// A crop window in source pixels followed by a scale to out_w x out_h.
 struct ResizePlan {

@@ -2,52 +2,20 @@
 
 #include <spdlog/logger.h>
 
+#include <cmath>
 #include <memory>
 
 #include "augplan/messages.hpp"
+#include "augplan/ports.hpp"
 #include "dataset_error.hpp"
 
 namespace augplan::datasets {
 namespace {
 
-std::vector<ParamSpec> common_params(double default_max_depth) {
-  return {
-      ParamSpec::integer("start", 0).at_least(0).describe("index of the first frame to play (after association)"),
-      ParamSpec::integer("stride", 1).at_least(1).describe("play every stride-th frame"),
-      ParamSpec::integer("max_frames", 0).at_least(0).describe("play at most this many frames; 0 = all"),
-      ParamSpec::integer("width", 0).range(0, 16384).in("px")
-          .describe("output width; 0 (with height 0) = the stored size"),
-      ParamSpec::integer("height", 0).range(0, 16384).in("px")
-          .describe("output height; 0 (with width 0) = the stored size"),
-      ParamSpec::string("crop", "center").one_of({"center", "none"})
-          .describe("center: crop to the output aspect ratio, then scale; none: scale only"),
-      ParamSpec::required("fx", ParamType::Double).make_optional().in("px")
-          .describe("override focal length x of the stored images (give fx, fy, cx, cy together)"),
-      ParamSpec::required("fy", ParamType::Double).make_optional().in("px").describe("override focal length y"),
-      ParamSpec::required("cx", ParamType::Double).make_optional().in("px").describe("override principal point x"),
-      ParamSpec::required("cy", ParamType::Double).make_optional().in("px").describe("override principal point y"),
-      ParamSpec::real("max_depth", default_max_depth).at_least(0).in("m")
-          .describe("depth beyond this becomes invalid (0); 0 = no limit"),
-      ParamSpec::reals("world_transform", {0, 0, 0, 0, 0, 0, 1}).with_length(7)
-          .describe("T_world_dataset as [tx, ty, tz, qx, qy, qz, qw], applied to every pose "
-                    "(e.g. to make the dataset's world z-up)"),
-      ParamSpec::string("stamps", "tick").one_of({"tick", "dataset"})
-          .describe("message stamps: tick = simulated time of the tick; dataset = the frame's own timestamp"),
-      ParamSpec::string("on_error", "fail").one_of({"fail", "skip"})
-          .describe("an unreadable frame while running: fail = end the run with the error; skip = log and play the next"),
-  };
-}
-
-Eigen::Isometry3d pose_from_vector(const std::vector<double>& v) {
-  Eigen::Quaterniond q(v[6], v[3], v[4], v[5]);
-  if (std::abs(q.norm() - 1.0) > 1e-3)
-    throw ParamError("world_transform", "quaternion [qx, qy, qz, qw] must have unit norm, got norm " +
-                                            std::to_string(q.norm()));
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = q.normalized().toRotationMatrix();
-  T.translation() = Eigen::Vector3d(v[0], v[1], v[2]);
-  return T;
-}
+constexpr Output<RgbImage> kRgb{"rgb"};
+constexpr Output<DepthImage> kDepth{"depth"};
+constexpr Output<CameraInfo> kInfo{"info"};
+constexpr Output<Pose> kPose{"pose"};
 
 class DatasetSource final : public Stage {
  public:
@@ -85,12 +53,12 @@ class DatasetSource final : public Stage {
       auto rgb = io.make<RgbImage>();
       rgb->stamp = stamp;
       rgb->image = f.rgb;
-      io.emit<RgbImage>("rgb", rgb);
+      kRgb.emit(io, rgb);
     }
     auto depth = io.make<DepthImage>();
     depth->stamp = stamp;
     depth->depth = f.depth;
-    io.emit<DepthImage>("depth", depth);
+    kDepth.emit(io, depth);
     auto info = io.make<CameraInfo>();
     info->stamp = stamp;
     info->width = f.camera.width;
@@ -99,14 +67,14 @@ class DatasetSource final : public Stage {
     info->fy = f.camera.fy;
     info->cx = f.camera.cx;
     info->cy = f.camera.cy;
-    io.emit<CameraInfo>("info", info);
+    kInfo.emit(io, info);
     if (f.T_world_camera) {
       auto pose = io.make<Pose>();
       pose->stamp = stamp;
       pose->T_world_body = src_.T_world_dataset * *f.T_world_camera;
       pose->frame_id = "world";
       pose->child_frame_id = "camera";
-      io.emit<Pose>("pose", pose);
+      kPose.emit(io, pose);
     }
   }
 
@@ -119,39 +87,77 @@ class DatasetSource final : public Stage {
 
 }  // namespace
 
+const ParamSet<SourceParams>& source_params() {
+  using P = SourceParams;
+  static const ParamSet<P> set = ParamSet<P>()
+      .bind("start", &P::start).describe("index of the first frame to play (after association)")
+      .bind("stride", &P::stride).at_least(1).describe("play every stride-th frame")
+      .bind("max_frames", &P::max_frames).describe("play at most this many frames; 0 = all")
+      .bind("width", &P::width).range(0, 16384).in("px").describe("output width; 0 (with height 0) = the stored size")
+      .bind("height", &P::height).range(0, 16384).in("px").describe("output height; 0 (with width 0) = the stored size")
+      .bind_choice("crop", &P::crop, {{"center", CropMode::Center}, {"none", CropMode::None}})
+      .describe("center: crop to the output aspect ratio, then scale; none: scale only")
+      .bind("fx", &P::fx).in("px").describe("override focal length x of the stored images (give fx, fy, cx, cy together)")
+      .bind("fy", &P::fy).in("px").describe("override focal length y")
+      .bind("cx", &P::cx).in("px").describe("override principal point x")
+      .bind("cy", &P::cy).in("px").describe("override principal point y")
+      .bind("max_depth", &P::max_depth).at_least(0).in("m").describe("depth beyond this becomes invalid (0); 0 = no limit")
+      .bind("world_transform", &P::world_transform).with_length(7)
+      .describe("T_world_dataset as [tx, ty, tz, qx, qy, qz, qw], applied to every pose "
+                "(e.g. to make the dataset's world z-up)")
+      .bind_choice("stamps", &P::dataset_stamps, {{"tick", false}, {"dataset", true}})
+      .describe("message stamps: tick = simulated time of the tick; dataset = the frame's own timestamp")
+      .bind_choice("on_error", &P::skip_bad_frames, {{"fail", false}, {"skip", true}})
+      .describe("an unreadable frame while running: fail = end the run with the error; skip = log and play the next");
+  return set;
+}
+
+Eigen::Isometry3d SourceParams::T_world_dataset() const {
+  const std::vector<double>& v = world_transform;
+  Eigen::Quaterniond q(v[6], v[3], v[4], v[5]);
+  if (std::abs(q.norm() - 1.0) > 1e-3)
+    throw ParamError("world_transform", "quaternion [qx, qy, qz, qw] must have unit norm, got norm " +
+                                            std::to_string(q.norm()));
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = q.normalized().toRotationMatrix();
+  T.translation() = Eigen::Vector3d(v[0], v[1], v[2]);
+  return T;
+}
+
+void SourceParams::validate() const {
+  const int given = fx.has_value() + fy.has_value() + cx.has_value() + cy.has_value();
+  if (given != 0 && given != 4)
+    throw ParamError(fx ? "fx" : "fy", "give all of fx, fy, cx, cy to override the intrinsics, or none");
+  if (given == 4 && !(*fx > 0 && *fy > 0)) throw ParamError("fx", "focal lengths must be positive");
+  if ((width == 0) != (height == 0))
+    throw ParamError(width == 0 ? "width" : "height", "give both width and height (or neither)");
+  T_world_dataset();
+}
+
 PreparedSource prepare_source(const SourceDefinition& def, const Params& p) {
   PreparedSource s;
+  SourceInput in;
   try {
-    s.seq = def.build(p);
+    in = def.build(p);
   } catch (const DatasetError& e) {
     throw ParamError(def.source_key, e.what());
   }
-  const char* k_names[4] = {"fx", "fy", "cx", "cy"};
-  int given = 0;
-  for (const char* k : k_names) given += p.has(k);
-  if (given != 0 && given != 4)
-    throw ParamError(p.has("fx") ? "fx" : "fy", "give all of fx, fy, cx, cy to override the intrinsics, or none");
-  if (given == 4) {
-    if (!(p.real("fx") > 0 && p.real("fy") > 0)) throw ParamError("fx", "focal lengths must be positive");
-    s.seq.intrinsics = {p.real("fx"), p.real("fy"), p.real("cx"), p.real("cy"), "the stage parameters"};
-  }
-  if (p.real("max_depth") > 0) s.seq.decoding.max_depth = p.real("max_depth");
+  s.seq = std::move(in.seq);
+  const SourceParams& c = in.source;
+  if (c.fx) s.seq.intrinsics = {*c.fx, *c.fy, *c.cx, *c.cy, "the stage parameters"};
+  if (c.max_depth > 0) s.seq.decoding.max_depth = c.max_depth;
+  s.out_width = c.width;
+  s.out_height = c.height;
+  s.crop = c.crop;
+  s.T_world_dataset = c.T_world_dataset();
+  s.dataset_stamps = c.dataset_stamps;
+  s.skip_bad_frames = c.skip_bad_frames;
+  s.colour_key = in.colour_key.empty() ? def.source_key : in.colour_key;
 
-  s.out_width = static_cast<int>(p.integer("width"));
-  s.out_height = static_cast<int>(p.integer("height"));
-  if ((s.out_width == 0) != (s.out_height == 0))
-    throw ParamError(s.out_width == 0 ? "width" : "height", "give both width and height (or neither)");
-  s.crop = parse_crop_mode(p.str("crop"));
-  s.T_world_dataset = pose_from_vector(p.get<std::vector<double>>("world_transform"));
-  s.dataset_stamps = p.str("stamps") == "dataset";
-  s.skip_bad_frames = p.str("on_error") == "skip";
-
-  const auto start = static_cast<std::size_t>(p.integer("start"));
-  if (start >= s.seq.frames.size())
-    throw ParamError("start", "start = " + std::to_string(start) + " but " + s.seq.description + " has only " +
+  if (c.start >= s.seq.frames.size())
+    throw ParamError("start", "start = " + std::to_string(c.start) + " but " + s.seq.description + " has only " +
                                   std::to_string(s.seq.frames.size()) + " frames");
-  s.selection = select_frames(s.seq.frames.size(), start, static_cast<std::size_t>(p.integer("stride")),
-                              static_cast<std::size_t>(p.integer("max_frames")));
+  s.selection = select_frames(s.seq.frames.size(), c.start, c.stride, c.max_frames);
   return s;
 }
 
@@ -184,12 +190,11 @@ StageSpec make_source_spec(SourceDefinition def) {
   s.doc = shared->doc +
           " Emits one frame per tick and ends after the last one. Colour is B, G, R; depth in "
           "metres (0 = invalid); pose = T_world_camera of the optical frame (x right, y down, z forward).";
-  s.output<RgbImage>("rgb", "colour image, B, G, R (only when the dataset has colour)")
-      .output<DepthImage>("depth", "z-depth in metres, 0 = invalid")
-      .output<CameraInfo>("info", "pinhole intrinsics of the emitted images (after resize/crop)")
-      .output<Pose>("pose", "T_world_camera (frame 'world', child 'camera'); only for frames with a pose");
-  for (auto& ps : shared->params) s.param(ps);
-  for (auto& ps : common_params(shared->default_max_depth)) s.param(ps);
+  s.outputs = {kRgb.declare("colour image, B, G, R (only when the dataset has colour)"),
+               kDepth.declare("z-depth in metres, 0 = invalid"),
+               kInfo.declare("pinhole intrinsics of the emitted images (after resize/crop)"),
+               kPose.declare("T_world_camera (frame 'world', child 'camera'); only for frames with a pose")};
+  s.params = shared->params;
   s.checked_by([shared](const Params& p, PortTypes&) {
     PreparedSource src = prepare_source(*shared, p);
     // Decode the first selected frame now, so that a wrong format or size fails validation.
@@ -197,9 +202,7 @@ StageSpec make_source_spec(SourceDefinition def) {
     try {
       load_prepared_frame(src, 0, plan);
     } catch (const ColourFileError& e) {
-      const std::string& ck = shared->colour_key;
-      const bool listed = !ck.empty() && p.has(ck) && !p.get<std::vector<std::string>>(ck).empty();
-      throw ParamError(listed ? ck : shared->source_key, e.what());
+      throw ParamError(src.colour_key, e.what());
     } catch (const DatasetError& e) {
       throw ParamError(shared->source_key, e.what());
     }

@@ -8,30 +8,63 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <cstddef>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
-#include "augplan/params.hpp"
+#include "augplan/param_set.hpp"
 #include "augplan/stage.hpp"
 #include "frame_sequence.hpp"
 #include "pinhole.hpp"
 
 namespace augplan::datasets {
 
-/// Builds a reader's frame list from its validated params; throws ParamError or DatasetError.
-using SequenceFactory = std::function<FrameSequence(const Params&)>;
+/// The parameters every reader has, after its own: selection, output size, intrinsics
+/// override, depth limit, world transform, stamps and error handling. A reader's option struct
+/// holds them as a member `source` bound last with include(&P::source, source_params()); its
+/// initialiser of that member gives the reader's defaults (e.g. NYU's max_depth).
+struct SourceParams {
+  std::size_t start = 0;
+  std::size_t stride = 1;
+  std::size_t max_frames = 0;  // 0 = all
+  int width = 0, height = 0;   // px, 0 = stored size
+  CropMode crop = CropMode::Center;
+  std::optional<double> fx, fy, cx, cy;  // px; all four or none
+  double max_depth = 0.0;                // m, 0 = no limit
+  std::vector<double> world_transform{0, 0, 0, 0, 0, 0, 1};  // [tx, ty, tz, qx, qy, qz, qw]
+  bool dataset_stamps = false;   // stamps: dataset (else tick)
+  bool skip_bad_frames = false;  // on_error: skip (else fail)
+
+  /// T_world_dataset from world_transform; throws ParamError for a quaternion of non-unit norm.
+  Eigen::Isometry3d T_world_dataset() const;
+  /// Throws ParamError for a partial intrinsics override, non-positive focal lengths, only one
+  /// of width/height, or a bad world_transform.
+  void validate() const;
+};
+
+const ParamSet<SourceParams>& source_params();
+
+/// What a reader makes of its validated params: its frame list and the common parameters.
+struct SourceInput {
+  FrameSequence seq;
+  SourceParams source;
+  /// The parameter blamed for errors in a colour file (the reader's colour list, when the user
+  /// gave one); empty: SourceDefinition::source_key.
+  std::string colour_key;
+};
+
+/// Reads a reader's params (its ParamSet) and builds its frame list; throws ParamError or
+/// DatasetError.
+using SequenceFactory = std::function<SourceInput(const Params&)>;
 
 struct SourceDefinition {
   std::string type;  // "dataset.tum"
   std::string doc;
-  std::vector<ParamSpec> params;  // reader-specific; the common ones are appended
+  std::vector<ParamSpec> params;  // the reader's ParamSet's specs, the common ones included
   SequenceFactory build;
   std::string source_key = "folder";  // the parameter blamed for DatasetErrors
-  /// The list parameter that names the colour files (ColourFileErrors are blamed on it when
-  /// it is set and not empty); empty: colour files come from source_key too.
-  std::string colour_key;
-  double default_max_depth = 0.0;     // m, 0 = no limit
 };
 
 /// A reader's frames with the common parameters applied (selection, intrinsics override,
@@ -44,6 +77,7 @@ struct PreparedSource {
   Eigen::Isometry3d T_world_dataset = Eigen::Isometry3d::Identity();
   bool dataset_stamps = false;
   bool skip_bad_frames = false;
+  std::string colour_key;  // the parameter blamed for errors in colour files
 };
 
 /// Applies the common parameters; throws ParamError (DatasetErrors are reported on

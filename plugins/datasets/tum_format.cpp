@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "augplan/input_checks.hpp"
+#include "augplan/params.hpp"
 #include "augplan/runtime/config_node.hpp"
 #include "dataset_error.hpp"
 #include "text_util.hpp"
@@ -235,7 +236,11 @@ std::string tum_stamp_text(double stamp) {
   return buf;
 }
 
-FrameSequence read_tum_folder(const std::string& folder, const TumReadOptions& o) {
+void TumReadParams::validate() const {
+  if (depth_scale && !(*depth_scale > 0)) throw ParamError("depth_scale", "must be positive");
+}
+
+FrameSequence read_tum_folder(const std::string& folder, const TumReadParams& o) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (!fs::is_directory(folder, ec)) throw DatasetError(folder + ": not a folder");
@@ -265,7 +270,7 @@ FrameSequence read_tum_folder(const std::string& folder, const TumReadOptions& o
   }
 
   std::vector<TimedPose> gt;
-  if (o.use_poses && fs::exists(gt_txt, ec)) {
+  if (o.poses && fs::exists(gt_txt, ec)) {
     gt = parse_tum_groundtruth(gt_txt.string());
     seq.has_poses = !gt.empty();
   }
@@ -283,7 +288,7 @@ FrameSequence read_tum_folder(const std::string& folder, const TumReadOptions& o
     r.timestamp = depth[di].stamp;
     r.depth_path = resolve(depth[di], depth_txt);
     if (ri != npos) r.rgb_path = resolve(rgb[ri], rgb_txt);
-    if (seq.has_poses) r.T_world_camera = lookup_pose(gt, r.timestamp, o.lookup, o.max_pose_difference);
+    if (seq.has_poses) r.T_world_camera = lookup_pose(gt, r.timestamp, *o.poses, o.max_pose_difference);
     if (o.require_pose && !r.T_world_camera) continue;
     seq.frames.push_back(std::move(r));
   }

@@ -73,19 +73,22 @@ std::string tum_pose_line(double stamp, const Eigen::Isometry3d& T);
 /// The file name stem used for a stamp ("1305031102.175304").
 std::string tum_stamp_text(double stamp);
 
-struct TumReadOptions {
+/// How read_tum_folder reads a folder; also the parameters of dataset.tum (readers.cpp).
+struct TumReadParams {
   double max_difference = 0.02;  // s, rgb <-> depth association (associate.py's default)
-  bool use_poses = true;         // read groundtruth.txt when present
-  PoseLookup lookup = PoseLookup::Interpolate;
+  /// Pose lookup in groundtruth.txt (read when present); none: no poses.
+  std::optional<PoseLookup> poses = PoseLookup::Interpolate;
   double max_pose_difference = 0.02;  // s
   bool require_pose = false;          // drop frames without a ground-truth pose
   std::optional<double> depth_scale;  // m per unit; default camera.yaml's or 1/5000
   std::string camera = "auto";        // intrinsics preset, "auto" = camera.yaml or ros_default
+  /// Throws ParamError for a non-positive depth_scale.
+  void validate() const;
 };
 
 /// Frames of a TUM folder: depth.txt (required), rgb.txt (optional: without it, frames have
 /// no colour), groundtruth.txt (optional). A frame's time is its depth stamp. Every listed
 /// file of an associated frame must exist. Throws DatasetError.
-FrameSequence read_tum_folder(const std::string& folder, const TumReadOptions& options);
+FrameSequence read_tum_folder(const std::string& folder, const TumReadParams& options);
 
 }  // namespace augplan::datasets

@@ -3,36 +3,54 @@
 #include <map>
 
 #include "augplan/messages.hpp"
+#include "augplan/param_set.hpp"
+#include "augplan/ports.hpp"
 #include "depth_metrics.hpp"
 #include "eval_depth_stage.hpp"
 
 namespace augplan::eval {
 namespace {
 
-EvalOptions eval_options(const Params& p) {
-  EvalOptions o;
-  o.z_max = p.real("z_max");
-  o.unobserved = p.boolean("unobserved");
-  o.bins = static_cast<int>(p.integer("bins"));
-  o.b_min = p.real("scale_min");
-  o.b_max = p.real("scale_max");
-  if (!(o.b_max > o.b_min)) throw ParamError("scale_max", "must be greater than scale_min");
-  return o;
+constexpr Input<DepthImage> kPrediction{"prediction"};
+constexpr Input<DepthImage> kTruth{"truth"};
+constexpr Input<DepthImage> kSparse{"sparse"};
+constexpr Output<Metrics> kMetrics{"metrics"};
+
+/// The metric options (their defaults are EvalOptions') plus the stage's own switch.
+struct DepthEvalParams : EvalOptions {
+  bool use_confidence = true;
+  void validate() const {
+    if (!(b_max > b_min)) throw ParamError("scale_max", "must be greater than scale_min");
+  }
+};
+
+const ParamSet<DepthEvalParams>& depth_eval_params() {
+  using P = DepthEvalParams;
+  // The members inherited from EvalOptions are `T EvalOptions::*`: bind<T> converts them to P's.
+  static const ParamSet<P> set = ParamSet<P>()
+      .bind<double>("z_max", &P::z_max).at_least(0).in("m").describe("near/far split on the true depth")
+      .bind<bool>("unobserved", &P::unobserved)
+      .describe("also report pixels not in the sparse input (needs the sparse port)")
+      .bind("use_confidence", &P::use_confidence).describe("evaluate a laplace_scale confidence when present")
+      .bind<int>("bins", &P::bins).range(1, 100).describe("calibration bins (log-spaced in b)")
+      .bind<double>("scale_min", &P::b_min).at_least(1e-6).in("m").describe("lower edge of the calibration bins")
+      .bind<double>("scale_max", &P::b_max).at_least(1e-6).in("m").describe("upper edge of the calibration bins");
+  return set;
 }
 
 class DepthEval final : public Stage {
  public:
   explicit DepthEval(StageContext& ctx)
-      : ctx_(ctx), opt_(eval_options(ctx.params())), use_confidence_(ctx.params().boolean("use_confidence")) {}
+      : ctx_(ctx), params_(depth_eval_params().read(ctx.params())) {}
 
   void process(Io& io) override {
-    auto pred = io.input<DepthImage>("prediction");
-    auto truth = io.input<DepthImage>("truth");
+    auto pred = kPrediction(io);
+    auto truth = kTruth(io);
     if (!pred || !truth) return;
-    auto sparse = io.input<DepthImage>("sparse");
+    auto sparse = kSparse(io);
     const Image<float>* scale = nullptr;
-    if (use_confidence_ && pred->confidence && pred->confidence_kind == "laplace_scale") scale = &*pred->confidence;
-    const FrameEval f = evaluate_frame(pred->depth, truth->depth, sparse ? &sparse->depth : nullptr, scale, opt_);
+    if (params_.use_confidence && pred->confidence && pred->confidence_kind == "laplace_scale") scale = &*pred->confidence;
+    const FrameEval f = evaluate_frame(pred->depth, truth->depth, sparse ? &sparse->depth : nullptr, scale, params_);
     run_.merge(f);
     auto m = io.make<Metrics>();
     f.write(*m, "");
@@ -44,7 +62,7 @@ class DepthEval final : public Stage {
       it->second.first += v;
       ++it->second.second;
     }
-    io.emit("metrics", std::shared_ptr<const Metrics>(std::move(m)));
+    kMetrics.emit(io, std::move(m));
   }
 
   void finish() override {
@@ -62,8 +80,7 @@ class DepthEval final : public Stage {
 
  private:
   StageContext& ctx_;
-  EvalOptions opt_;
-  bool use_confidence_;
+  DepthEvalParams params_;
   FrameEval run_;
   std::int64_t frames_ = 0;
   std::map<std::string, std::pair<double, std::int64_t>> frame_sums_;
@@ -73,27 +90,20 @@ class DepthEval final : public Stage {
 }  // namespace
 
 StageSpec depth_eval_spec() {
-  const EvalOptions d;
-  return StageSpec::of<DepthEval>(
-             "eval.depth",
-             "Per-frame depth errors on valid ground-truth pixels: rmse, mae, rel, delta1-3 over "
-             "pixels with both a prediction and truth, missing_fraction = truth pixels without a "
-             "prediction; the same for near (truth <= z_max), far (> z_max) and, with a sparse input, "
-             "unobserved pixels (not in the sparse input). With a 'laplace_scale' confidence: binned "
-             "mean |error| vs mean b and the Laplace NLL (calib.*). At the end of the run: pixel.* "
-             "(pixel-weighted over the run) and frame_mean.* (mean of the per-frame values).")
-      .input<DepthImage>("prediction", "predicted z-depth (m, 0 = no prediction)")
-      .input<DepthImage>("truth", "ground-truth z-depth (m, 0 = unknown)")
-      .optional_input<DepthImage>("sparse", "the sparse input of the completion (for the unobserved split)")
-      .output<Metrics>("metrics", "per-frame metrics")
-      .param(ParamSpec::real("z_max", d.z_max).at_least(0).in("m").describe("near/far split on the true depth"))
-      .param(ParamSpec::boolean("unobserved", d.unobserved).describe(
-          "also report pixels not in the sparse input (needs the sparse port)"))
-      .param(ParamSpec::boolean("use_confidence", true).describe("evaluate a laplace_scale confidence when present"))
-      .param(ParamSpec::integer("bins", d.bins).range(1, 100).describe("calibration bins (log-spaced in b)"))
-      .param(ParamSpec::real("scale_min", d.b_min).at_least(1e-6).in("m").describe("lower edge of the calibration bins"))
-      .param(ParamSpec::real("scale_max", d.b_max).at_least(1e-6).in("m").describe("upper edge of the calibration bins"))
-      .checked_by([](const Params& p, PortTypes&) { eval_options(p); });
+  StageSpec s = StageSpec::of<DepthEval>(
+      "eval.depth",
+      "Per-frame depth errors on valid ground-truth pixels: rmse, mae, rel, delta1-3 over "
+      "pixels with both a prediction and truth, missing_fraction = truth pixels without a "
+      "prediction; the same for near (truth <= z_max), far (> z_max) and, with a sparse input, "
+      "unobserved pixels (not in the sparse input). With a 'laplace_scale' confidence: binned "
+      "mean |error| vs mean b and the Laplace NLL (calib.*). At the end of the run: pixel.* "
+      "(pixel-weighted over the run) and frame_mean.* (mean of the per-frame values).");
+  s.inputs = {kPrediction.declare("predicted z-depth (m, 0 = no prediction)"),
+              kTruth.declare("ground-truth z-depth (m, 0 = unknown)"),
+              kSparse.optional("the sparse input of the completion (for the unobserved split)")};
+  s.outputs = {kMetrics.declare("per-frame metrics")};
+  add_params(s, depth_eval_params());
+  return s.checked_by([](const Params& p, PortTypes&) { depth_eval_params().read(p); });
 }
 
 }  // namespace augplan::eval

@@ -2,6 +2,8 @@
 #include "augplan/heading_command.hpp"
 #include "augplan/input_checks.hpp"
 #include "augplan/messages.hpp"
+#include "augplan/param_set.hpp"
+#include "augplan/ports.hpp"
 #include "augplan/stage.hpp"
 #include "mav_model.hpp"
 #include "motion_stages.hpp"
@@ -10,43 +12,81 @@
 namespace augplan::motion {
 namespace {
 
-MavParams mav_params(const Params& p) {
-  MavParams m;
-  const auto& s = p.get<std::vector<double>>("start_position");
-  m.start_position = Eigen::Vector3d(s[0], s[1], s[2]);
-  m.start_yaw = p.real("start_yaw") * kDegToRad;
-  m.yaw_follows_velocity = p.str("yaw") != "fixed";
-  m.yaw_commanded = p.str("yaw") == "command";
-  m.max_yaw_rate = p.real("max_yaw_rate") * kDegToRad;
-  m.yaw_time_constant = p.real("yaw_time_constant");
-  m.min_speed_for_yaw = p.real("min_speed_for_yaw");
-  if (!(m.max_yaw_rate > 0)) throw ParamError("max_yaw_rate", "must be > 0 deg/s");
-  return m;
+constexpr Input<Trajectory> kTrajectory{"trajectory"};
+constexpr Input<VehicleState> kStart{"start"};
+constexpr Input<HeadingCommand> kHeading{"heading"};
+
+enum class YawMode { Velocity, Fixed, Command };
+
+/// The stage's parameters in the user's units (degrees); simulator() converts them.
+struct MavStageParams {
+  Eigen::Vector3d start_position{0.0, 0.0, 1.0};  // m
+  double start_yaw = 0.0;                         // deg
+  YawMode yaw = YawMode::Velocity;
+  double max_yaw_rate = 90.0;                     // deg/s
+  double yaw_time_constant = 0.25;                // s
+  double min_speed_for_yaw = 0.2;                 // m/s
+  CameraMountParams camera;
+
+  void validate() const {
+    if (!(max_yaw_rate > 0)) throw ParamError("max_yaw_rate", "must be > 0 deg/s");
+  }
+
+  MavParams simulator() const {
+    MavParams m;
+    m.start_position = start_position;
+    m.start_yaw = start_yaw * kDegToRad;
+    m.yaw_follows_velocity = yaw != YawMode::Fixed;
+    m.yaw_commanded = yaw == YawMode::Command;
+    m.max_yaw_rate = max_yaw_rate * kDegToRad;
+    m.yaw_time_constant = yaw_time_constant;
+    m.min_speed_for_yaw = min_speed_for_yaw;
+    return m;
+  }
+};
+
+const ParamSet<MavStageParams>& mav_params() {
+  using P = MavStageParams;
+  static const ParamSet<P> set = ParamSet<P>()
+      .bind("start_position", &P::start_position).range(-kMaxCoordinate, kMaxCoordinate).in("m")
+      .describe("hover position before the first trajectory")
+      .bind("start_yaw", &P::start_yaw).in("deg").describe("initial heading")
+      .bind_choice("yaw", &P::yaw, {{"velocity", YawMode::Velocity}, {"fixed", YawMode::Fixed}, {"command", YawMode::Command}})
+      .describe("velocity: turn towards the direction of travel; fixed: keep start_yaw; command: turn "
+                "towards the heading input at any speed (velocity until the first command)")
+      .bind("max_yaw_rate", &P::max_yaw_rate).at_least(1e-6).in("deg/s").describe("yaw rate limit")
+      .bind("yaw_time_constant", &P::yaw_time_constant).at_least(0.0).in("s")
+      .describe("first-order smoothing of the heading (0: none)")
+      .bind("min_speed_for_yaw", &P::min_speed_for_yaw).at_least(0.0).in("m/s")
+      .describe("below this horizontal speed the heading is kept")
+      .include(&P::camera, camera_mount_params());
+  return set;
 }
 
 class Mav final : public Stage {
  public:
-  explicit Mav(StageContext& ctx)
-      : sim_(mav_params(ctx.params())), T_body_camera_(camera_mount_from(ctx.params()).T_body_camera()) {}
+  explicit Mav(StageContext& ctx) : Mav(mav_params().read(ctx.params())) {}
 
   void process(Io& io) override {
     // A trial's start (e.g. from plan.mission) places the vehicle until it has flown anything.
-    if (auto start = io.input<VehicleState>("start"); start && start != start_ && !last_) {
+    if (auto start = kStart(io); start && start != start_ && !last_) {
       start_ = start;
       sim_.reset(start->position, start->yaw);
     }
     // The input is latched (or a back edge): the same packet stays visible on later ticks,
     // so a new trajectory is recognised by identity.
-    auto traj = io.input<Trajectory>("trajectory");
+    auto traj = kTrajectory(io);
     if (traj && traj != last_) {
       last_ = traj;
       sim_.set_trajectory(traj);
     }
-    if (auto h = io.input<HeadingCommand>("heading")) sim_.set_heading(h->yaw);
+    if (auto h = kHeading(io)) sim_.set_heading(h->yaw);
     emit_vehicle(io, sim_.step(io.time()), T_body_camera_);
   }
 
  private:
+  explicit Mav(const MavStageParams& p) : sim_(p.simulator()), T_body_camera_(p.camera.mount().T_body_camera()) {}
+
   MavSimulator sim_;
   Eigen::Isometry3d T_body_camera_;
   std::shared_ptr<const Trajectory> last_;
@@ -63,23 +103,14 @@ StageSpec mav_spec() {
       "a trajectory ends it holds the final position. Yaw follows the velocity direction "
       "(or the heading input with yaw: command), smoothed and rate limited, unless the vehicle is slow. Runs every tick (never ends the "
       "stream: bound the run with clock.duration or a mission stage).");
-  s.latched_input<Trajectory>("trajectory", "trajectories to fly (usually a back edge from the planner)", false)
-      .latched_input<VehicleState>("start", "start of the trial (position, yaw): replaces start_position until the first trajectory", false)
-      .latched_input<HeadingCommand>("heading", "commanded heading (yaw: command), usually a back edge from the planner", false)
-      .output<VehicleState>("state", "position, velocity, acceleration, yaw")
-      .output<Pose>("pose", "T_world_body (body x forward, y left, z up)")
-      .output<Pose>("camera_pose", "T_world_camera of the camera optical frame")
-      .param(ParamSpec::reals("start_position", {0, 0, 1}).with_length(3).range(-kMaxCoordinate, kMaxCoordinate)
-                 .in("m").describe("hover position before the first trajectory"))
-      .param(ParamSpec::real("start_yaw", 0.0).in("deg").describe("initial heading"))
-      .param(ParamSpec::string("yaw", "velocity").one_of({"velocity", "fixed", "command"}).describe(
-          "velocity: turn towards the direction of travel; fixed: keep start_yaw; command: turn "
-          "towards the heading input at any speed (velocity until the first command)"))
-      .param(ParamSpec::real("max_yaw_rate", 90.0).at_least(1e-6).in("deg/s").describe("yaw rate limit"))
-      .param(ParamSpec::real("yaw_time_constant", 0.25).at_least(0.0).in("s").describe("first-order smoothing of the heading (0: none)"))
-      .param(ParamSpec::real("min_speed_for_yaw", 0.2).at_least(0.0).in("m/s").describe("below this horizontal speed the heading is kept"));
-  add_camera_mount_params(s);
-  s.checked_by([](const Params& p, PortTypes&) { mav_params(p); });
+  s.inputs = {kTrajectory.latched("trajectories to fly (usually a back edge from the planner)", false),
+              kStart.latched("start of the trial (position, yaw): replaces start_position until the first trajectory", false),
+              kHeading.latched("commanded heading (yaw: command), usually a back edge from the planner", false)};
+  s.outputs = {kState.declare("position, velocity, acceleration, yaw"),
+               kPose.declare("T_world_body (body x forward, y left, z up)"),
+               kCameraPose.declare("T_world_camera of the camera optical frame")};
+  add_params(s, mav_params());
+  s.checked_by([](const Params& p, PortTypes&) { mav_params().read(p); });
   return s;
 }
 

@@ -1,5 +1,7 @@
 // sensor.rgbd_raw — active-stereo RGB-D camera errors on an ideal depth image.
 #include "augplan/messages.hpp"
+#include "augplan/param_set.hpp"
+#include "augplan/ports.hpp"
 #include "augplan/stage.hpp"
 #include "rgbd_raw_model.hpp"
 #include "sensor_stages.hpp"
@@ -7,38 +9,43 @@
 namespace augplan::sensors {
 namespace {
 
-RgbdRawParams rgbd_params(const Params& p) {
-  RgbdRawParams r;
-  r.baseline = p.real("baseline");
-  r.focal_px = p.real("focal_px");
-  r.disparity_sigma = p.real("disparity_sigma");
-  r.noise_scale = p.real("noise_scale");
-  r.min_range = p.real("min_range");
-  r.max_range = p.real("max_range");
-  r.textureless_max_range = p.real("textureless_max_range");
-  r.texture_window_radius = static_cast<int>(p.integer("texture_window_radius"));
-  r.texture_threshold = p.real("texture_threshold");
-  r.remove_flying_pixels = p.boolean("remove_flying_pixels");
-  r.edge_radius = static_cast<int>(p.integer("edge_radius"));
-  r.edge_jump_rel = p.real("edge_jump_rel");
-  r.edge_jump_abs = p.real("edge_jump_abs");
-  r.dropout = p.real("dropout");
-  r.far_outlier_fraction = p.real("far_outlier_fraction");
-  r.far_outlier_min = p.real("far_outlier_min");
-  r.far_outlier_max = p.real("far_outlier_max");
-  r.quantization = p.real("quantization");
-  r.validate();
-  return r;
+constexpr Input<DepthImage> kDepthIn{"depth"};
+constexpr Input<LabelImage> kMaterial{"material"};
+constexpr Input<RgbImage> kRgb{"rgb"};
+constexpr Output<DepthImage> kDepthOut{"depth"};
+
+const ParamSet<RgbdRawParams>& rgbd_params() {
+  using P = RgbdRawParams;
+  static const ParamSet<P> set = ParamSet<P>()
+      .bind("baseline", &P::baseline).at_least(1e-4).in("m").describe("stereo baseline (D415: 0.055, D435: 0.050)")
+      .bind("focal_px", &P::focal_px).at_least(1.0).in("px").describe("focal length of the depth imagers at their matching resolution")
+      .bind("disparity_sigma", &P::disparity_sigma).at_least(0.0).in("px").describe("sub-pixel RMS disparity error of the matcher")
+      .bind("noise_scale", &P::noise_scale).at_least(0.0).describe("multiplies the range noise sigma (0: no noise)")
+      .bind("min_range", &P::min_range).at_least(0.0).in("m").describe("closer surfaces give no return")
+      .bind("max_range", &P::max_range).at_least(0.0).in("m").describe("farther surfaces give no return")
+      .bind("textureless_max_range", &P::textureless_max_range).at_least(0.0).in("m").describe("textureless surfaces farther than this give holes (IR pattern too faint)")
+      .bind("texture_window_radius", &P::texture_window_radius).range(1, 50).in("px").describe("half size of the window of the rgb texture measure")
+      .bind("texture_threshold", &P::texture_threshold).at_least(0.0).describe("grey-level std below which an rgb window counts as textureless (0: never)")
+      .bind("remove_flying_pixels", &P::remove_flying_pixels).describe("remove pixels next to depth steps")
+      .bind("edge_radius", &P::edge_radius).range(1, 10).in("px").describe("neighbourhood radius of the flying-pixel test")
+      .bind("edge_jump_rel", &P::edge_jump_rel).at_least(0.0).describe("depth step (fraction of z) that marks a discontinuity")
+      .bind("edge_jump_abs", &P::edge_jump_abs).at_least(0.0).in("m").describe("minimum depth step that marks a discontinuity")
+      .bind("dropout", &P::dropout).range(0.0, 1.0).describe("probability of a random speckle hole per valid pixel")
+      .bind("far_outlier_fraction", &P::far_outlier_fraction).range(0.0, 1.0).describe("fraction of surface pixels that report an erroneous far depth")
+      .bind("far_outlier_min", &P::far_outlier_min).at_least(0.0).in("m").describe("erroneous far returns are uniform in [far_outlier_min, far_outlier_max]")
+      .bind("far_outlier_max", &P::far_outlier_max).at_least(0.0).in("m").describe("upper end of the erroneous far returns")
+      .bind("quantization", &P::quantization).at_least(0.0).in("m").describe("output depth step (0.001: 16-bit millimetres; 0: none)");
+  return set;
 }
 
 class RgbdRaw final : public Stage {
  public:
-  explicit RgbdRaw(StageContext& ctx) : ctx_(ctx), params_(rgbd_params(ctx.params())) {}
+  explicit RgbdRaw(StageContext& ctx) : ctx_(ctx), params_(rgbd_params().read(ctx.params())) {}
 
   void process(Io& io) override {
-    auto in = io.input<DepthImage>("depth");
-    auto mat = io.input<LabelImage>("material");
-    auto rgb = io.input<RgbImage>("rgb");
+    auto in = kDepthIn(io);
+    auto mat = kMaterial(io);
+    auto rgb = kRgb(io);
     if (mat && mat->meaning != "material")
       throw std::runtime_error("input 'material' carries labels meaning '" + mat->meaning +
                                "', expected 'material' (values of augplan::Material)");
@@ -58,7 +65,7 @@ class RgbdRaw final : public Stage {
     total_.dropout += st.dropout;
     total_.far_outliers += st.far_outliers;
     ++frames_;
-    io.emit("depth", std::shared_ptr<const DepthImage>(std::move(out)));
+    kDepthOut.emit(io, std::move(out));
   }
 
   void finish() override {
@@ -87,37 +94,20 @@ class RgbdRaw final : public Stage {
 }  // namespace
 
 StageSpec rgbd_raw_spec() {
-  const RgbdRawParams d;
-  return StageSpec::of<RgbdRaw>(
-             "sensor.rgbd_raw",
-             "Consumer active-stereo RGB-D camera (RealSense D4xx class) applied to an ideal "
-             "depth image: stereo range noise sigma = z^2 sigma_d / (f b) (Keselman et al. 2017), "
-             "no return on IR-absorbing and specular surfaces, holes on textureless surfaces "
-             "beyond a range, flying-pixel removal at depth steps, rare erroneous far returns, "
-             "min/max range, optional speckle dropout. See docs/sensors.md.")
-      .input<DepthImage>("depth", "ideal z-depth (m, 0 = invalid)")
-      .optional_input<LabelImage>("material", "material labels (meaning 'material') of the same size")
-      .optional_input<RgbImage>("rgb", "colour image of the same size, for the texture measure")
-      .output<DepthImage>("depth", "sensor depth (m, 0 = no return)")
-      .param(ParamSpec::real("baseline", d.baseline).at_least(1e-4).in("m").describe("stereo baseline (D415: 0.055, D435: 0.050)"))
-      .param(ParamSpec::real("focal_px", d.focal_px).at_least(1.0).in("px").describe("focal length of the depth imagers at their matching resolution"))
-      .param(ParamSpec::real("disparity_sigma", d.disparity_sigma).at_least(0.0).in("px").describe("sub-pixel RMS disparity error of the matcher"))
-      .param(ParamSpec::real("noise_scale", d.noise_scale).at_least(0.0).describe("multiplies the range noise sigma (0: no noise)"))
-      .param(ParamSpec::real("min_range", d.min_range).at_least(0.0).in("m").describe("closer surfaces give no return"))
-      .param(ParamSpec::real("max_range", d.max_range).at_least(0.0).in("m").describe("farther surfaces give no return"))
-      .param(ParamSpec::real("textureless_max_range", d.textureless_max_range).at_least(0.0).in("m").describe("textureless surfaces farther than this give holes (IR pattern too faint)"))
-      .param(ParamSpec::integer("texture_window_radius", d.texture_window_radius).range(1, 50).in("px").describe("half size of the window of the rgb texture measure"))
-      .param(ParamSpec::real("texture_threshold", d.texture_threshold).at_least(0.0).describe("grey-level std below which an rgb window counts as textureless (0: never)"))
-      .param(ParamSpec::boolean("remove_flying_pixels", d.remove_flying_pixels).describe("remove pixels next to depth steps"))
-      .param(ParamSpec::integer("edge_radius", d.edge_radius).range(1, 10).in("px").describe("neighbourhood radius of the flying-pixel test"))
-      .param(ParamSpec::real("edge_jump_rel", d.edge_jump_rel).at_least(0.0).describe("depth step (fraction of z) that marks a discontinuity"))
-      .param(ParamSpec::real("edge_jump_abs", d.edge_jump_abs).at_least(0.0).in("m").describe("minimum depth step that marks a discontinuity"))
-      .param(ParamSpec::real("dropout", d.dropout).range(0.0, 1.0).describe("probability of a random speckle hole per valid pixel"))
-      .param(ParamSpec::real("far_outlier_fraction", d.far_outlier_fraction).range(0.0, 1.0).describe("fraction of surface pixels that report an erroneous far depth"))
-      .param(ParamSpec::real("far_outlier_min", d.far_outlier_min).at_least(0.0).in("m").describe("erroneous far returns are uniform in [far_outlier_min, far_outlier_max]"))
-      .param(ParamSpec::real("far_outlier_max", d.far_outlier_max).at_least(0.0).in("m").describe("upper end of the erroneous far returns"))
-      .param(ParamSpec::real("quantization", d.quantization).at_least(0.0).in("m").describe("output depth step (0.001: 16-bit millimetres; 0: none)"))
-      .checked_by([](const Params& p, PortTypes&) { rgbd_params(p); });
+  StageSpec s = StageSpec::of<RgbdRaw>(
+      "sensor.rgbd_raw",
+      "Consumer active-stereo RGB-D camera (RealSense D4xx class) applied to an ideal "
+      "depth image: stereo range noise sigma = z^2 sigma_d / (f b) (Keselman et al. 2017), "
+      "no return on IR-absorbing and specular surfaces, holes on textureless surfaces "
+      "beyond a range, flying-pixel removal at depth steps, rare erroneous far returns, "
+      "min/max range, optional speckle dropout. See docs/sensors.md.");
+  s.inputs = {kDepthIn.declare("ideal z-depth (m, 0 = invalid)"),
+              kMaterial.optional("material labels (meaning 'material') of the same size"),
+              kRgb.optional("colour image of the same size, for the texture measure")};
+  s.outputs = {kDepthOut.declare("sensor depth (m, 0 = no return)")};
+  add_params(s, rgbd_params());
+  s.checked_by([](const Params& p, PortTypes&) { rgbd_params().read(p); });
+  return s;
 }
 
 }  // namespace augplan::sensors

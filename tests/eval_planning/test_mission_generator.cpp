@@ -56,7 +56,7 @@ TEST_CASE("generated missions keep their clearance and connect every ordered pai
     o.family = family;
     o.seed = 5;
     const sim::SimWorld world(sim::generated_scene(o));
-    MissionOptions mo;
+    MissionParams mo;
     mo.count = 5;
     const Mission m = generate_mission(world, mo);
     INFO(sim::to_string(family));
@@ -92,7 +92,7 @@ TEST_CASE("missions stay in the region the radius can reach", "[eval_planning][m
   // With a door too narrow for the radius the rooms are separate regions: every waypoint lies
   // in one room, so every pair is still connected.
   const auto world = two_rooms(0.5);
-  MissionOptions mo;
+  MissionParams mo;
   mo.count = 3;
   mo.clearance = 0.6;
   const Mission m = generate_mission(world, mo);

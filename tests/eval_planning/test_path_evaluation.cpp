@@ -44,7 +44,7 @@ TEST_CASE("sample_trajectory: fixed steps plus the end point", "[eval_planning]"
 
 TEST_CASE("straight trajectory: length, time, straight-line ratio", "[eval_planning]") {
   const BoxRoomWorld world;
-  PlanningEvalOptions o;
+  PlanningEvalParams o;
   o.collision_radius = 0.3;
   const TimedPoints c = sample_trajectory(line({0.5, 0.7, 1}, {2.5, 0.7, 1}, 2.0), 0.05);
   const PlanningEvalResult r = evaluate_curve(c, {0.5, 0.7, 1}, {2.5, 0.7, 1}, nullptr, &world, o);
@@ -63,7 +63,7 @@ TEST_CASE("straight trajectory: length, time, straight-line ratio", "[eval_plann
 
 TEST_CASE("a trajectory through the wall is a world collision, through the door it is not", "[eval_planning]") {
   const BoxRoomWorld world;
-  PlanningEvalOptions o;
+  PlanningEvalParams o;
   o.collision_radius = 0.3;
   const PlanningEvalResult wall =
       evaluate_curve(sample_trajectory(line({2, 0.7, 1}, {4, 0.7, 1}, 2.0), 0.05), {2, 0.7, 1}, {4, 0.7, 1},
@@ -92,7 +92,7 @@ TEST_CASE("a trajectory through the wall is a world collision, through the door 
 TEST_CASE("collisions against the map: unknown space counts, sparse vertices are densified", "[eval_planning]") {
   const BoxRoomMap map({BoxRoom::box(1.4, 0, 0, 1.6, 4, 3)});  // an unknown slab at x = 1.5
   const BoxRoomWorld world;
-  PlanningEvalOptions o;
+  PlanningEvalParams o;
   o.collision_radius = 0.3;
   // Two vertices only: the checks every 0.05 m (half the map's 0.1 m voxels) find the slab.
   const TimedPoints c = from_path({{0.5, 2, 1}, {2.5, 2, 1}});
@@ -109,7 +109,7 @@ TEST_CASE("collisions against the map: unknown space counts, sparse vertices are
 }
 
 TEST_CASE("goal tolerance boundary and relative length", "[eval_planning]") {
-  PlanningEvalOptions o;
+  PlanningEvalParams o;
   o.goal_tolerance = 1.0;
   // (0,0,1) -> (3,0,1) -> (3,4,1): 7 m against a 5 m straight line.
   const TimedPoints c = from_path({{0, 0, 1}, {3, 0, 1}, {3, 4, 1}});

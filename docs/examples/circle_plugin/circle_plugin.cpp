@@ -2,7 +2,9 @@
 //   example.circle_path   a source: a body moving on a horizontal circle (Pose every tick)
 //   example.path_length   measures the distance travelled along any Pose stream (Metrics)
 #include <augplan/messages.hpp>
+#include <augplan/param_set.hpp>
 #include <augplan/plugin.hpp>
+#include <augplan/ports.hpp>
 #include <cmath>
 #include <numbers>
 
@@ -10,26 +12,44 @@ namespace {
 
 using namespace augplan;
 
+// The option struct is the one place of each parameter's name, type and default.
+struct CircleParams {
+  double radius = 1.0;  // m
+  double height = 1.5;  // m
+  double speed = 0.5;   // m/s
+};
+
+// Each member bound once, with its range, unit and doc; the StageSpec and the stage use this.
+const ParamSet<CircleParams>& circle_params() {
+  static const ParamSet<CircleParams> set = ParamSet<CircleParams>()
+      .bind("radius", &CircleParams::radius).range(0.01, 1000).in("m").describe("circle radius")
+      .bind("height", &CircleParams::height).in("m").describe("height above z = 0")
+      .bind("speed", &CircleParams::speed).range(0, 100).in("m/s").describe("speed along the circle");
+  return set;
+}
+
+// Ports: name and message type written once, used in the spec and in process().
+constexpr Output<Pose> kPoseOut{"pose"};
+constexpr Input<Pose> kPoseIn{"pose"};
+constexpr Output<Metrics> kMetrics{"metrics"};
+
 class CirclePath final : public Stage {
  public:
-  explicit CirclePath(StageContext& ctx)
-      : radius_(ctx.params().real("radius")),
-        height_(ctx.params().real("height")),
-        speed_(ctx.params().real("speed")) {}
+  explicit CirclePath(StageContext& ctx) : p_(circle_params().read(ctx.params())) {}
 
   void process(Io& io) override {
-    const double angle = speed_ / radius_ * io.time();  // rad
+    const double angle = p_.speed / p_.radius * io.time();  // rad
     auto pose = io.make<Pose>();
     pose->T_world_body.translation() =
-        Eigen::Vector3d(radius_ * std::cos(angle), radius_ * std::sin(angle), height_);
+        Eigen::Vector3d(p_.radius * std::cos(angle), p_.radius * std::sin(angle), p_.height);
     // Face along the direction of travel (tangent of the circle).
     pose->T_world_body.linear() =
         Eigen::AngleAxisd(angle + std::numbers::pi / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    io.emit<Pose>("pose", pose);
+    kPoseOut.emit(io, pose);
   }
 
  private:
-  double radius_, height_, speed_;
+  CircleParams p_;
 };
 
 class PathLength final : public Stage {
@@ -37,12 +57,12 @@ class PathLength final : public Stage {
   explicit PathLength(StageContext& ctx) : ctx_(ctx) {}
 
   void process(Io& io) override {
-    const Eigen::Vector3d p = io.input<Pose>("pose")->T_world_body.translation();
+    const Eigen::Vector3d p = kPoseIn(io)->T_world_body.translation();  // required: never null here
     if (last_) length_ += (p - *last_).norm();
     last_ = p;
     auto m = io.make<Metrics>();
     m->set("path_length", length_);
-    io.emit<Metrics>("metrics", m);
+    kMetrics.emit(io, m);
   }
 
   void finish() override {
@@ -60,12 +80,13 @@ class PathLength final : public Stage {
 }  // namespace
 
 AUGPLAN_PLUGIN("circle_plugin", "1.0.0") {
-  registry.add(StageSpec::of<CirclePath>("example.circle_path", "A body moving on a horizontal circle.")
-                   .output<Pose>("pose", "T_world_body, facing along the path")
-                   .param(ParamSpec::real("radius", 1.0).range(0.01, 1000).in("m").describe("circle radius"))
-                   .param(ParamSpec::real("height", 1.5).in("m").describe("height above z = 0"))
-                   .param(ParamSpec::real("speed", 0.5).range(0, 100).in("m/s").describe("speed along the circle")));
-  registry.add(StageSpec::of<PathLength>("example.path_length", "Distance travelled along a Pose stream.")
-                   .input<Pose>("pose", "poses")
-                   .output<Metrics>("metrics", "path_length so far (m)"));
+  StageSpec circle = StageSpec::of<CirclePath>("example.circle_path", "A body moving on a horizontal circle.");
+  circle.outputs = {kPoseOut.declare("T_world_body, facing along the path")};
+  add_params(circle, circle_params());
+  registry.add(circle);
+
+  StageSpec length = StageSpec::of<PathLength>("example.path_length", "Distance travelled along a Pose stream.");
+  length.inputs = {kPoseIn.declare("poses")};
+  length.outputs = {kMetrics.declare("path_length so far (m)")};
+  registry.add(length);
 }

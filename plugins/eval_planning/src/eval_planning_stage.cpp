@@ -11,51 +11,91 @@
 #include "augplan/eval_planning/clearance_grid.hpp"
 #include "augplan/eval_planning/path_evaluation.hpp"
 #include "augplan/messages.hpp"
+#include "augplan/param_set.hpp"
+#include "augplan/ports.hpp"
 #include "augplan/runtime/runner.hpp"
 #include "augplan/stage.hpp"
 
 namespace augplan::evalplan {
 namespace {
 
-bool connected(const PortTypes& t, const char* port) { return t.inputs.count(port) > 0; }
+constexpr Input<Goal> kGoal{"goal"};
+constexpr Input<VehicleState> kStart{"start"};
+constexpr Input<Trajectory> kTrajectory{"trajectory"};
+constexpr Input<Path> kPath{"path"};
+constexpr Input<Metrics> kReport{"report"};
+constexpr Input<VehicleState> kState{"state"};
+constexpr Input<MapHandle> kMap{"map"};
+constexpr Input<WorldHandle> kWorld{"world"};
+constexpr Output<Metrics> kMetrics{"metrics"};
+
+bool connected(const PortTypes& t, const auto& port) { return t.inputs.count(port.name()) > 0; }
+
+/// The curve judge's options (defaults: PlanningEvalParams') plus the trial's own.
+struct EvalPlanningStageParams : PlanningEvalParams {
+  double sample_dt = 0.05;  // s
+  std::optional<Eigen::Vector3d> goal;
+  std::optional<double> max_time;                 // s
+  std::optional<std::vector<double>> time_budget;  // [base s, s per metre of shortest free path]
+  bool stop_on_success = true;
+  bool map_collision_fails = true;
+  std::optional<std::string> trajectory_file;
+  void validate() const {
+    if (time_budget && max_time) throw ParamError("time_budget", "give either 'max_time' or 'time_budget', not both");
+  }
+};
+
+const ParamSet<EvalPlanningStageParams>& eval_planning_params() {
+  using P = EvalPlanningStageParams;
+  // The members inherited from PlanningEvalParams are `double PlanningEvalParams::*`: bind<double>
+  // converts them to P's.
+  static const ParamSet<P> set = ParamSet<P>()
+      .bind<double>("collision_radius", &P::collision_radius).range(0.0, 100.0).in("m")
+      .describe("in collision when the distance to an obstacle is <= this")
+      .bind<double>("tolerance", &P::goal_tolerance).range(0.0, 1e3).in("m").describe("goal reached within this distance")
+      .bind("sample_dt", &P::sample_dt).range(1e-4, 100.0).in("s").describe("trajectory sampling period")
+      .bind<double>("check_step", &P::check_step).range(0.0, 10.0).in("m")
+      .describe("collision checks along the curve every this; 0 = half the map resolution (0.05 m without a map)")
+      .bind("goal", &P::goal).in("m").describe("the final goal (online mode with a goal sequence); default: the goal input")
+      .bind("max_time", &P::max_time).range(1e-6, 1e9).in("s")
+      .describe("online mode: failure 'timeout' and stop after this much flown (simulated) time")
+      .bind("time_budget", &P::time_budget).with_length(2).at_least(0.0)
+      .describe("online mode, instead of max_time: [base s, s per m]; max_time = base + per_m * the shortest "
+                "collision-free path from start to goal on the ground truth (needs 'world'; recorded as "
+                "geodesic_length and time_budget)")
+      .bind("stop_on_success", &P::stop_on_success).describe("online mode: stop the run when the goal is reached")
+      .bind("map_collision_fails", &P::map_collision_fails)
+      .describe("a curve within collision_radius of the map input's obstacles fails ('collision_map'); false: "
+                "collision_map and min_clearance_map are only reported (online runs judged against the world, "
+                "where the final map holds surfaces added after the vehicle passed)")
+      .bind("trajectory_file", &P::trajectory_file).as_output_path()
+      .describe("CSV of the judged curves (goal_id,t,x,y,z; t = distance along a bare path), written at the end");
+  return set;
+}
 
 class EvalPlanningStage final : public Stage {
  public:
   explicit EvalPlanningStage(StageContext& ctx)
-      : ctx_(ctx), online_(connected(ctx.port_types(), "state")),
-        has_trajectory_(connected(ctx.port_types(), "trajectory")) {
-    const Params& p = ctx.params();
-    opts_.collision_radius = p.real("collision_radius");
-    opts_.goal_tolerance = p.real("tolerance");
-    opts_.check_step = p.real("check_step");
-    sample_dt_ = p.real("sample_dt");
-    stop_on_success_ = p.boolean("stop_on_success");
-    map_collision_fails_ = p.boolean("map_collision_fails");
-    if (p.has("max_time")) max_time_ = p.real("max_time");
-    if (p.has("time_budget")) time_budget_ = p.get<std::vector<double>>("time_budget");
-    if (p.has("goal")) {
-      const auto& g = p.get<std::vector<double>>("goal");
-      goal_param_ = Eigen::Vector3d(g[0], g[1], g[2]);
-    }
-    if (p.has("trajectory_file")) file_ = p.str("trajectory_file");
-  }
+      : ctx_(ctx), online_(connected(ctx.port_types(), kState)),
+        has_trajectory_(connected(ctx.port_types(), kTrajectory)), params_(eval_planning_params().read(ctx.params())),
+        max_time_(params_.max_time) {}
 
   void process(Io& io) override {
-    if (auto m = io.input<MapHandle>("map")) map_ = m;
-    if (auto w = io.input<WorldHandle>("world")) world_ = w;
-    if (auto s = io.input<VehicleState>("start")) start_ = s->position;
-    if (auto g = io.input<Goal>("goal")) {
+    if (auto m = kMap(io)) map_ = m;
+    if (auto w = kWorld(io)) world_ = w;
+    if (auto s = kStart(io)) start_ = s->position;
+    if (auto g = kGoal(io)) {
       goals_[g->id] = g->position;
       newest_goal_ = g->id;
     }
-    if (auto r = io.input<Metrics>("report"); r && io.fresh("report")) {
+    if (auto r = kReport(io); r && kReport.fresh(io)) {
       if (auto ms = r->value("planning_ms")) planning_ms_[static_cast<int>(r->value("goal_id").value_or(0))] = *ms;
     }
-    auto path = io.fresh("path") ? io.input<Path>("path") : nullptr;
+    auto path = kPath.fresh(io) ? kPath(io) : nullptr;
     if (path) paths_[path->goal_id] = path;
     if (online_) return process_online(io);
-    if (auto traj = io.fresh("trajectory") ? io.input<Trajectory>("trajectory") : nullptr) {
-      judge_planned(io, traj->goal_id, traj->status, traj->detail, sample_trajectory(*traj, sample_dt_));
+    if (auto traj = kTrajectory.fresh(io) ? kTrajectory(io) : nullptr) {
+      judge_planned(io, traj->goal_id, traj->status, traj->detail, sample_trajectory(*traj, params_.sample_dt));
     } else if (path && !has_trajectory_) {
       judge_planned(io, path->goal_id, path->status, path->detail, from_path(path->waypoints));
     }
@@ -68,9 +108,9 @@ class EvalPlanningStage final : public Stage {
         ctx_.report(*judge(id, path->status == PlanStatus::Success ? PlanStatus::Failed : path->status,
                            "no trajectory for this path", {}));
     if (online_ && !done_ && !flown_.p.empty()) finish_online(nullptr, "not_reached");
-    if (file_ && !csv_.str().empty()) {
-      write_file_atomically(*file_, "goal_id,t,x,y,z\n" + csv_.str());
-      ctx_.log().info("wrote {}", *file_);
+    if (params_.trajectory_file && !csv_.str().empty()) {
+      write_file_atomically(*params_.trajectory_file, "goal_id,t,x,y,z\n" + csv_.str());
+      ctx_.log().info("wrote {}", *params_.trajectory_file);
     }
   }
 
@@ -79,7 +119,7 @@ class EvalPlanningStage final : public Stage {
   void judge_planned(Io& io, int goal_id, PlanStatus status, const std::string& detail, const TimedPoints& curve) {
     auto rec = judge(goal_id, status, detail, curve);
     rec->stamp = io.time();
-    io.emit<Metrics>("metrics", std::move(rec));
+    kMetrics.emit(io, std::move(rec));
   }
 
   std::shared_ptr<Metrics> judge(int goal_id, PlanStatus status, const std::string& detail, const TimedPoints& curve) {
@@ -91,7 +131,7 @@ class EvalPlanningStage final : public Stage {
     if (status != PlanStatus::Success) failure = to_string(status);
     if (!curve.p.empty() && goal) {
       const Eigen::Vector3d start = start_.value_or(curve.p.front());
-      const PlanningEvalResult r = evaluate_curve(curve, start, *goal, map(), world(), opts_);
+      const PlanningEvalResult r = evaluate_curve(curve, start, *goal, map(), world(), params_);
       fill(*rec, r, failure, status == PlanStatus::Success);
       if (has_trajectory_) rec->set("time_s", r.duration);  // a bare path has no time
       append_csv(goal_id, curve);
@@ -112,17 +152,17 @@ class EvalPlanningStage final : public Stage {
   // --- online: accumulate the flown states ---
   void process_online(Io& io) {
     if (done_) return;
-    auto s = io.input<VehicleState>("state");
+    auto s = kState(io);
     if (!s || s == last_state_) return;  // a back edge holds the same packet over several ticks
     last_state_ = s;
     if (flown_.p.empty()) t0_ = s->stamp;
     flown_.t.push_back(s->stamp - t0_);
     flown_.p.push_back(s->position);
     const auto goal = goal_of(newest_goal_);
-    if (!time_budget_.empty() && !max_time_ && goal) set_budget(s->position, *goal);
-    if (goal && (s->position - *goal).norm() <= opts_.goal_tolerance) {
+    if (params_.time_budget && !max_time_ && goal) set_budget(s->position, *goal);
+    if (goal && (s->position - *goal).norm() <= params_.goal_tolerance) {
       finish_online(&io, "none");
-      if (stop_on_success_) io.request_stop("goal reached");
+      if (params_.stop_on_success) io.request_stop("goal reached");
     } else if (max_time_ && flown_.t.back() >= *max_time_) {
       finish_online(&io, "timeout");
       io.request_stop("planning trial timed out");
@@ -139,11 +179,12 @@ class EvalPlanningStage final : public Stage {
       go.height = start.z();
       go.band = 0.0;
       go.resolution = 0.1;
-      geo = ClearanceGrid::from_world(*w, go).geodesic(start.head<2>(), goal.head<2>(), opts_.collision_radius);
+      geo = ClearanceGrid::from_world(*w, go).geodesic(start.head<2>(), goal.head<2>(), params_.collision_radius);
     }
     if (geo) geodesic_ = *geo;
     else ctx_.log().warn("no collision-free path from start to goal on the ground truth; time budget from the straight line");
-    max_time_ = time_budget_[0] + time_budget_[1] * geo.value_or((goal - start).norm());
+    const std::vector<double>& budget = *params_.time_budget;
+    max_time_ = budget[0] + budget[1] * geo.value_or((goal - start).norm());
     ctx_.log().info("time budget {:.1f} s ({} {:.2f} m)", *max_time_, geo ? "shortest free path" : "straight line",
                     geo.value_or((goal - start).norm()));
   }
@@ -159,7 +200,7 @@ class EvalPlanningStage final : public Stage {
       rec->set("success", 0.0).label("mode", "online").label("failure", "no_goal");
     } else {
       const PlanningEvalResult r =
-          evaluate_curve(flown_, start_.value_or(flown_.p.front()), *goal, map(), world(), opts_);
+          evaluate_curve(flown_, start_.value_or(flown_.p.front()), *goal, map(), world(), params_);
       fill(*rec, r, failure, failure == "none");
       rec->set("time_s", r.duration);
       rec->label("mode", "online");
@@ -169,7 +210,7 @@ class EvalPlanningStage final : public Stage {
     log(*rec);
     if (io) {
       rec->stamp = io->time();
-      io->emit<Metrics>("metrics", std::move(rec));
+      kMetrics.emit(*io, std::move(rec));
     } else {
       ctx_.report(*rec);
     }
@@ -180,9 +221,9 @@ class EvalPlanningStage final : public Stage {
     if (failure == "none") {
       if (!r.reached) failure = "not_reached";
       else if (r.collision_world.value_or(false)) failure = "collision_world";
-      else if (map_collision_fails_ && r.collision_map.value_or(false)) failure = "collision_map";
+      else if (params_.map_collision_fails && r.collision_map.value_or(false)) failure = "collision_map";
     }
-    rec.set("success", plan_ok && r.success(map_collision_fails_) ? 1.0 : 0.0)
+    rec.set("success", plan_ok && r.success(params_.map_collision_fails) ? 1.0 : 0.0)
         .set("reached", r.reached ? 1.0 : 0.0)
         .set("final_distance", r.final_distance);
     if (r.collision_map) rec.set("collision_map", *r.collision_map ? 1.0 : 0.0);
@@ -201,7 +242,7 @@ class EvalPlanningStage final : public Stage {
   }
 
   std::optional<Eigen::Vector3d> goal_of(int id) const {
-    if (goal_param_) return goal_param_;
+    if (params_.goal) return params_.goal;
     if (auto it = goals_.find(id); it != goals_.end()) return it->second;
     return std::nullopt;
   }
@@ -209,7 +250,7 @@ class EvalPlanningStage final : public Stage {
   const WorldModel* world() const { return world_ && world_->world ? world_->world.get() : nullptr; }
 
   void append_csv(int goal_id, const TimedPoints& c) {
-    if (!file_) return;
+    if (!params_.trajectory_file) return;
     char buf[160];
     for (std::size_t i = 0; i < c.p.size(); ++i) {
       std::snprintf(buf, sizeof buf, "%d,%.6f,%.6f,%.6f,%.6f\n", goal_id, c.t[i], c.p[i].x(), c.p[i].y(), c.p[i].z());
@@ -228,15 +269,10 @@ class EvalPlanningStage final : public Stage {
 
   StageContext& ctx_;
   bool online_, has_trajectory_;
-  PlanningEvalOptions opts_;
-  double sample_dt_ = 0.05;
-  bool stop_on_success_ = true;
-  bool map_collision_fails_ = true;
-  std::optional<double> max_time_;
-  std::vector<double> time_budget_;   // [base s, s per metre of shortest free path]
+  EvalPlanningStageParams params_;
+  std::optional<double> max_time_;  // params_.max_time, or set from params_.time_budget online
   std::optional<double> geodesic_;
-  std::optional<Eigen::Vector3d> goal_param_, start_;
-  std::optional<std::string> file_;
+  std::optional<Eigen::Vector3d> start_;
   std::shared_ptr<const MapHandle> map_;
   std::shared_ptr<const WorldHandle> world_;
   std::map<int, Eigen::Vector3d> goals_;
@@ -255,59 +291,39 @@ class EvalPlanningStage final : public Stage {
 }  // namespace
 
 StageSpec eval_planning_spec() {
-  return StageSpec::of<EvalPlanningStage>(
-             "eval.planning",
-             "Judges planning trials (Fehr, Taubner et al., Sec. V-B): success = goal reached (within "
-             "'tolerance') without collision against the map (unknown counts as collision) or the "
-             "ground-truth world at collision_radius; path length absolute and relative to the straight "
-             "start-goal line; time. Global mode (no 'state'): each Trajectory (sampled every sample_dt) or, "
-             "without a trajectory input, each Path is one trial. Online mode ('state' connected): the flown "
-             "states are accumulated until the goal is reached (then, with stop_on_success, the run stops) or "
-             "max_time passes (failure 'timeout', the run stops); the flight is judged against the newest map. "
-             "One Metrics record per trial; the judged curves go to trajectory_file (CSV goal_id,t,x,y,z).")
-      .latched_input<Goal>("goal", "the trial's goal (by goal_id); overridden by the 'goal' parameter", false)
-      .latched_input<VehicleState>("start", "start of the straight-line reference (else the first point)", false)
-      .optional_input<Trajectory>("trajectory", "global mode: a planned trajectory per trial")
-      .optional_input<Path>("path", "the planner's path: judged when no trajectory input; else its length is reported")
-      .optional_input<Metrics>("report", "the planner's report (planning_ms per goal_id)")
-      .optional_input<VehicleState>("state", "online mode: the flown vehicle state")
-      .latched_input<MapHandle>("map", "the current map (collision_map)", false)
-      .latched_input<WorldHandle>("world", "ground truth (collision_world, min_clearance_world)", false)
-      .output<Metrics>("metrics", "success, reached, collisions, clearances, path_length, relative_length, time_s")
-      .param(ParamSpec::real("collision_radius", 0.4).range(0.0, 100.0).in("m").describe(
-          "in collision when the distance to an obstacle is <= this"))
-      .param(ParamSpec::real("tolerance", 1.0).range(0.0, 1e3).in("m").describe("goal reached within this distance"))
-      .param(ParamSpec::real("sample_dt", 0.05).range(1e-4, 100.0).in("s").describe("trajectory sampling period"))
-      .param(ParamSpec::real("check_step", 0.0).range(0.0, 10.0).in("m").describe(
-          "collision checks along the curve every this; 0 = half the map resolution (0.05 m without a map)"))
-      .param(ParamSpec::reals("goal", {}).make_optional().with_length(3).in("m").describe(
-          "the final goal (online mode with a goal sequence); default: the goal input"))
-      .param(ParamSpec::real("max_time", 0.0).make_optional().range(1e-6, 1e9).in("s").describe(
-          "online mode: failure 'timeout' and stop after this much flown (simulated) time"))
-      .param(ParamSpec::reals("time_budget", {}).make_optional().with_length(2).at_least(0.0).describe(
-          "online mode, instead of max_time: [base s, s per m]; max_time = base + per_m * the shortest "
-          "collision-free path from start to goal on the ground truth (needs 'world'; recorded as "
-          "geodesic_length and time_budget)"))
-      .param(ParamSpec::boolean("stop_on_success", true).describe("online mode: stop the run when the goal is reached"))
-      .param(ParamSpec::boolean("map_collision_fails", true).describe(
-          "a curve within collision_radius of the map input's obstacles fails ('collision_map'); false: "
-          "collision_map and min_clearance_map are only reported (online runs judged against the world, "
-          "where the final map holds surfaces added after the vehicle passed)"))
-      .param(ParamSpec::required("trajectory_file", ParamType::OutputPath).make_optional().describe(
-          "CSV of the judged curves (goal_id,t,x,y,z; t = distance along a bare path), written at the end"))
-      .checked_by([](const Params& p, PortTypes& t) {
-        const bool online = connected(t, "state");
-        if (!online && !connected(t, "trajectory") && !connected(t, "path"))
-          throw std::invalid_argument("eval.planning needs 'trajectory', 'path' or 'state' connected");
-        if (!connected(t, "goal") && !p.has("goal"))
-          throw ParamError("goal", "eval.planning needs the goal: connect input 'goal' or set parameter 'goal'");
-        if (p.has("max_time") && !online) throw ParamError("max_time", "'max_time' needs input 'state' (online mode)");
-        if (p.has("time_budget")) {
-          if (p.has("max_time")) throw ParamError("time_budget", "give either 'max_time' or 'time_budget', not both");
-          if (!online) throw ParamError("time_budget", "'time_budget' needs input 'state' (online mode)");
-          if (!connected(t, "world")) throw ParamError("time_budget", "'time_budget' needs input 'world' (the ground truth)");
-        }
-      });
+  StageSpec s = StageSpec::of<EvalPlanningStage>(
+      "eval.planning",
+      "Judges planning trials (Fehr, Taubner et al., Sec. V-B): success = goal reached (within "
+      "'tolerance') without collision against the map (unknown counts as collision) or the "
+      "ground-truth world at collision_radius; path length absolute and relative to the straight "
+      "start-goal line; time. Global mode (no 'state'): each Trajectory (sampled every sample_dt) or, "
+      "without a trajectory input, each Path is one trial. Online mode ('state' connected): the flown "
+      "states are accumulated until the goal is reached (then, with stop_on_success, the run stops) or "
+      "max_time passes (failure 'timeout', the run stops); the flight is judged against the newest map. "
+      "One Metrics record per trial; the judged curves go to trajectory_file (CSV goal_id,t,x,y,z).");
+  s.inputs = {kGoal.latched("the trial's goal (by goal_id); overridden by the 'goal' parameter", false),
+              kStart.latched("start of the straight-line reference (else the first point)", false),
+              kTrajectory.optional("global mode: a planned trajectory per trial"),
+              kPath.optional("the planner's path: judged when no trajectory input; else its length is reported"),
+              kReport.optional("the planner's report (planning_ms per goal_id)"),
+              kState.optional("online mode: the flown vehicle state"),
+              kMap.latched("the current map (collision_map)", false),
+              kWorld.latched("ground truth (collision_world, min_clearance_world)", false)};
+  s.outputs = {kMetrics.declare("success, reached, collisions, clearances, path_length, relative_length, time_s")};
+  add_params(s, eval_planning_params());
+  return s.checked_by([](const Params& params, PortTypes& t) {
+    const EvalPlanningStageParams p = eval_planning_params().read(params);
+    const bool online = connected(t, kState);
+    if (!online && !connected(t, kTrajectory) && !connected(t, kPath))
+      throw std::invalid_argument("eval.planning needs 'trajectory', 'path' or 'state' connected");
+    if (!connected(t, kGoal) && !p.goal)
+      throw ParamError("goal", "eval.planning needs the goal: connect input 'goal' or set parameter 'goal'");
+    if (p.max_time && !online) throw ParamError("max_time", "'max_time' needs input 'state' (online mode)");
+    if (p.time_budget) {
+      if (!online) throw ParamError("time_budget", "'time_budget' needs input 'state' (online mode)");
+      if (!connected(t, kWorld)) throw ParamError("time_budget", "'time_budget' needs input 'world' (the ground truth)");
+    }
+  });
 }
 
 }  // namespace augplan::evalplan

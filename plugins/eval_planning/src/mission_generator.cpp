@@ -14,7 +14,7 @@ std::pair<std::size_t, std::size_t> ordered_pair(std::size_t n, std::size_t k) {
   return {i, r < i ? r : r + 1};
 }
 
-Mission generate_mission(const WorldModel& world, const MissionOptions& o) {
+Mission generate_mission(const WorldModel& world, const MissionParams& o) {
   ClearanceGridOptions go;
   go.resolution = o.resolution;
   go.height = o.height;
@@ -26,7 +26,7 @@ Mission generate_mission(const WorldModel& world, const MissionOptions& o) {
   }
 }
 
-Mission generate_mission(const ClearanceGrid& grid, const MissionOptions& o) {
+Mission generate_mission(const ClearanceGrid& grid, const MissionParams& o) {
   if (o.count < 2) throw MissionError("mission: need at least 2 waypoints");
   if (!(o.radius >= 0) || !(o.clearance >= o.radius))
     throw MissionError("mission: need 0 <= radius <= clearance");

@@ -57,7 +57,7 @@ bool map_collides(const MapQuery& map, const Eigen::Vector3d& p, double radius, 
 
 PlanningEvalResult evaluate_curve(const TimedPoints& curve, const Eigen::Vector3d& start,
                                   const Eigen::Vector3d& goal, const MapQuery* map, const WorldModel* world,
-                                  const PlanningEvalOptions& o) {
+                                  const PlanningEvalParams& o) {
   if (curve.p.empty() || curve.p.size() != curve.t.size())
     throw std::invalid_argument("evaluate_curve: empty curve or mismatched times");
   PlanningEvalResult r;

@@ -3,80 +3,166 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <optional>
+#include <stdexcept>
+#include <string>
 
 #include "augplan/maps/map_io.hpp"
 #include "augplan/maps/tsdf_esdf_mapper.hpp"
 #include "augplan/messages.hpp"
+#include "augplan/param_set.hpp"
+#include "augplan/ports.hpp"
 #include "augplan/resource_cache.hpp"
 #include "map_stages.hpp"
 
 namespace augplan::maps {
 namespace {
 
-MapperConfig config_from(const Params& p) {
-  MapperConfig c;
-  c.voxel_size = p.real("voxel_size");
-  c.truncation = p.real("truncation") > 0 ? p.real("truncation") : 3.0 * c.voxel_size;
-  c.min_ray_length = p.real("min_ray_length");
-  c.max_ray_length = p.real("max_ray_length");
-  c.max_weight = p.real("max_weight");
-  c.weight_floor = p.real("weight_floor");
-  c.use_weight_dropoff = p.boolean("use_weight_dropoff");
-  c.carving = p.boolean("carving");
-  c.clearing_distance = p.real("clearing_distance");
-  c.clear_invalid = p.boolean("clear_invalid");
-  c.confidence_mode = p.str("confidence_mode") == "ignore" ? ConfidenceMode::Ignore : ConfidenceMode::ScaleWeight;
-  c.confidence_b0 = p.real("confidence_b0");
-  c.confidence_free_space = p.boolean("confidence_free_space");
-  c.esdf_max_distance = p.real("esdf_max_distance");
-  c.esdf_min_distance = p.real("esdf_min_distance");
-  c.esdf_min_diff = p.real("esdf_min_diff");
-  c.min_weight = p.real("min_weight");
-  c.occupied_sphere_radius = p.real("occupied_sphere_radius");
-  c.clear_sphere_radius = p.real("clear_sphere_radius");
-  return c;
+constexpr Input<DepthImage> kDepth{"depth"};
+constexpr Input<CameraInfo> kInfo{"info"};
+constexpr Input<Pose> kPose{"pose"};
+constexpr Input<RgbImage> kRgb{"rgb"};
+constexpr Input<PointCloud> kCloud{"cloud"};
+constexpr Output<MapHandle> kMap{"map"};  // map.tsdf and map.load
+constexpr Output<Metrics> kMetrics{"metrics"};
+
+/// map.tsdf's parameters: the mapper's options (with truncation 0 = 3 voxels) and the stage's.
+struct TsdfParams {
+  double voxel_size = 0.10;
+  double truncation = 0.0;
+  double min_ray_length = 0.1;
+  double max_ray_length = 5.0;
+  double max_weight = 1e4;
+  double weight_floor = 1e-3;
+  bool use_weight_dropoff = true;
+  bool carving = true;
+  double clearing_distance = 0.0;
+  bool clear_invalid = false;
+  ConfidenceMode confidence_mode = ConfidenceMode::ScaleWeight;
+  double confidence_b0 = 0.05;
+  bool confidence_free_space = true;
+  double esdf_max_distance = 2.0;
+  double esdf_min_distance = 0.0;
+  double esdf_min_diff = 1e-3;
+  double min_weight = 1e-4;
+  double occupied_sphere_radius = 3.0;
+  double clear_sphere_radius = 0.0;
+  std::int64_t update_esdf_every = 1;
+  std::optional<std::string> save;
+  std::optional<std::string> mesh_file;
+  std::optional<std::string> slice_png;
+  double slice_height = 1.0;
+
+  MapperConfig mapper_config() const {
+    MapperConfig c;
+    c.voxel_size = voxel_size;
+    c.truncation = truncation > 0 ? truncation : 3.0 * voxel_size;
+    c.min_ray_length = min_ray_length;
+    c.max_ray_length = max_ray_length;
+    c.max_weight = max_weight;
+    c.weight_floor = weight_floor;
+    c.use_weight_dropoff = use_weight_dropoff;
+    c.carving = carving;
+    c.clearing_distance = clearing_distance;
+    c.clear_invalid = clear_invalid;
+    c.confidence_mode = confidence_mode;
+    c.confidence_b0 = confidence_b0;
+    c.confidence_free_space = confidence_free_space;
+    c.esdf_max_distance = esdf_max_distance;
+    c.esdf_min_distance = esdf_min_distance;
+    c.esdf_min_diff = esdf_min_diff;
+    c.min_weight = min_weight;
+    c.occupied_sphere_radius = occupied_sphere_radius;
+    c.clear_sphere_radius = clear_sphere_radius;
+    return c;
+  }
+
+  /// MapperConfig::validate() names the field first ("field: message"); every field it checks
+  /// is a parameter of the same name, so that name is the key.
+  void validate() const {
+    try {
+      mapper_config().validate();
+    } catch (const std::invalid_argument& e) {
+      const std::string msg = e.what();
+      throw ParamError(msg.substr(0, msg.find(':')), msg);
+    }
+  }
+};
+
+const ParamSet<TsdfParams>& tsdf_params() {
+  using P = TsdfParams;
+  static const ParamSet<P> set = ParamSet<P>()
+      .bind("voxel_size", &P::voxel_size).range(0.005, 5.0).in("m").describe("voxel edge length")
+      .bind("truncation", &P::truncation).at_least(0.0).in("m").describe("truncation distance; 0 = 3 voxels")
+      .bind("min_ray_length", &P::min_ray_length).at_least(0.0).in("m").describe("shorter returns are ignored")
+      .bind("max_ray_length", &P::max_ray_length).at_least(0.0).in("m").describe("longer returns do not add surface")
+      .bind("max_weight", &P::max_weight).at_least(1e-6).describe("cap of the accumulated TSDF weight")
+      .bind("weight_floor", &P::weight_floor).at_least(0.0).describe("minimum of the 1/z^2 measurement weight")
+      .bind("use_weight_dropoff", &P::use_weight_dropoff).describe("linear weight drop-off behind the surface (voxblox)")
+      .bind("carving", &P::carving).describe("update free space between sensor and surface")
+      .bind("clearing_distance", &P::clearing_distance).at_least(0.0).in("m")
+      .describe("> 0: returns beyond max_ray_length carve free space up to this range (0 = off)")
+      .bind("clear_invalid", &P::clear_invalid)
+      .describe("invalid (0) pixels also carve free space up to clearing_distance (0 can mean too close)")
+      .bind_choice("confidence_mode", &P::confidence_mode,
+                   {{"ignore", ConfidenceMode::Ignore}, {"scale_weight", ConfidenceMode::ScaleWeight}})
+      .describe("use DepthImage::confidence: laplace_scale b -> w *= 1/(1+(b/b0)^2); weight c -> w *= c")
+      .bind("confidence_b0", &P::confidence_b0).at_least(1e-6).in("m").describe("Laplace scale that halves the weight")
+      .bind("confidence_free_space", &P::confidence_free_space)
+      .describe("laplace_scale on carving updates in front of the band: w *= max(1/(1+(b/b0)^2), "
+                "1 - exp(-margin/b)/2), the probability that the surface lies beyond the band")
+      .bind("esdf_max_distance", &P::esdf_max_distance).at_least(0.0).in("m").describe("ESDF saturation distance")
+      .bind("esdf_min_distance", &P::esdf_min_distance).at_least(0.0).in("m")
+      .describe("fixed band |tsdf| < this takes the TSDF value; 0 = truncation")
+      .bind("esdf_min_diff", &P::esdf_min_diff).at_least(0.0).in("m").describe("ignore smaller TSDF changes in the ESDF")
+      .bind("min_weight", &P::min_weight).at_least(1e-9).describe("TSDF weight from which a voxel counts as observed")
+      .bind("occupied_sphere_radius", &P::occupied_sphere_radius).at_least(0.0).in("m")
+      .describe("unknown voxels within this distance of the robot become obstacles (0 = off)")
+      .bind("clear_sphere_radius", &P::clear_sphere_radius).at_least(0.0).in("m")
+      .describe("unknown voxels within this distance of the robot become free (0 = off, as the paper)")
+      .bind("update_esdf_every", &P::update_esdf_every).range(1, 1000000).describe("update the ESDF every N integrated frames")
+      .bind("save", &P::save).as_output_path().describe("map file written at the end (atomically)")
+      .bind("mesh_file", &P::mesh_file).as_output_path().describe("PLY mesh written at the end")
+      .bind("slice_png", &P::slice_png).as_output_path()
+      .describe("horizontal ESDF slice with the trajectory, written at the end")
+      .bind("slice_height", &P::slice_height).in("m").describe("world z of slice_png");
+  return set;
 }
 
-void check_config(const Params& p) {
-  try {
-    config_from(p).validate();
-  } catch (const std::invalid_argument& e) {
-    const std::string msg = e.what();
-    const std::string key = msg.substr(0, msg.find(':'));
-    throw ParamError(p.has(key) ? key : "voxel_size", msg);
-  }
+struct MapLoadParams {
+  std::string file;
+};
+
+const ParamSet<MapLoadParams>& map_load_params() {
+  static const ParamSet<MapLoadParams> set =
+      ParamSet<MapLoadParams>().bind("file", &MapLoadParams::file).as_path().describe("map file (.apmap)");
+  return set;
 }
 
 class TsdfStage final : public Stage {
  public:
   explicit TsdfStage(StageContext& ctx)
-      : ctx_(ctx), mapper_(config_from(ctx.params())), esdf_every_(ctx.params().integer("update_esdf_every")) {
-    const Params& p = ctx.params();
-    if (p.has("save")) save_ = p.str("save");
-    if (p.has("mesh_file")) mesh_ = p.str("mesh_file");
-    if (p.has("slice_png")) slice_ = p.str("slice_png");
-    slice_height_ = p.real("slice_height");
-  }
+      : ctx_(ctx), params_(tsdf_params().read(ctx.params())), mapper_(params_.mapper_config()) {}
 
   void process(Io& io) override {
-    auto depth = io.input<DepthImage>("depth");
-    auto cloud = io.input<PointCloud>("cloud");
-    auto pose = io.input<Pose>("pose");
-    auto info = io.input<CameraInfo>("info");
+    auto depth = kDepth(io);
+    auto cloud = kCloud(io);
+    auto pose = kPose(io);
+    auto info = kInfo(io);
     std::optional<Eigen::Vector3d> robot;
     IntegrationStats ist;
     bool integrated = false;
-    if (depth && io.fresh("depth")) {
-      if (!pose || !io.fresh("pose") || !info) {
+    if (depth && kDepth.fresh(io)) {
+      if (!pose || !kPose.fresh(io) || !info) {
         if (!warned_++) ctx_.log().warn("depth frame without a pose of the same tick or camera info: skipped");
       } else {
-        integrate_depth(*depth, *info, *pose, io.input<RgbImage>("rgb"), ist);
+        integrate_depth(*depth, *info, *pose, kRgb(io), ist);
         robot = pose->T_world_body.translation();
         trajectory_.push_back(*robot);
         integrated = true;
       }
     }
-    if (cloud && io.fresh("cloud")) {
+    if (cloud && kCloud.fresh(io)) {
       const IntegrationStats s = mapper_.integrate_points(cloud->points, cloud->colors, cloud->T_world_sensor);
       ist.ms += s.ms;
       ist.blocks_allocated += s.blocks_allocated;
@@ -90,13 +176,13 @@ class TsdfStage final : public Stage {
     }
     if (!integrated) return;
     EsdfStats est;
-    if (++frames_ % esdf_every_ == 0) est = mapper_.update_esdf(robot);
+    if (++frames_ % params_.update_esdf_every == 0) est = mapper_.update_esdf(robot);
     const auto t0 = std::chrono::steady_clock::now();
     auto handle = io.make<MapHandle>();
     last_ = mapper_.snapshot();
     handle->map = last_;
     const double snap_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    io.emit<MapHandle>("map", std::move(handle));
+    kMap.emit(io, std::move(handle));
     auto m = io.make<Metrics>();
     m->set("integration_ms", ist.ms)
         .set("esdf_ms", est.ms)
@@ -105,25 +191,26 @@ class TsdfStage final : public Stage {
         .set("blocks_allocated", static_cast<double>(ist.blocks_allocated))
         .set("voxels_observed", static_cast<double>(ist.voxels_updated))
         .set("esdf_voxels_changed", static_cast<double>(est.voxels_changed));
-    io.emit<Metrics>("metrics", std::move(m));
+    kMetrics.emit(io, std::move(m));
   }
 
   void finish() override {
     if (!last_) {
-      if (save_ || mesh_ || slice_) ctx_.log().warn("no frame was integrated; map files not written");
+      if (params_.save || params_.mesh_file || params_.slice_png)
+        ctx_.log().warn("no frame was integrated; map files not written");
       return;
     }
-    if (frames_ % esdf_every_ != 0) {
+    if (frames_ % params_.update_esdf_every != 0) {
       mapper_.update_esdf(trajectory_.empty() ? std::nullopt : std::optional(trajectory_.back()));
       last_ = mapper_.snapshot();
     }
-    if (save_) save_map(*last_, *save_);
-    if (mesh_) write_ply(extract_mesh(*last_), *mesh_);
-    if (slice_) {
+    if (params_.save) save_map(*last_, *params_.save);
+    if (params_.mesh_file) write_ply(extract_mesh(*last_), *params_.mesh_file);
+    if (params_.slice_png) {
       SliceOptions o;
-      o.height = slice_height_;
+      o.height = params_.slice_height;
       o.trajectories.push_back(trajectory_);
-      write_slice_png(*last_, o, *slice_);
+      write_slice_png(*last_, o, *params_.slice_png);
     }
   }
 
@@ -151,11 +238,9 @@ class TsdfStage final : public Stage {
   }
 
   StageContext& ctx_;
+  TsdfParams params_;
   TsdfEsdfMapper mapper_;
-  std::int64_t esdf_every_;
   std::int64_t frames_ = 0;
-  std::optional<std::string> save_, mesh_, slice_;
-  double slice_height_ = 1.0;
   std::vector<Eigen::Vector3d> trajectory_;
   std::shared_ptr<const MapSnapshot> last_;
   int warned_ = 0, warned_conf_ = 0;
@@ -163,8 +248,9 @@ class TsdfStage final : public Stage {
 
 // The file's map, loaded once per process and file version (validation, then every episode).
 std::shared_ptr<const MapSnapshot> cached_map(const Params& p) {
+  const std::string file = map_load_params().read(p).file;
   try {
-    return ResourceCache::process().shared<MapSnapshot>("map.load", resource_key(p), [&] { return load_map(p.str("file")); });
+    return ResourceCache::process().shared<MapSnapshot>("map.load", resource_key(p), [&] { return load_map(file); });
   } catch (const MapFileError& e) {
     throw ParamError("file", e.what());
   }
@@ -180,7 +266,7 @@ class LoadStage final : public Stage {
     }
     auto h = io.make<MapHandle>();
     h->map = map_;
-    io.emit<MapHandle>("map", std::move(h));
+    kMap.emit(io, std::move(h));
     emitted_ = true;
   }
 
@@ -192,71 +278,40 @@ class LoadStage final : public Stage {
 }  // namespace
 
 StageSpec tsdf_stage_spec() {
-  auto opt_out = [](const char* name, const char* doc) {
-    return ParamSpec::required(name, ParamType::OutputPath).make_optional().describe(doc);
-  };
-  return StageSpec::of<TsdfStage>(
-             "map.tsdf",
-             "Voxblox-style block-hashed TSDF (projective integration of depth images, ray-cast lidar "
-             "points) with an incremental ESDF; emits an immutable MapHandle snapshot after every frame.")
-      .optional_input<DepthImage>("depth", "z-depth image (m, 0 = invalid), optional per-pixel confidence")
-      .latched_input<CameraInfo>("info", "pinhole intrinsics of the depth image", false)
-      .optional_input<Pose>("pose", "T_world_camera (optical frame) of the depth image, same tick")
-      .optional_input<RgbImage>("rgb", "colour image registered to the depth (same size), for mesh colour")
-      .optional_input<PointCloud>("cloud", "lidar / point cloud, ray cast per point from its sensor origin")
-      .output<MapHandle>("map", "TSDF + ESDF snapshot (backend \"tsdf\")")
-      .output<Metrics>("metrics", "integration_ms, esdf_ms, snapshot_ms, blocks, voxels_observed")
-      .param(ParamSpec::real("voxel_size", 0.10).range(0.005, 5.0).in("m").describe("voxel edge length"))
-      .param(ParamSpec::real("truncation", 0.0).at_least(0.0).in("m").describe("truncation distance; 0 = 3 voxels"))
-      .param(ParamSpec::real("min_ray_length", 0.1).at_least(0.0).in("m").describe("shorter returns are ignored"))
-      .param(ParamSpec::real("max_ray_length", 5.0).at_least(0.0).in("m").describe("longer returns do not add surface"))
-      .param(ParamSpec::real("max_weight", 1e4).at_least(1e-6).describe("cap of the accumulated TSDF weight"))
-      .param(ParamSpec::real("weight_floor", 1e-3).at_least(0.0).describe("minimum of the 1/z^2 measurement weight"))
-      .param(ParamSpec::boolean("use_weight_dropoff", true).describe("linear weight drop-off behind the surface (voxblox)"))
-      .param(ParamSpec::boolean("carving", true).describe("update free space between sensor and surface"))
-      .param(ParamSpec::real("clearing_distance", 0.0).at_least(0.0).in("m")
-                 .describe("> 0: returns beyond max_ray_length carve free space up to this range (0 = off)"))
-      .param(ParamSpec::boolean("clear_invalid", false)
-                 .describe("invalid (0) pixels also carve free space up to clearing_distance (0 can mean too close)"))
-      .param(ParamSpec::string("confidence_mode", "scale_weight").one_of({"ignore", "scale_weight"})
-                 .describe("use DepthImage::confidence: laplace_scale b -> w *= 1/(1+(b/b0)^2); weight c -> w *= c"))
-      .param(ParamSpec::real("confidence_b0", 0.05).at_least(1e-6).in("m").describe("Laplace scale that halves the weight"))
-      .param(ParamSpec::boolean("confidence_free_space", true)
-                 .describe("laplace_scale on carving updates in front of the band: w *= max(1/(1+(b/b0)^2), "
-                           "1 - exp(-margin/b)/2), the probability that the surface lies beyond the band"))
-      .param(ParamSpec::real("esdf_max_distance", 2.0).at_least(0.0).in("m").describe("ESDF saturation distance"))
-      .param(ParamSpec::real("esdf_min_distance", 0.0).at_least(0.0).in("m")
-                 .describe("fixed band |tsdf| < this takes the TSDF value; 0 = truncation"))
-      .param(ParamSpec::real("esdf_min_diff", 1e-3).at_least(0.0).in("m").describe("ignore smaller TSDF changes in the ESDF"))
-      .param(ParamSpec::real("min_weight", 1e-4).at_least(1e-9).describe("TSDF weight from which a voxel counts as observed"))
-      .param(ParamSpec::real("occupied_sphere_radius", 3.0).at_least(0.0).in("m")
-                 .describe("unknown voxels within this distance of the robot become obstacles (0 = off)"))
-      .param(ParamSpec::real("clear_sphere_radius", 0.0).at_least(0.0).in("m")
-                 .describe("unknown voxels within this distance of the robot become free (0 = off, as the paper)"))
-      .param(ParamSpec::integer("update_esdf_every", 1).range(1, 1000000).describe("update the ESDF every N integrated frames"))
-      .param(opt_out("save", "map file written at the end (atomically)"))
-      .param(opt_out("mesh_file", "PLY mesh written at the end"))
-      .param(opt_out("slice_png", "horizontal ESDF slice with the trajectory, written at the end"))
-      .param(ParamSpec::real("slice_height", 1.0).in("m").describe("world z of slice_png"))
-      .checked_by([](const Params& p, PortTypes&) { check_config(p); });
+  StageSpec s = StageSpec::of<TsdfStage>(
+      "map.tsdf",
+      "Voxblox-style block-hashed TSDF (projective integration of depth images, ray-cast lidar "
+      "points) with an incremental ESDF; emits an immutable MapHandle snapshot after every frame.");
+  s.inputs = {kDepth.optional("z-depth image (m, 0 = invalid), optional per-pixel confidence"),
+              kInfo.latched("pinhole intrinsics of the depth image", false),
+              kPose.optional("T_world_camera (optical frame) of the depth image, same tick"),
+              kRgb.optional("colour image registered to the depth (same size), for mesh colour"),
+              kCloud.optional("lidar / point cloud, ray cast per point from its sensor origin")};
+  s.outputs = {kMap.declare("TSDF + ESDF snapshot (backend \"tsdf\")"),
+               kMetrics.declare("integration_ms, esdf_ms, snapshot_ms, blocks, voxels_observed")};
+  add_params(s, tsdf_params());
+  s.checked_by([](const Params& p, PortTypes&) { tsdf_params().read(p); });
+  return s;
 }
 
 StageSpec load_stage_spec() {
-  return StageSpec::of<LoadStage>("map.load", "Loads a map file written by map.tsdf (save) and emits it once.")
-      .output<MapHandle>("map", "the loaded TSDF + ESDF map")
-      .param(ParamSpec::path("file").describe("map file (.apmap)"))
-      .checked_by([](const Params& p, PortTypes&) {
-        // The structure only (maps are large), once per file version and process: a sweep
-        // validates every grid point.
-        try {
-          (void)ResourceCache::process().shared<bool>("map.load.check", resource_key(p), [&] {
-            check_map_file(p.str("file"));
-            return std::make_shared<const bool>(true);
-          });
-        } catch (const MapFileError& e) {
-          throw ParamError("file", e.what());
-        }
+  StageSpec s = StageSpec::of<LoadStage>("map.load", "Loads a map file written by map.tsdf (save) and emits it once.");
+  s.outputs = {kMap.declare("the loaded TSDF + ESDF map")};
+  add_params(s, map_load_params());
+  s.checked_by([](const Params& p, PortTypes&) {
+    const std::string file = map_load_params().read(p).file;
+    // The structure only (maps are large), once per file version and process: a sweep
+    // validates every grid point.
+    try {
+      (void)ResourceCache::process().shared<bool>("map.load.check", resource_key(p), [&] {
+        check_map_file(file);
+        return std::make_shared<const bool>(true);
       });
+    } catch (const MapFileError& e) {
+      throw ParamError("file", e.what());
+    }
+  });
+  return s;
 }
 
 }  // namespace augplan::maps

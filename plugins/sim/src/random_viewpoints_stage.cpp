@@ -9,6 +9,8 @@
 #include <spdlog/logger.h>
 
 #include "augplan/messages.hpp"
+#include "augplan/ports.hpp"
+#include "augplan/resource_cache.hpp"
 #include "augplan/sim/layout.hpp"
 #include "augplan/sim/mesh_io.hpp"
 #include "augplan/sim/sim_world.hpp"
@@ -20,47 +22,56 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-struct ViewParams {
+constexpr Output<WorldHandle> kWorld{"world"};
+constexpr Output<Pose> kPose{"pose"};
+
+struct RandomViewpointsParams {
+  WorldParams world;
   std::int64_t count = 30;
-  double clearance = 0.3, z_lo = 0.3, z_hi = 2.2, pitch_lo = -20 * kDeg, pitch_hi = 35 * kDeg;
-  double min_view_distance = 0.6;
+  double clearance = 0.3;                    // m
+  std::vector<double> height = {0.3, 2.2};   // m, [min, max] world z
+  std::vector<double> pitch = {-20, 35};     // deg, [min, max]
+  double min_view_distance = 0.6;            // m
   std::int64_t max_attempts = 20000;
+
+  void validate() const {
+    if (!(height[0] < height[1])) throw ParamError("height", "expected [z_min, z_max] with z_min < z_max (m)");
+    if (!(pitch[0] <= pitch[1]) || pitch[0] < -89 || pitch[1] > 89)
+      throw ParamError("pitch", "expected [min, max] in degrees with -89 <= min <= max <= 89");
+  }
 };
 
-ViewParams view_params(const Params& p) {
-  ViewParams v;
-  v.count = p.integer("count");
-  v.clearance = p.real("clearance");
-  const auto& h = p.get<std::vector<double>>("height");
-  const auto& pr = p.get<std::vector<double>>("pitch");
-  if (!(h[0] < h[1])) throw ParamError("height", "expected [z_min, z_max] with z_min < z_max (m)");
-  if (!(pr[0] <= pr[1]) || pr[0] < -89 || pr[1] > 89)
-    throw ParamError("pitch", "expected [min, max] in degrees with -89 <= min <= max <= 89");
-  v.z_lo = h[0];
-  v.z_hi = h[1];
-  v.pitch_lo = pr[0] * kDeg;
-  v.pitch_hi = pr[1] * kDeg;
-  v.min_view_distance = p.real("min_view_distance");
-  v.max_attempts = p.integer("max_attempts");
-  return v;
+const ParamSet<RandomViewpointsParams>& random_viewpoints_params() {
+  using P = RandomViewpointsParams;
+  static const ParamSet<P> set = ParamSet<P>()
+      .include(&P::world, world_params())
+      .bind("count", &P::count).at_least(1).describe("poses to emit, one per tick")
+      .bind("clearance", &P::clearance).at_least(0.0).in("m").describe("minimum distance to any surface")
+      .bind("height", &P::height).with_length(2).in("m").describe("[min, max] world z of the camera")
+      .bind("pitch", &P::pitch).with_length(2).in("deg").describe("[min, max] pitch, positive looks down")
+      .bind("min_view_distance", &P::min_view_distance).at_least(0.0).in("m")
+      .describe("the optical axis must hit a surface at least this far away")
+      .bind("max_attempts", &P::max_attempts).at_least(1).describe("rejection-sampling attempts per pose");
+  return set;
 }
 
 class RandomViewpoints final : public Stage {
  public:
   explicit RandomViewpoints(StageContext& ctx)
-      : ctx_(ctx), v_(view_params(ctx.params())),
-        world_(std::make_shared<const SimWorld>(world_scene_from(ctx.params()))) {}
+      : ctx_(ctx), v_(random_viewpoints_params().read(ctx.params())),
+        pitch_lo_(v_.pitch[0] * kDeg), pitch_hi_(v_.pitch[1] * kDeg),
+        world_(std::make_shared<const SimWorld>(world_scene(v_.world))) {}
 
   void process(Io& io) override {
     if (io.tick() == 0) {
       auto w = io.make<WorldHandle>();
       w->world = world_;
-      io.emit<WorldHandle>("world", std::move(w));
+      kWorld.emit(io, std::move(w));
     }
     auto pose = io.make<Pose>();
     pose->T_world_body = sample();
     pose->child_frame_id = "camera";
-    io.emit<Pose>("pose", std::move(pose));
+    kPose.emit(io, std::move(pose));
     if (++emitted_ >= v_.count) io.end_of_stream();
   }
 
@@ -70,12 +81,12 @@ class RandomViewpoints final : public Stage {
   /// surface no closer than min_view_distance (no views pressed against a wall).
   Eigen::Isometry3d sample() {
     const auto b = world_->bounds();
-    const double z_lo = std::max(v_.z_lo, b.min().z()), z_hi = std::min(v_.z_hi, b.max().z());
+    const double z_lo = std::max(v_.height[0], b.min().z()), z_hi = std::min(v_.height[1], b.max().z());
     Rng& rng = ctx_.rng();
     for (std::int64_t k = 0; k < v_.max_attempts; ++k) {
       const Eigen::Vector3d p(rng.uniform(b.min().x(), b.max().x()), rng.uniform(b.min().y(), b.max().y()),
                               rng.uniform(z_lo, z_hi));
-      const double yaw = rng.uniform(-M_PI, M_PI), pitch = rng.uniform(v_.pitch_lo, v_.pitch_hi);
+      const double yaw = rng.uniform(-M_PI, M_PI), pitch = rng.uniform(pitch_lo_, pitch_hi_);
       if (world_->signed_distance(p) <= v_.clearance) continue;
       // Body: yaw about z, then pitch about body y (positive: x forward tips down).
       const Eigen::Matrix3d R_wb =
@@ -97,7 +108,8 @@ class RandomViewpoints final : public Stage {
   }
 
   StageContext& ctx_;
-  ViewParams v_;
+  RandomViewpointsParams v_;
+  double pitch_lo_, pitch_hi_;  // rad
   std::shared_ptr<const SimWorld> world_;
   std::int64_t emitted_ = 0;
 };
@@ -106,26 +118,18 @@ class RandomViewpoints final : public Stage {
 
 StageSpec random_viewpoints_spec() {
   StageSpec spec = StageSpec::of<RandomViewpoints>(
-             "sim.random_viewpoints",
-             "Source of random camera poses in free space (training data). Builds the world like "
-             "sim.indoor_world (and emits it on 'world' at tick 0), then every tick a T_world_camera "
-             "(optical frame) at a position uniform in the world bounds with z in 'height' and "
-             "signed distance > clearance, yaw uniform, pitch uniform in 'pitch'; views whose optical "
-             "axis hits a surface closer than min_view_distance are redrawn. Ends after 'count' poses.")
-      .output<WorldHandle>("world", "the world (emitted once, at tick 0)")
-      .output<Pose>("pose", "T_world_camera of the optical frame (x right, y down, z forward)");
-  add_world_params(spec)
-      .param(ParamSpec::integer("count", 30).at_least(1).describe("poses to emit, one per tick"))
-      .param(ParamSpec::real("clearance", 0.3).at_least(0.0).in("m").describe("minimum distance to any surface"))
-      .param(ParamSpec::reals("height", {0.3, 2.2}).with_length(2).in("m").describe("[min, max] world z of the camera"))
-      .param(ParamSpec::reals("pitch", {-20, 35}).with_length(2).in("deg").describe("[min, max] pitch, positive looks down"))
-      .param(ParamSpec::real("min_view_distance", 0.6).at_least(0.0).in("m").describe(
-          "the optical axis must hit a surface at least this far away"))
-      .param(ParamSpec::integer("max_attempts", 20000).at_least(1).describe("rejection-sampling attempts per pose"))
-      .checked_by([](const Params& p, PortTypes&) {
-        (void)view_params(p);
-        (void)cached_world_scene(p);
-      });
+      "sim.random_viewpoints",
+      "Source of random camera poses in free space (training data). Builds the world like "
+      "sim.indoor_world (and emits it on 'world' at tick 0), then every tick a T_world_camera "
+      "(optical frame) at a position uniform in the world bounds with z in 'height' and "
+      "signed distance > clearance, yaw uniform, pitch uniform in 'pitch'; views whose optical "
+      "axis hits a surface closer than min_view_distance are redrawn. Ends after 'count' poses.");
+  spec.outputs = {kWorld.declare("the world (emitted once, at tick 0)"),
+                  kPose.declare("T_world_camera of the optical frame (x right, y down, z forward)")};
+  add_params(spec, random_viewpoints_params());
+  spec.checked_by([](const Params& p, PortTypes&) {
+    (void)cached_world_scene(random_viewpoints_params().read(p).world, resource_key(p));
+  });
   return spec;
 }
 

@@ -7,22 +7,54 @@
 namespace augplan::trajectory {
 namespace {
 
-class LocoStage final : public Stage {
- public:
-  explicit LocoStage(StageContext& ctx) : options_(richter_options(ctx.params())) {
-    const Params& p = ctx.params();
-    loco_.w_smooth = p.real("w_smooth");
-    loco_.w_collision = p.real("w_collision");
-    loco_.w_goal = p.real("w_goal");
-    loco_.potential_margin = p.real("potential_margin");
-    loco_.sample_dt = p.real("sample_dt");
-    loco_.max_iterations = static_cast<int>(p.integer("max_iterations"));
+struct LocoParams {
+  SmootherParams smoother;
+  double w_smooth = 0.1;
+  double w_collision = 10.0;
+  double w_goal = 0.0;
+  double potential_margin = 0.5;  // m
+  double sample_dt = 0.1;         // s
+  int max_iterations = 100;
+
+  void validate() const {
+    if (w_smooth == 0.0 && w_collision == 0.0)
+      throw ParamError("w_smooth", "w_smooth and w_collision are both 0: nothing to optimise");
   }
 
+  LocoPathOptions loco() const {
+    LocoPathOptions l;
+    l.w_smooth = w_smooth;
+    l.w_collision = w_collision;
+    l.w_goal = w_goal;
+    l.potential_margin = potential_margin;
+    l.sample_dt = sample_dt;
+    l.max_iterations = max_iterations;
+    return l;
+  }
+};
+
+const ParamSet<LocoParams>& loco_params() {
+  using P = LocoParams;
+  static const ParamSet<P> set = ParamSet<P>()
+      .include(&P::smoother, smoother_params())
+      .bind("w_smooth", &P::w_smooth).range(0.0, 1e6).describe("w_d, weight of the smoothness cost (reference: 0.1)")
+      .bind("w_collision", &P::w_collision).range(0.0, 1e6).describe("w_c, weight of the collision cost (reference: 10)")
+      .bind("w_goal", &P::w_goal).range(0.0, 1e6).describe("w_g; > 0 frees the end position and pulls it to the last waypoint")
+      .bind("potential_margin", &P::potential_margin).range(1e-3, 10.0).in("m")
+      .describe("potential epsilon = collision_radius + this (reference: + 0.5 m)")
+      .bind("sample_dt", &P::sample_dt).range(1e-3, 1.0).in("s").describe("collision-cost integration step")
+      .bind("max_iterations", &P::max_iterations).range(1, 100000).describe("L-BFGS cost evaluations at most");
+  return set;
+}
+
+class LocoStage final : public Stage {
+ public:
+  explicit LocoStage(StageContext& ctx) : LocoStage(loco_params().read(ctx.params())) {}
+
   void process(Io& io) override {
-    auto path = io.input<Path>("path");
-    auto handle = io.input<MapHandle>("map");
-    if (!path || !io.fresh("path") || !handle || !handle->map) return;
+    auto path = kPath(io);
+    auto handle = kMap(io);
+    if (!path || !kPath.fresh(io) || !handle || !handle->map) return;
     const auto t0 = std::chrono::steady_clock::now();
     PathTrajectory r;
     if (path->status != PlanStatus::Success) {
@@ -36,6 +68,8 @@ class LocoStage final : public Stage {
   }
 
  private:
+  explicit LocoStage(const LocoParams& p) : options_(p.smoother.richter()), loco_(p.loco()) {}
+
   RichterOptions options_;
   LocoPathOptions loco_;
 };
@@ -52,25 +86,13 @@ StageSpec loco_spec() {
       "collision_radius + potential_margin) weighted by speed, with analytic ESDF gradients. The result "
       "is stretched to v_max / a_max and checked like plan.richter (no insertions). A failed Path gives a "
       "Trajectory with the same status. See docs/trajectory.md.");
-  spec.input<Path>("path", "waypoints to smooth (e.g. from plan.rrt_star); each packet is planned")
-      .latched_input<MapHandle>("map", "map (ESDF distances and gradients) to optimise and check against")
-      .output<Trajectory>("trajectory", "the trajectory, t_start = the tick's time, with status and goal_id")
-      .output<Metrics>("report",
-                       "status, segments, duration, length, max_speed, max_acceleration, cost_before, cost_after, "
-                       "iterations, solve_ms");
-  add_common_params(spec)
-      .param(ParamSpec::real("w_smooth", 0.1).range(0.0, 1e6).describe("w_d, weight of the smoothness cost (reference: 0.1)"))
-      .param(ParamSpec::real("w_collision", 10.0).range(0.0, 1e6).describe("w_c, weight of the collision cost (reference: 10)"))
-      .param(ParamSpec::real("w_goal", 0.0).range(0.0, 1e6).describe(
-          "w_g; > 0 frees the end position and pulls it to the last waypoint"))
-      .param(ParamSpec::real("potential_margin", 0.5).range(1e-3, 10.0).in("m").describe(
-          "potential epsilon = collision_radius + this (reference: + 0.5 m)"))
-      .param(ParamSpec::real("sample_dt", 0.1).range(1e-3, 1.0).in("s").describe("collision-cost integration step"))
-      .param(ParamSpec::integer("max_iterations", 100).range(1, 100000).describe("L-BFGS cost evaluations at most"))
-      .checked_by([](const Params& p, PortTypes&) {
-        if (p.real("w_smooth") == 0.0 && p.real("w_collision") == 0.0)
-          throw ParamError("w_smooth", "w_smooth and w_collision are both 0: nothing to optimise");
-      });
+  spec.inputs = {kPath.declare("waypoints to smooth (e.g. from plan.rrt_star); each packet is planned"),
+                 kMap.latched("map (ESDF distances and gradients) to optimise and check against")};
+  spec.outputs = {kTrajectory.declare("the trajectory, t_start = the tick's time, with status and goal_id"),
+                  kReport.declare("status, segments, duration, length, max_speed, max_acceleration, cost_before, "
+                                  "cost_after, iterations, solve_ms")};
+  add_params(spec, loco_params());
+  spec.checked_by([](const Params& p, PortTypes&) { loco_params().read(p); });
   return spec;
 }
 

@@ -7,16 +7,34 @@
 namespace augplan::trajectory {
 namespace {
 
+struct RichterParams {
+  SmootherParams smoother;
+  int max_insertions = 10;
+
+  RichterOptions options() const {
+    RichterOptions o = smoother.richter();
+    o.max_insertions = max_insertions;
+    return o;
+  }
+};
+
+const ParamSet<RichterParams>& richter_params() {
+  using P = RichterParams;
+  static const ParamSet<P> set = ParamSet<P>()
+      .include(&P::smoother, smoother_params())
+      .bind("max_insertions", &P::max_insertions).range(0, 1000)
+      .describe("midpoints inserted into colliding segments before giving up (in_collision)");
+  return set;
+}
+
 class RichterStage final : public Stage {
  public:
-  explicit RichterStage(StageContext& ctx) : options_(richter_options(ctx.params())) {
-    options_.max_insertions = static_cast<int>(ctx.params().integer("max_insertions"));
-  }
+  explicit RichterStage(StageContext& ctx) : options_(richter_params().read(ctx.params()).options()) {}
 
   void process(Io& io) override {
-    auto path = io.input<Path>("path");
-    if (!path || !io.fresh("path")) return;
-    auto handle = io.input<MapHandle>("map");
+    auto path = kPath(io);
+    if (!path || !kPath.fresh(io)) return;
+    auto handle = kMap(io);
     const MapQuery* map = handle && handle->map ? handle->map.get() : nullptr;
     const auto t0 = std::chrono::steady_clock::now();
     PathTrajectory r;
@@ -46,12 +64,11 @@ StageSpec richter_spec() {
       "sampling; a colliding segment gets its midpoint inserted and the QP is re-solved, up to "
       "max_insertions. A failed Path gives a Trajectory with the same status and no segments. "
       "See docs/trajectory.md.");
-  spec.input<Path>("path", "waypoints to smooth (e.g. from plan.rrt_star); each packet is planned")
-      .latched_input<MapHandle>("map", "map for the collision check (none: unchecked)", false)
-      .output<Trajectory>("trajectory", "the trajectory, t_start = the tick's time, with status and goal_id")
-      .output<Metrics>("report", "status, segments, insertions, duration, length, max_speed, max_acceleration, solve_ms");
-  add_common_params(spec).param(ParamSpec::integer("max_insertions", 10).range(0, 1000).describe(
-      "midpoints inserted into colliding segments before giving up (in_collision)"));
+  spec.inputs = {kPath.declare("waypoints to smooth (e.g. from plan.rrt_star); each packet is planned"),
+                 kMap.latched("map for the collision check (none: unchecked)", false)};
+  spec.outputs = {kTrajectory.declare("the trajectory, t_start = the tick's time, with status and goal_id"),
+                  kReport.declare("status, segments, insertions, duration, length, max_speed, max_acceleration, solve_ms")};
+  add_params(spec, richter_params());
   return spec;
 }
 

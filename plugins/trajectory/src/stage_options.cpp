@@ -1,38 +1,41 @@
 #include "stage_options.hpp"
 
+#include <string>
+
 #include "augplan/trajectory/polynomial.hpp"
 
 namespace augplan::trajectory {
 
-StageSpec& add_common_params(StageSpec& spec) {
-  return spec
-      .param(ParamSpec::integer("derivative", 4).range(1, 6).describe(
-          "derivative whose squared integral is minimised (4 = snap); polynomial degree 2 * derivative + 1"))
-      .param(ParamSpec::real("v_max", 1.0).range(0.01, 100.0).in("m/s").describe("speed limit (segment times, scaling)"))
-      .param(ParamSpec::real("a_max", 1.0).range(0.01, 100.0).in("m/s^2").describe("acceleration limit"))
-      .param(ParamSpec::string("time_heuristic", "ramp")
-                 .one_of({"ramp", "nfabian"})
-                 .describe("initial segment times: velocity ramp (trapezoid) or the conservative Nfabian heuristic"))
-      .param(ParamSpec::boolean("respect_limits", true).describe(
-          "stretch segment times until the exact max speed / acceleration are within v_max / a_max"))
-      .param(ParamSpec::real("collision_radius", 0.5).range(0.0, 10.0).in("m").describe(
-          "robot radius: the map distance along the trajectory must stay at least this"))
-      .param(ParamSpec::real("check_dt", 0.05).range(1e-3, 1.0).in("s").describe("collision-check sampling step"))
-      .param(ParamSpec::boolean("unknown_is_occupied", true).describe(
-          "space without map distance counts as a collision (and, in loco, as a fixed high potential)"));
+RichterOptions SmootherParams::richter() const {
+  RichterOptions o;
+  o.derivative = derivative;
+  o.v_max = v_max;
+  o.a_max = a_max;
+  o.time_heuristic = time_heuristic;
+  o.respect_limits = respect_limits;
+  o.collision_radius = collision_radius;
+  o.check_dt = check_dt;
+  o.unknown_is_occupied = unknown_is_occupied;
+  return o;
 }
 
-RichterOptions richter_options(const Params& p) {
-  RichterOptions o;
-  o.derivative = static_cast<int>(p.integer("derivative"));
-  o.v_max = p.real("v_max");
-  o.a_max = p.real("a_max");
-  o.time_heuristic = time_heuristic_from(p.str("time_heuristic"));
-  o.respect_limits = p.boolean("respect_limits");
-  o.collision_radius = p.real("collision_radius");
-  o.check_dt = p.real("check_dt");
-  o.unknown_is_occupied = p.boolean("unknown_is_occupied");
-  return o;
+const ParamSet<SmootherParams>& smoother_params() {
+  using P = SmootherParams;
+  static const ParamSet<P> set = ParamSet<P>()
+      .bind("derivative", &P::derivative).range(1, 6)
+      .describe("derivative whose squared integral is minimised (4 = snap); polynomial degree 2 * derivative + 1")
+      .bind("v_max", &P::v_max).range(0.01, 100.0).in("m/s").describe("speed limit (segment times, scaling)")
+      .bind("a_max", &P::a_max).range(0.01, 100.0).in("m/s^2").describe("acceleration limit")
+      .bind_choice("time_heuristic", &P::time_heuristic, {{"ramp", TimeHeuristic::Ramp}, {"nfabian", TimeHeuristic::Nfabian}})
+      .describe("initial segment times: velocity ramp (trapezoid) or the conservative Nfabian heuristic")
+      .bind("respect_limits", &P::respect_limits)
+      .describe("stretch segment times until the exact max speed / acceleration are within v_max / a_max")
+      .bind("collision_radius", &P::collision_radius).range(0.0, 10.0).in("m")
+      .describe("robot radius: the map distance along the trajectory must stay at least this")
+      .bind("check_dt", &P::check_dt).range(1e-3, 1.0).in("s").describe("collision-check sampling step")
+      .bind("unknown_is_occupied", &P::unknown_is_occupied)
+      .describe("space without map distance counts as a collision (and, in loco, as a fixed high potential)");
+  return set;
 }
 
 void emit_result(Io& io, const Path& path, const PathTrajectory& r, double solve_ms, const char* planner) {
@@ -55,8 +58,8 @@ void emit_result(Io& io, const Path& path, const PathTrajectory& r, double solve
   if (std::string(planner) == "loco")
     report->set("cost_before", r.cost_before).set("cost_after", r.cost_after).set("iterations", r.iterations);
   report->set("solve_ms", solve_ms);
-  io.emit<Trajectory>("trajectory", std::move(traj));
-  io.emit<Metrics>("report", std::move(report));
+  kTrajectory.emit(io, std::move(traj));
+  kReport.emit(io, std::move(report));
 }
 
 }  // namespace augplan::trajectory

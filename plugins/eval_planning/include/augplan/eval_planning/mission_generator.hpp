@@ -18,7 +18,7 @@
 
 namespace augplan::evalplan {
 
-struct MissionOptions {
+struct MissionParams {
   int count = 4;             // waypoints (count (count - 1) ordered pairs)
   double height = 1.2;       // m, world z of the waypoints
   double clearance = 0.9;    // m, least distance from a waypoint to any geometry
@@ -41,8 +41,8 @@ struct Mission {
 };
 
 /// Throws MissionError (what() says why and what would help).
-Mission generate_mission(const WorldModel& world, const MissionOptions& options);
-Mission generate_mission(const ClearanceGrid& grid, const MissionOptions& options);
+Mission generate_mission(const WorldModel& world, const MissionParams& options);
+Mission generate_mission(const ClearanceGrid& grid, const MissionParams& options);
 
 /// Ordered pair k of n waypoints, start-major (the paper's 7 * 6 = 42): start k / (n - 1), goal
 /// the (k mod (n - 1))-th of the others.

@@ -26,7 +26,7 @@ TimedPoints from_path(const std::vector<Eigen::Vector3d>& waypoints);
 
 double polyline_length(const std::vector<Eigen::Vector3d>& p);
 
-struct PlanningEvalOptions {
+struct PlanningEvalParams {
   double collision_radius = 0.4;  // m; in collision when the distance is <= this
   double goal_tolerance = 1.0;    // m; reached when the last point is within this of the goal
   /// m between collision checks along each segment of the curve; 0 = half the map resolution
@@ -58,6 +58,6 @@ struct PlanningEvalResult {
 /// Judges `curve` (non-empty) from `start` to `goal`. `map` and `world` may be null.
 PlanningEvalResult evaluate_curve(const TimedPoints& curve, const Eigen::Vector3d& start,
                                   const Eigen::Vector3d& goal, const MapQuery* map, const WorldModel* world,
-                                  const PlanningEvalOptions& options);
+                                  const PlanningEvalParams& options);
 
 }  // namespace augplan::evalplan
