@@ -41,9 +41,16 @@ TEST_CASE("pcd: binary PCD round trip in sensor and world frame", "[sensors][pcd
 
   PointCloud empty;
   sensors::write_pcd_binary(empty, dir / "e.pcd", false);
-  pcl::PointCloud<pcl::PointXYZI> e;
-  CHECK(pcl::io::loadPCDFile(dir / "e.pcd", e) == 0);
-  CHECK(e.empty());
+  // PCL's header reader accepts the empty file. (Not loadPCDFile: PCL 1.13's fromPCLPointCloud2
+  // takes &data[0] of the empty buffer, undefined behaviour that UBSan reports.)
+  pcl::PCLPointCloud2 header;
+  Eigen::Vector4f origin;
+  Eigen::Quaternionf orientation;
+  int version = 0, data_type = 0;
+  unsigned int data_idx = 0;
+  CHECK(pcl::PCDReader().readHeader((dir / "e.pcd").string(), header, origin, orientation, version, data_type,
+                                    data_idx) == 0);
+  CHECK(header.width * header.height == 0);
   CHECK_THROWS_WITH(sensors::write_pcd_binary(cloud, dir / "missing_dir" / "x.pcd", false),
                     Catch::Contains("missing_dir"));
   std::filesystem::remove_all(dir);
