@@ -13,10 +13,5 @@ dir=${BUILD_DIR:-build-asan}
 cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g" "-DCMAKE_C_FLAGS_DEBUG=-O1 -g" \
   -DAUGPLAN_CORE_ONLY=OFF -DAUGPLAN_FAMILIES= -DAUGPLAN_BUILD_BENCH=OFF -DAUGPLAN_SANITIZE=address,undefined
 cmake --build "$dir" -j "$(nproc)"
-# use_tls=0: GCC 12's LeakSanitizer misreads glibc 2.36's dynamic TLS of dlopen'ed plugins (a DTLS
-# range of ~1 TiB, then "Tracer caught signal 11" at exit: seen in a sweep that loads the OctoMap
-# plugin). Not scanning TLS can only add leak reports, never hide one; the one it adds, glibc's
-# own DTV, is suppressed by name.
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  LSAN_OPTIONS="use_tls=0:suppressions=$PWD/tools/ci/lsan.supp" \
   ctest --test-dir "$dir" --output-on-failure -j "$(nproc)" "$@"
