@@ -80,6 +80,9 @@ void CalibrationSums::add(float abs_error, float b) {
   sum_b[k] += b;
   ++n;
   nll += std::log(2.0 * b) + abs_error / b;
+  // |e| <= b ln(1/(1-p)) <=> 1 - exp(-|e|/b) <= p: the Laplace CDF of |e|, computed once.
+  const double u = 1.0 - std::exp(-static_cast<double>(abs_error) / b);
+  for (std::size_t j = 0; j < within.size(); ++j) within[j] += u <= kIntervalLevels[j];
 }
 
 void CalibrationSums::merge(const CalibrationSums& o) {
@@ -91,6 +94,7 @@ void CalibrationSums::merge(const CalibrationSums& o) {
   }
   n += o.n;
   nll += o.nll;
+  for (std::size_t j = 0; j < within.size(); ++j) within[j] += o.within[j];
 }
 
 double CalibrationSums::mean_gap() const {
@@ -101,8 +105,31 @@ double CalibrationSums::mean_gap() const {
   return g / n;
 }
 
+double CalibrationSums::ratio_max() const {
+  double r = kNaN;
+  for (int k = 0; k < bins; ++k)
+    if (count[k] > 0 && count[k] * 100 >= n && sum_b[k] > 0) {
+      const double q = sum_abs[k] / sum_b[k];  // = mean|e| / mean b
+      if (!(q <= r)) r = q;                    // also replaces the initial NaN
+    }
+  return r;
+}
+
+double CalibrationSums::interval_ece() const {
+  if (!n) return kNaN;
+  double g = 0;
+  for (std::size_t j = 0; j < within.size(); ++j)
+    g += std::abs(static_cast<double>(within[j]) / n - kIntervalLevels[j]);
+  return g / within.size();
+}
+
 void CalibrationSums::write(Metrics& m, const std::string& p) const {
-  m.set(p + "pixels", static_cast<double>(n)).set(p + "nll", n ? nll / n : kNaN).set(p + "mean_gap", mean_gap());
+  m.set(p + "pixels", static_cast<double>(n))
+      .set(p + "nll", n ? nll / n : kNaN)
+      .set(p + "mean_gap", mean_gap())
+      .set(p + "ece", mean_gap())
+      .set(p + "ratio_max", ratio_max())
+      .set(p + "interval_ece", interval_ece());
   for (int k = 0; k < bins; ++k) {
     const std::string b = p + "bin" + std::to_string(k) + ".";
     m.set(b + "count", static_cast<double>(count[k]))

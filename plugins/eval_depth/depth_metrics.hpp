@@ -1,12 +1,14 @@
 // Depth-completion error metrics (Eigen et al. 2014 / Ma & Karaman 2018 conventions):
 // RMSE, MAE, REL = mean |d - d*| / d*, delta_k = fraction with max(d/d*, d*/d) < 1.25^k,
 // plus calibration of a Laplace uncertainty b: binned mean |e| vs mean b (E|e| = b for a
-// Laplace) and the NLL = log(2b) + |e|/b.
+// Laplace) and the NLL = log(2b) + |e|/b; the expected calibration error of the bins (ECE) and
+// of the Laplace central intervals |e| <= b ln(1/(1-p)) (Kuleshov et al. 2018).
 //
 // Pixel sets: ground truth d* valid (> 0, finite). A pixel whose prediction is invalid is a
 // "miss": it counts in missing_fraction and is left out of every error.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -50,12 +52,22 @@ struct CalibrationSums {
   std::vector<double> sum_abs, sum_b;
   std::int64_t n = 0;
   double nll = 0;
+  /// within[j]: pixels with |e| <= b ln(1/(1-p_j)), p_j = kIntervalLevels[j] (for a Laplace,
+  /// a fraction p_j of the pixels).
+  static constexpr std::array<double, 9> kIntervalLevels{0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9};
+  std::array<std::int64_t, 9> within{};
 
   int bin_of(double b) const;
   void add(float abs_error, float b);
   void merge(const CalibrationSums& o);
   /// Count-weighted mean over bins of |mean|e| - mean b| (m): 0 for a calibrated model.
+  /// Reported as both ece and mean_gap (its older name).
   double mean_gap() const;
+  /// Max over bins holding >= 1 % of the pixels of mean|e| / mean b (1 when calibrated, > 1
+  /// over-confident).
+  double ratio_max() const;
+  /// Mean over p of |fraction within the p interval - p| (0 when calibrated).
+  double interval_ece() const;
   void write(Metrics& m, const std::string& prefix) const;
 };
 

@@ -96,7 +96,11 @@ StageSpec depth_eval_spec() {
       "pixels with both a prediction and truth, missing_fraction = truth pixels without a "
       "prediction; the same for near (truth <= z_max), far (> z_max) and, with a sparse input, "
       "unobserved pixels (not in the sparse input). With a 'laplace_scale' confidence: binned "
-      "mean |error| vs mean b and the Laplace NLL (calib.*). At the end of the run: pixel.* "
+      "mean |error| vs mean b and the Laplace NLL (calib.*), calib.ece = count-weighted mean over "
+      "bins of |mean|e| - mean b| (m; also mean_gap), calib.ratio_max = max of mean|e| / mean b "
+      "over bins with >= 1 % of the pixels, calib.interval_ece = mean over p = 0.1..0.9 of "
+      "|fraction with |e| <= b ln(1/(1-p)) - p| (Laplace central intervals); the same as "
+      "calib_unobserved.* on unobserved pixels. At the end of the run: pixel.* "
       "(pixel-weighted over the run) and frame_mean.* (mean of the per-frame values).");
   s.inputs = {kPrediction.declare("predicted z-depth (m, 0 = no prediction)"),
               kTruth.declare("ground-truth z-depth (m, 0 = unknown)"),
