@@ -20,15 +20,22 @@ struct TumParams {
   SourceParams source;
 };
 
+// Kinect factory streams (7-Scenes, NYU raw): colour from another camera than the depth.
+SourceParams unregistered_source_defaults() {
+  SourceParams s;
+  s.colour_registered = false;
+  return s;
+}
+
 struct SevenScenesParams {
   std::string folder;
   bool poses = true;
-  SourceParams source;
+  SourceParams source = unregistered_source_defaults();
 };
 
 // dataset.nyu_raw's max_depth defaults to 10 m (the other readers': no limit).
 SourceParams nyu_source_defaults() {
-  SourceParams s;
+  SourceParams s = unregistered_source_defaults();
   s.max_depth = 10.0;
   return s;
 }

@@ -16,6 +16,9 @@ constexpr Output<RgbImage> kRgb{"rgb"};
 constexpr Output<DepthImage> kDepth{"depth"};
 constexpr Output<CameraInfo> kInfo{"info"};
 constexpr Output<Pose> kPose{"pose"};
+// The depth camera's frame; colour not registered to it is in a frame of its own.
+constexpr const char* kCameraFrame = "camera";
+constexpr const char* kColourCameraFrame = "colour_camera";
 
 class DatasetSource final : public Stage {
  public:
@@ -52,11 +55,13 @@ class DatasetSource final : public Stage {
     if (!f.rgb.empty()) {
       auto rgb = io.make<RgbImage>();
       rgb->stamp = stamp;
+      rgb->frame_id = src_.colour_registered ? kCameraFrame : kColourCameraFrame;
       rgb->image = f.rgb;
       kRgb.emit(io, rgb);
     }
     auto depth = io.make<DepthImage>();
     depth->stamp = stamp;
+    depth->frame_id = kCameraFrame;
     depth->depth = f.depth;
     kDepth.emit(io, depth);
     auto info = io.make<CameraInfo>();
@@ -73,7 +78,7 @@ class DatasetSource final : public Stage {
       pose->stamp = stamp;
       pose->T_world_body = src_.T_world_dataset * *f.T_world_camera;
       pose->frame_id = "world";
-      pose->child_frame_id = "camera";
+      pose->child_frame_id = kCameraFrame;
       kPose.emit(io, pose);
     }
   }
@@ -108,7 +113,10 @@ const ParamSet<SourceParams>& source_params() {
       .bind_choice("stamps", &P::dataset_stamps, {{"tick", false}, {"dataset", true}})
       .describe("message stamps: tick = simulated time of the tick; dataset = the frame's own timestamp")
       .bind_choice("on_error", &P::skip_bad_frames, {{"fail", false}, {"skip", true}})
-      .describe("an unreadable frame while running: fail = end the run with the error; skip = log and play the next");
+      .describe("an unreadable frame while running: fail = end the run with the error; skip = log and play the next")
+      .bind("colour_registered", &P::colour_registered)
+      .describe("the colour is registered to the depth: rgb frame_id 'camera' (the depth's), else 'colour_camera' "
+                "(default: false for 7-Scenes and NYU raw, true for the others)");
   return set;
 }
 
@@ -152,6 +160,7 @@ PreparedSource prepare_source(const SourceDefinition& def, const Params& p) {
   s.T_world_dataset = c.T_world_dataset();
   s.dataset_stamps = c.dataset_stamps;
   s.skip_bad_frames = c.skip_bad_frames;
+  s.colour_registered = c.colour_registered;
   s.colour_key = in.colour_key.empty() ? def.source_key : in.colour_key;
 
   if (c.start >= s.seq.frames.size())
@@ -190,8 +199,9 @@ StageSpec make_source_spec(SourceDefinition def) {
   s.doc = shared->doc +
           " Emits one frame per tick and ends after the last one. Colour is B, G, R; depth in "
           "metres (0 = invalid); pose = T_world_camera of the optical frame (x right, y down, z forward).";
-  s.outputs = {kRgb.declare("colour image, B, G, R (only when the dataset has colour)"),
-               kDepth.declare("z-depth in metres, 0 = invalid"),
+  s.outputs = {kRgb.declare("colour image, B, G, R (only when the dataset has colour); frame_id 'camera' when "
+                            "registered to the depth (colour_registered), else 'colour_camera'"),
+               kDepth.declare("z-depth in metres, 0 = invalid; frame_id 'camera'"),
                kInfo.declare("pinhole intrinsics of the emitted images (after resize/crop)"),
                kPose.declare("T_world_camera (frame 'world', child 'camera'); only for frames with a pose")};
   s.params = shared->params;

@@ -2,7 +2,8 @@
 //
 // Timing: a reader emits exactly one frame per tick, in dataset order, starting at tick 0,
 // and calls end_of_stream() in the tick of its last frame (so the run ends after that tick
-// unless other sources continue). Per frame it emits `rgb` (when the dataset has colour),
+// unless other sources continue). Per frame it emits `rgb` (when the dataset has colour; frame_id
+// "camera" when registered to the depth, else "colour_camera"), `depth` (frame_id "camera"),
 // `depth`, `info`, and `pose` (when the frame has a pose). Message stamps are the tick time
 // (param stamps: tick) or the dataset's own timestamp (stamps: dataset).
 #pragma once
@@ -36,6 +37,10 @@ struct SourceParams {
   std::vector<double> world_transform{0, 0, 0, 0, 0, 0, 1};  // [tx, ty, tz, qx, qy, qz, qw]
   bool dataset_stamps = false;   // stamps: dataset (else tick)
   bool skip_bad_frames = false;  // on_error: skip (else fail)
+  /// The colour is registered to the depth (same camera, pixel for pixel): the rgb message gets
+  /// the depth's frame_id "camera", else "colour_camera" (the ROS convention for registered
+  /// depth; complete.network's colour: auto reads it). Default per reader.
+  bool colour_registered = true;
 
   /// T_world_dataset from world_transform; throws ParamError for a quaternion of non-unit norm.
   Eigen::Isometry3d T_world_dataset() const;
@@ -77,6 +82,7 @@ struct PreparedSource {
   Eigen::Isometry3d T_world_dataset = Eigen::Isometry3d::Identity();
   bool dataset_stamps = false;
   bool skip_bad_frames = false;
+  bool colour_registered = true;
   std::string colour_key;  // the parameter blamed for errors in colour files
 };
 
