@@ -1,15 +1,22 @@
-# Depth completion on the real frames of ../shared/data (beside the repository; paths here are
-# relative to this file): 7-Scenes redkitchen (50 Kinect
-# frames), the Open3D TUM frame and the raw NYU-Depth-v2 frame, all at 320x240. Sparse input:
-# the gradient sparsifier (phi = 0.25, z <= 6 m) on the real Kinect depth; truth = that raw
-# depth (valid pixels). Caveat: 7-Scenes and NYU raw colour is not registered to the depth.
-description: real frames (7-Scenes, TUM, NYU raw), network vs nearest vs ip_basic at phi 0.25
+# Depth completion on the real validation frames of ../shared/data (beside the repository; paths
+# here are relative to this file), the validation segments of configs/real_splits.yaml (nothing
+# trains or tunes on them; tests/train/check_real_splits.py checks the indices): TUM fr1/rpy frames
+# 196-231 (36 Kinect frames, registered colour), 7-Scenes redkitchen frames 25-49 (25 Kinect
+# frames, colour not registered to depth), the Open3D TUM frame and the raw NYU-Depth-v2 frame
+# (not registered), all at 320x240. Sparse input: the gradient sparsifier (phi = 0.25, z <= 6 m)
+# on the real Kinect depth; truth = that raw depth (valid pixels).
+description: real validation frames (TUM fr1/rpy, 7-Scenes, Open3D TUM + NYU raw), network vs nearest vs ip_basic at phi 0.25
 vars: {model: ../models/augplan_completion.onnx, data: ../../shared/data}
 seed: 5
 stages:
+  fr1:
+    type: dataset.tum
+    params: {folder: "${data}/tum_fr1_rpy_subset", camera: fr1, width: 320, height: 240, poses: none,
+             start: 196, max_frames: 36}
   s7:
     type: dataset.7scenes
-    params: {folder: "${data}/7scenes_redkitchen_50", width: 320, height: 240, poses: false}
+    params: {folder: "${data}/7scenes_redkitchen_50", width: 320, height: 240, poses: false,
+             start: 25, max_frames: 25}
   tum:
     type: dataset.frames
     params: {folder: "${data}/open3d_rgbd_samples/other_formats", rgb: [TUM_color.png], depth: [TUM_depth.png],
@@ -18,6 +25,14 @@ stages:
     type: dataset.nyu_raw
     params: {folder: "${data}/open3d_rgbd_samples/other_formats", rgb: [NYU_color.ppm], depth: [NYU_depth.pgm],
              width: 320, height: 240}
+
+  fr1_sparse:   {type: sparsify.gradient, inputs: {rgb: fr1.rgb, depth: fr1.depth}, params: {phi: 0.25, z_max: 6.0}}
+  fr1_nearest:  {type: complete.nearest,  inputs: {rgb: fr1.rgb, depth: fr1_sparse.depth}, params: {report_ms: false}}
+  fr1_ip_basic: {type: complete.ip_basic, inputs: {rgb: fr1.rgb, depth: fr1_sparse.depth}, params: {report_ms: false}}
+  fr1_network:  {type: complete.network,  inputs: {rgb: fr1.rgb, depth: fr1_sparse.depth}, params: {model: "${model}", report_ms: false}}
+  fr1_eval_nearest:  {type: eval.depth, inputs: {prediction: fr1_nearest.depth,  truth: fr1.depth, sparse: fr1_sparse.depth}}
+  fr1_eval_ip_basic: {type: eval.depth, inputs: {prediction: fr1_ip_basic.depth, truth: fr1.depth, sparse: fr1_sparse.depth}}
+  fr1_eval_network:  {type: eval.depth, inputs: {prediction: fr1_network.depth,  truth: fr1.depth, sparse: fr1_sparse.depth}}
 
   s7_sparse:    {type: sparsify.gradient, inputs: {rgb: s7.rgb, depth: s7.depth}, params: {phi: 0.25, z_max: 6.0}}
   s7_nearest:   {type: complete.nearest,  inputs: {rgb: s7.rgb, depth: s7_sparse.depth}, params: {report_ms: false}}

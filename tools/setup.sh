@@ -23,7 +23,7 @@ PACKAGES=(
   libopencv-dev libembree-dev libpcl-dev liboctomap-dev libdynamicedt3d-dev libompl-dev
   libnlopt-cxx-dev libceres-dev libtbb-dev
   catch2 libbenchmark-dev clang libclang-rt-14-dev
-  python3-numpy python3-torch python3-onnx
+  python3-numpy python3-torch python3-onnx python3-yaml
   slurm-wlm munge
   librosbag-dev librosbag-storage-dev libroscpp-core-dev libsensor-msgs-dev libgeometry-msgs-dev
   libnav-msgs-dev libtf2-msgs-dev libvisualization-msgs-dev python3-rosbag python3-sensor-msgs

@@ -7,3 +7,10 @@ add_test(NAME test_train_smoke
           ${CMAKE_CURRENT_BINARY_DIR}/smoke_data
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(test_train_smoke PROPERTIES LABELS train SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+# Real-domain training data (issue 16): split kept, deterministic loader, mixed smoke training.
+add_test(NAME test_train_real_data
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/real_data.sh $<TARGET_FILE:augplan_cli>
+          ${CMAKE_CURRENT_BINARY_DIR}/real_data
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(test_train_real_data PROPERTIES LABELS train SKIP_RETURN_CODE 77 TIMEOUT 300)

@@ -4,7 +4,10 @@
   /usr/bin/python3 tools/train/eval_depth.py [--model models/augplan_completion.onnx] [--out out/depth_eval]
 
 Synthetic: pipelines/depth_eval_synthetic.yaml on every layout x held-out world seed (901-903,
-never used for training), pooled pixel-weighted over all runs. Real: pipelines/depth_eval_real.yaml.
+never used for training), pooled pixel-weighted over all runs. Real: pipelines/depth_eval_real.yaml
+(the validation segments of configs/real_splits.yaml), per source and pooled per shared source
+folder (TUM fr1/rpy, 7-Scenes, Open3D samples = its TUM + NYU frames), with the issue's target
+(network RMSE >= 10 % below the nearest fill on each source, REL and delta1 not worse).
 Generated worlds (--generated validation|test): the same pipeline on the first --generated-worlds
 seeds per family of that split of configs/splits.yaml (validation for choosing a model, test for
 reporting); --no-named / --no-real skip the other parts.
@@ -143,9 +146,26 @@ def main():
             rows.append((m, "synthetic, all held-out worlds", synth[m]))
     s = {} if args.no_real else summaries(run(args.binary, "depth_eval_real.yaml", os.path.join(args.out, "real"),
                                               [f"vars.model={model}"]))
-    for prefix, name in ([] if args.no_real else [("s7", "7-Scenes redkitchen (50 frames)"), ("tum", "TUM (1 frame)"),
-                                                   ("nyu", "NYU-Depth-v2 raw (1 frame)")]):
-        calib["real"].add(s[f"{prefix}_eval_network"])
+    sources = [("TUM fr1/rpy validation (frames 196-231)", ["fr1"]),
+               ("7-Scenes redkitchen validation (frames 25-49)", ["s7"]),
+               ("Open3D samples: TUM + NYU raw (2 frames)", ["tum", "nyu"])]
+    singles = [("tum", "Open3D TUM (1 frame)"), ("nyu", "Open3D NYU-Depth-v2 raw (1 frame)")]
+    targets = []
+    for name, prefixes in ([] if args.no_real else sources):
+        pools = {m: Pool() for m in METHODS}
+        for prefix in prefixes:
+            calib["real"].add(s[f"{prefix}_eval_network"])
+            for m in METHODS:
+                pools[m].add(s[f"{prefix}_eval_{m}"])
+        for m in METHODS:
+            rows.append((m, name, pools[m]))
+        net, near = pools["network"].get(""), pools["nearest"].get("")
+        gain = 1.0 - net[0] / near[0]
+        ok = gain >= 0.10 and net[1] <= near[1] and net[2] >= near[2]
+        targets.append(f"{name}: RMSE {net[0]:.3f} vs nearest {near[0]:.3f} ({-100 * gain:+.1f} %), REL "
+                       f"{net[1]:.3f} vs {near[1]:.3f}, delta1 {net[2]:.1f} vs {near[2]:.1f} -> "
+                       f"{'met' if ok else 'NOT met'}")
+    for prefix, name in ([] if args.no_real else singles):
         for m in METHODS:
             p = Pool()
             p.add(s[f"{prefix}_eval_{m}"])
@@ -156,6 +176,10 @@ def main():
     for m, name, p in rows:
         print(f"| complete.{m} | {name} | {fmt(p.get(''))} | {fmt(p.get('near.'))} | {fmt(p.get('unobserved.'))} |")
         result.append({"method": m, "data": name, **{(k or "all."): p.get(k) for k in SETS}})
+    if targets:
+        print("\ntarget (network RMSE >= 10 % below nearest, REL and delta1 not worse), per real source:")
+        for t in targets:
+            print("  " + t)
     # Calibration of the network's Laplace scale b: for a calibrated Laplace, mean |e| = mean b per bin.
     calibration = {}
     for name, c in calib.items():
@@ -167,7 +191,7 @@ def main():
         for k, n, e, b in bins:
             print(f"| {k} | {n} | {e:.3f} | {b:.3f} |")
     with open(os.path.join(args.out, "summary.json"), "w") as f:
-        json.dump({"rows": result, "calibration": calibration}, f, indent=1)
+        json.dump({"rows": result, "calibration": calibration, "real_targets": targets}, f, indent=1)
 
 
 if __name__ == "__main__":

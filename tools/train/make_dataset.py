@@ -10,8 +10,12 @@ Seeds (documented in docs/depth-completion.md; evaluation must never use trainin
          family (monitoring during training only)
   test:  901..903 on each layout, test seeds 3000.. of generated worlds (held out; only the
          evaluation pipelines use them)
+Real frames (--real): the train and calibration segments of TUM fr1/rpy in configs/real_splits.yaml
+  (pipelines/make_real_training_set.yaml) -> <out>/train/real_tum_train.npz and
+  <out>/calibration/real_tum_calibration.npz; validation segments are never read here.
 
   /usr/bin/python3 tools/train/make_dataset.py --out out/train_data [--seeds 32 --views 32]
+  /usr/bin/python3 tools/train/make_dataset.py --out out/train_real --real
 """
 import argparse
 import os
@@ -29,6 +33,9 @@ REPO = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 LAYOUTS = ["four_rooms", "industrial_hall", "office_corridor"]
 STREAMS = ["truth", "gradient", "uniform", "raw", "raw_cut",
            "gradient_nearest", "uniform_nearest", "raw_nearest", "raw_cut_nearest"]
+# A real frame has no raw-sensor model (its raw depth is the target): gradient and uniform inputs.
+REAL_STREAMS = ["truth", "gradient", "uniform", "gradient_nearest", "uniform_nearest"]
+REAL_SOURCES = {"tum_fr1_rpy_subset": "tum"}  # sources trained on (configs/real_splits.yaml)
 VAL_SEEDS = [801, 802]
 TEST_SEEDS = [901, 902, 903]
 FAMILIES = ["apartment", "office", "house", "hall"]
@@ -52,16 +59,30 @@ def to_mm(depth):
     return mm.astype(np.uint16)
 
 
+def real_segments(split):
+    """{source folder: (first, last)} of one use in configs/real_splits.yaml (index segments)."""
+    import yaml  # Debian's python3-yaml; only the real-data path needs it
+    with open(os.path.join(REPO, "configs", "real_splits.yaml")) as f:
+        doc = yaml.safe_load(f)
+    return {src: tuple(uses[split]) for src, uses in doc.items()
+            if src in REAL_SOURCES and split in uses}
+
+
 def run_world(binary, layout, seed, views, out_npz, tmp, threads):
-    """One world: a built-in layout name, or "gen:<family>" for a generated world of that seed."""
+    """One world: a built-in layout name, "gen:<family>" for a generated world of that seed, or
+    "real:<folder>" for the real frames seed..views (first, last index) of that folder."""
     if os.path.exists(tmp):
         shutil.rmtree(tmp)
-    cmd = [binary, "run", os.path.join(REPO, "pipelines", "make_training_set.yaml"),
-           f"vars.world_seed={seed}", f"vars.views={views}",
-           "--output-dir", tmp, "--threads", str(threads), "--quiet", "--log-level", "warn"]
+    common = ["--output-dir", tmp, "--threads", str(threads), "--quiet", "--log-level", "warn"]
+    if layout.startswith("real:"):
+        cmd = [binary, "run", os.path.join(REPO, "pipelines", "make_real_training_set.yaml"),
+               f"vars.folder={layout[5:]}", f"vars.start={seed}", f"vars.frames={views - seed + 1}"] + common
+    else:
+        cmd = [binary, "run", os.path.join(REPO, "pipelines", "make_training_set.yaml"),
+               f"vars.world_seed={seed}", f"vars.views={views}"] + common
     if layout.startswith("gen:"):
         cmd.append(f"+views.params.generator={layout[4:]}")
-    else:
+    elif not layout.startswith("real:"):
         cmd.append(f"vars.layout={layout}")
     for attempt in range(3):  # a plugin being relinked by a concurrent build fails to load: retry
         if subprocess.run(cmd).returncode == 0:
@@ -72,7 +93,7 @@ def run_world(binary, layout, seed, views, out_npz, tmp, threads):
     arrays = {}
     _, rgb = read_images(os.path.join(tmp, "rgb.aprec"))
     arrays["rgb"] = np.stack([im for _, im in rgb])  # B, G, R uint8
-    for s in STREAMS:
+    for s in (REAL_STREAMS if layout.startswith("real:") else STREAMS):
         _, ims = read_images(os.path.join(tmp, s + ".aprec"))
         if len(ims) != len(rgb):
             raise RuntimeError(f"{tmp}/{s}.aprec has {len(ims)} frames, rgb has {len(rgb)}")
@@ -95,9 +116,21 @@ def main():
     ap.add_argument("--generated-views", type=int, default=8, help="views per generated world")
     ap.add_argument("--generated-val", type=int, default=2, help="validation seeds per family")
     ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--real", action="store_true",
+                    help="only the real frames: train + calibration segments of configs/real_splits.yaml")
+    ap.add_argument("--real-max-frames", type=int, default=0,
+                    help="at most this many frames from the start of each real segment (tests); 0 = all")
     args = ap.parse_args()
     t0 = time.time()
-    jobs = [("train", l, s, args.views) for s in range(1, args.seeds + 1) for l in args.layouts]
+    if args.real:
+        cap = (lambda a, b: min(b, a + args.real_max_frames - 1)) if args.real_max_frames else (lambda a, b: b)
+        jobs = [(split, "real:" + src, a, cap(a, b)) for split in ("train", "calibration")
+                for src, (a, b) in real_segments(split).items()]
+        args.seeds = args.generated = 0
+        args.no_val = True
+    else:
+        jobs = []
+    jobs += [("train", l, s, args.views) for s in range(1, args.seeds + 1) for l in args.layouts]
     train_first, train_last = split_range("train")
     if args.generated > train_last - train_first + 1:
         raise SystemExit(f"--generated {args.generated}: the train split has only "
@@ -115,7 +148,9 @@ def main():
     for split, layout, seed, views in jobs:
         folder = os.path.join(args.out, split)
         os.makedirs(folder, exist_ok=True)
-        npz = os.path.join(folder, f"{layout.replace(':', '_')}_{seed:04d}.npz")
+        name = (f"real_{REAL_SOURCES[layout[5:]]}_{split}" if layout.startswith("real:")
+                else f"{layout.replace(':', '_')}_{seed:04d}")
+        npz = os.path.join(folder, name + ".npz")
         if os.path.exists(npz):
             continue
         run_world(args.binary, layout, seed, views, npz, os.path.join(args.out, "_tmp"), args.threads)

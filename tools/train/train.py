@@ -30,6 +30,14 @@ Z_MAX = 10.0  # m, scale of the depth channels (card z_max)
 MEAN = np.array([0.485, 0.456, 0.406], np.float32)  # R, G, B (ImageNet)
 STD = np.array([0.229, 0.224, 0.225], np.float32)
 INPUTS = {"gradient": 0.5, "uniform": 0.15, "raw": 0.2, "raw_cut": 0.15}
+# Real frames (make_dataset.py --real) have no raw-sensor model: the paper's gradient input, and
+# uniform samples for robustness.
+REAL_INPUTS = {"gradient": 0.7, "uniform": 0.3}
+# Colour robustness (issue 16): with COLOUR_SHIFT_PX the colour crop is taken up to that many pixels
+# away from the depth crop (colour not registered to depth, as on 7-Scenes and raw NYU); colour
+# dropout sets the normalised colour channels to 0 = the card's channel mean, which is what
+# complete.network feeds in its colour-free mode (card input.colour_free).
+COLOUR_SHIFT_PX = 8
 TRUTH_MAX = 30.0  # m: farther truth is not trained on
 # Per-pixel loss weight min(1, NEAR_WEIGHT_RANGE / z): full weight up to 3 m, then the error counts
 # relative to depth. With plain metres the few far pixels of the 30 m hall dominated the loss and
@@ -38,11 +46,11 @@ TRUTH_MAX = 30.0  # m: farther truth is not trained on
 NEAR_WEIGHT_RANGE = 3.0
 
 
-def load_split(folder):
+def load_split(folder, inputs=INPUTS):
     files = sorted(glob.glob(os.path.join(folder, "*.npz")))
     if not files:
         raise SystemExit(f"no .npz files in {folder} (run tools/train/make_dataset.py)")
-    keys = ["rgb", "truth"] + [k for s in INPUTS for k in (s, s + "_nearest")]
+    keys = ["rgb", "truth"] + [k for s in inputs for k in (s, s + "_nearest")]
     # Shapes and dtypes from the arrays' .npy headers: nothing is decompressed twice.
     counts, shapes, dtypes = [], {}, {}
     for f in files:
@@ -65,10 +73,13 @@ def load_split(folder):
     return out, files
 
 
-def make_input(bgr, sparse_m, prior_m):
-    """Network tensor (N, 6, H, W) from BGR uint8 (N, H, W, 3) and metres (N, H, W)."""
+def make_input(bgr, sparse_m, prior_m, colour_kept=None):
+    """Network tensor (N, 6, H, W) from BGR uint8 (N, H, W, 3) and metres (N, H, W); samples
+    whose colour_kept is False get normalised colour 0 (colour dropout / colour-free mode)."""
     rgb = bgr[..., ::-1].astype(np.float32) / 255.0
     rgb = (rgb - MEAN) / STD
+    if colour_kept is not None:
+        rgb = rgb * np.asarray(colour_kept, np.float32)[:, None, None, None]
     mask = (sparse_m > 0).astype(np.float32)
     x = np.concatenate([rgb.transpose(0, 3, 1, 2), (sparse_m / Z_MAX)[:, None], mask[:, None],
                         (prior_m / Z_MAX)[:, None]], 1)
@@ -121,24 +132,37 @@ def photometric(bgr, rng):
     return np.clip(x, 0, 255)
 
 
-def sample_batch(data, rng, batch, crop_h, crop_w):
-    n, H, W = data["truth"].shape
-    names = list(INPUTS)
-    probs = np.array([INPUTS[k] for k in names])
+def sample_batch(data, rng, batch, crop_h, crop_w, real=None, real_fraction=0.0,
+                 colour_dropout=0.0, colour_shift=0.0):
+    """A batch of random crops: each sample from the real frames with probability real_fraction
+    (else synthetic), its input stream drawn by INPUTS / REAL_INPUTS; with colour_shift its colour
+    crop is offset by up to COLOUR_SHIFT_PX, with colour_dropout its colour is dropped."""
     bgr = np.empty((batch, crop_h, crop_w, 3), np.float32)
     sp = np.empty((batch, crop_h, crop_w), np.float32)
     pr = np.empty_like(sp)
     gt = np.empty_like(sp)
+    kept = np.ones(batch, bool)
     for i in range(batch):
+        from_real = real is not None and rng.random() < real_fraction
+        d, inputs = (real, REAL_INPUTS) if from_real else (data, INPUTS)
+        names = list(inputs)
+        probs = np.array([inputs[k] for k in names])
+        n, H, W = d["truth"].shape
         f = rng.integers(n)
         src = names[rng.choice(len(names), p=probs)]
         y0, x0 = rng.integers(H - crop_h + 1), rng.integers(W - crop_w + 1)
         win = (f, slice(y0, y0 + crop_h), slice(x0, x0 + crop_w))
-        b, s, p, t = photometric(data["rgb"][win], rng), data[src][win], data[src + "_nearest"][win], data["truth"][win]
+        cy, cx = y0, x0
+        if colour_shift > 0 and rng.random() < colour_shift:  # misregistered colour
+            cy = int(np.clip(y0 + rng.integers(-COLOUR_SHIFT_PX, COLOUR_SHIFT_PX + 1), 0, H - crop_h))
+            cx = int(np.clip(x0 + rng.integers(-COLOUR_SHIFT_PX, COLOUR_SHIFT_PX + 1), 0, W - crop_w))
+        colour = d["rgb"][f, cy:cy + crop_h, cx:cx + crop_w]
+        b, s, p, t = photometric(colour, rng), d[src][win], d[src + "_nearest"][win], d["truth"][win]
         if rng.random() < 0.5:  # horizontal flip (the nearest fill commutes with it)
             b, s, p, t = b[:, ::-1], s[:, ::-1], p[:, ::-1], t[:, ::-1]
         bgr[i], sp[i], pr[i], gt[i] = b, s * 1e-3, p * 1e-3, t * 1e-3
-    return bgr, sp, pr, gt
+        kept[i] = not (colour_dropout > 0 and rng.random() < colour_dropout)
+    return bgr, sp, pr, gt, kept
 
 
 def forward(model, x, prior_m):
@@ -170,8 +194,9 @@ def train_mode(model, freeze_bn):
                 m.eval()
 
 
-def evaluate(model, data, max_frames=96, freeze_bn=False):
-    """Pixel-weighted RMSE / MAE (m) over valid truth <= TRUTH_MAX, full frames, gradient input."""
+def evaluate(model, data, max_frames=96, freeze_bn=False, colour=True):
+    """Pixel-weighted RMSE / MAE (m) over valid truth <= TRUTH_MAX, full frames, gradient input;
+    colour=False evaluates the colour-free mode (normalised colour 0)."""
     model.eval()
     se = ae = cnt = rel = 0.0
     se_prior = ae_prior = rel_prior = 0.0
@@ -183,7 +208,8 @@ def evaluate(model, data, max_frames=96, freeze_bn=False):
             sl = frames[i:i + 8]
             sp, pr = data["gradient"][sl] * 1e-3, data["gradient_nearest"][sl] * 1e-3
             gt = data["truth"][sl] * 1e-3
-            pred, _ = forward(model, make_input(data["rgb"][sl], sp, pr), pr.astype(np.float32))
+            x = make_input(data["rgb"][sl], sp, pr, None if colour else np.zeros(len(sl), bool))
+            pred, _ = forward(model, x, pr.astype(np.float32))
             pred = pred[:, 0].numpy()
             pred = np.where(sp > 0, sp, pred)  # keep_measured, as complete.network
             v = (gt > 0) & (gt <= TRUTH_MAX)
@@ -242,6 +268,13 @@ def main():
     ap.add_argument("--resume", action="store_true",
                     help="continue from --checkpoint: model, optimiser, step, elapsed time and rng; "
                          "--minutes / --steps are then the totals over all runs")
+    ap.add_argument("--real", default=None, metavar="DIR",
+                    help="real frames of make_dataset.py --real: DIR/train trained on, DIR/calibration monitored")
+    ap.add_argument("--real-fraction", type=float, default=0.35, help="share of the samples drawn from --real")
+    ap.add_argument("--colour-dropout", type=float, default=0.0,
+                    help="probability that a sample's colour is dropped (colour-free mode, card input.colour_free)")
+    ap.add_argument("--colour-shift", type=float, default=0.0,
+                    help=f"probability that a sample's colour is offset by up to {COLOUR_SHIFT_PX} px (misregistration)")
     args = ap.parse_args()
     torch.set_num_threads(args.threads)
     torch.manual_seed(args.seed)
@@ -251,6 +284,24 @@ def main():
     data, files = load_split(train_dir if os.path.isdir(train_dir) else args.data)
     val_dir = os.path.join(args.data, "val")
     val = load_split(val_dir)[0] if os.path.isdir(val_dir) and not args.smoke else None
+    real = real_monitor = None
+    if args.real:
+        real, real_files = load_split(os.path.join(args.real, "train"), REAL_INPUTS)
+        print(f"real: {len(real_files)} segments, {len(real['truth'])} frames", flush=True)
+        mon = os.path.join(args.real, "calibration")
+        real_monitor = load_split(mon, REAL_INPUTS)[0] if os.path.isdir(mon) and not args.smoke else None
+    mix = {"real": real, "real_fraction": args.real_fraction if real is not None else 0.0,
+           "colour_dropout": args.colour_dropout, "colour_shift": args.colour_shift}
+
+    def monitor():  # validation worlds (synthetic) and the real calibration segment, colour and colour-free
+        rec = {}
+        if val is not None:
+            rec["val"] = evaluate(model, val, freeze_bn=freeze_bn)
+        if real_monitor is not None:
+            rec["real_calibration"] = evaluate(model, real_monitor, freeze_bn=freeze_bn)
+            if args.colour_dropout > 0:
+                rec["real_calibration_colour_free"] = evaluate(model, real_monitor, freeze_bn=freeze_bn, colour=False)
+        return rec
     model = CompletionNet()
     freeze_bn = args.freeze_bn or args.init_onnx is not None
     if args.init_onnx:
@@ -258,16 +309,16 @@ def main():
         print(f"initialised {n} convolutions from {args.init_onnx}; BatchNorm statistics frozen", flush=True)
     train_mode(model, freeze_bn)
     print(f"{len(files)} worlds, {len(data['truth'])} frames; model {count_params(model)} parameters", flush=True)
-    if args.init_onnx and val is not None and not args.resume:
-        print("val at step 0 (the initial model)", json.dumps(evaluate(model, val, freeze_bn=True)), flush=True)
+    if args.init_onnx and not args.resume and not args.smoke:
+        print("monitor at step 0 (the initial model)", json.dumps(monitor()), flush=True)
     opt = torch.optim.Adam(model.parameters(), lr=args.lr, weight_decay=1e-4)
 
     if args.smoke:  # overfit one fixed batch (random batches are too noisy to compare over a few steps)
-        fixed = sample_batch(data, np.random.default_rng(1234), args.batch, *args.crop)
+        fixed = sample_batch(data, np.random.default_rng(1234), args.batch, *args.crop, **mix)
 
         def fixed_loss():  # batch-statistics BN, as in the training steps
             with torch.no_grad():
-                p, b = forward(model, make_input(*fixed[:3]), fixed[2])
+                p, b = forward(model, make_input(*fixed[:3], fixed[4]), fixed[2])
                 return loss_fn(p, b, fixed[3])[0].item()
 
         before = fixed_loss()
@@ -306,8 +357,8 @@ def main():
             lr_stage = want
             for g in opt.param_groups:
                 g["lr"] = args.lr * 0.3 ** lr_stage
-        bgr, sp, pr, gt = fixed if args.smoke else sample_batch(data, rng, args.batch, *args.crop)
-        x = make_input(bgr, sp, pr)
+        bgr, sp, pr, gt, kept = fixed if args.smoke else sample_batch(data, rng, args.batch, *args.crop, **mix)
+        x = make_input(bgr, sp, pr, kept)
         pred, b = forward(model, x, pr)
         loss, l1 = loss_fn(pred, b, gt, args.weighting)
         opt.zero_grad()
@@ -318,8 +369,8 @@ def main():
         if step % 100 == 0 or (args.smoke and step % 5 == 0):
             l, a = np.mean(losses[-100:], 0)
             rec = {"step": step, "s": round(time.time() - t0, 1), "loss": float(l), "l1": float(a)}
-            if val is not None and step % 500 == 0:
-                rec["val"] = evaluate(model, val, freeze_bn=freeze_bn)
+            if step % 500 == 0:
+                rec.update(monitor())
             log.append(rec)
             print(json.dumps(rec), flush=True)
         if args.checkpoint and not args.smoke and step % 500 == 0:
@@ -340,10 +391,15 @@ def main():
                "frames": int(len(data["truth"])), "worlds": len(files), "batch": args.batch,
                "crop": args.crop, "lr": args.lr, "threads": args.threads, "weighting": args.weighting,
                "parameters": count_params(model), "init_onnx": args.init_onnx, "freeze_bn": freeze_bn,
+               "real": args.real and {"frames": int(len(real["truth"])), "fraction": args.real_fraction},
+               "colour_dropout": args.colour_dropout, "colour_shift": args.colour_shift,
                "log": log}
     if val is not None:
         summary["val"] = evaluate(model, val, max_frames=len(val["truth"]), freeze_bn=freeze_bn)
         print("val", json.dumps(summary["val"]))
+    if real_monitor is not None:
+        summary["real_calibration"] = evaluate(model, real_monitor, max_frames=len(real_monitor["truth"]), freeze_bn=freeze_bn)
+        print("real calibration segment", json.dumps(summary["real_calibration"]))
     out = args.out or os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "models")
     os.makedirs(out, exist_ok=True)
     torch.save(model.state_dict(), os.path.join(out, "augplan_completion.pt")) if os.environ.get("KEEP_PT") else None
