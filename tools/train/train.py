@@ -44,6 +44,9 @@ TRUTH_MAX = 30.0  # m: farther truth is not trained on
 # the first model learned "beyond the 6 m cut is far" (it pushed a NYU room seen through a door
 # from 6-8 m to > 8 m). The weight does not move the NLL's optimum b for a pixel (still E|e|).
 NEAR_WEIGHT_RANGE = 3.0
+# Where tensors live: the CPU (always works), or a CUDA GPU when one is lent (--device). Set once in
+# main(); the data stays in numpy on the host, each batch is copied over.
+DEVICE = torch.device("cpu")
 
 
 def load_split(folder, inputs=INPUTS):
@@ -83,7 +86,7 @@ def make_input(bgr, sparse_m, prior_m, colour_kept=None):
     mask = (sparse_m > 0).astype(np.float32)
     x = np.concatenate([rgb.transpose(0, 3, 1, 2), (sparse_m / Z_MAX)[:, None], mask[:, None],
                         (prior_m / Z_MAX)[:, None]], 1)
-    return torch.from_numpy(np.ascontiguousarray(x, dtype=np.float32))
+    return torch.from_numpy(np.ascontiguousarray(x, dtype=np.float32)).to(DEVICE)
 
 
 def jitter(bgr, rng):
@@ -167,11 +170,11 @@ def sample_batch(data, rng, batch, crop_h, crop_w, real=None, real_fraction=0.0,
 
 def forward(model, x, prior_m):
     residual, b = model(x)
-    return torch.from_numpy(prior_m)[:, None] + residual * Z_MAX, b
+    return torch.from_numpy(np.ascontiguousarray(prior_m)).to(DEVICE)[:, None] + residual * Z_MAX, b
 
 
 def loss_fn(pred, b, gt_m, weighting="relative"):
-    gt = torch.from_numpy(gt_m)[:, None]
+    gt = torch.from_numpy(gt_m).to(DEVICE)[:, None]
     valid = (gt > 0) & (gt <= TRUTH_MAX)
     e = (pred - gt).abs()[valid]
     bb = b[valid]
@@ -210,7 +213,7 @@ def evaluate(model, data, max_frames=96, freeze_bn=False, colour=True):
             gt = data["truth"][sl] * 1e-3
             x = make_input(data["rgb"][sl], sp, pr, None if colour else np.zeros(len(sl), bool))
             pred, _ = forward(model, x, pr.astype(np.float32))
-            pred = pred[:, 0].numpy()
+            pred = pred[:, 0].cpu().numpy()
             pred = np.where(sp > 0, sp, pred)  # keep_measured, as complete.network
             v = (gt > 0) & (gt <= TRUTH_MAX)
             e, ep = (pred - gt)[v], (pr - gt)[v]
@@ -229,6 +232,7 @@ def evaluate(model, data, max_frames=96, freeze_bn=False, colour=True):
 
 
 def export_onnx(model, path, width=320, height=240):
+    model = model.to("cpu")  # the exported graph is the CPU one whatever trained it
     model.eval()
 
     class Wrapped(torch.nn.Module):
@@ -275,7 +279,14 @@ def main():
                     help="probability that a sample's colour is dropped (colour-free mode, card input.colour_free)")
     ap.add_argument("--colour-shift", type=float, default=0.0,
                     help=f"probability that a sample's colour is offset by up to {COLOUR_SHIFT_PX} px (misregistration)")
+    ap.add_argument("--device", choices=["cpu", "cuda", "auto"], default="cpu",
+                    help="where to train: cpu (default, what CI and the 2-core machine use), cuda, or auto "
+                         "(cuda when torch sees a GPU); checkpoints move between devices")
     args = ap.parse_args()
+    global DEVICE
+    if args.device == "cuda" and not torch.cuda.is_available():
+        raise SystemExit("--device cuda: torch sees no CUDA GPU (use --device cpu or auto)")
+    DEVICE = torch.device("cuda" if args.device == "cuda" or (args.device == "auto" and torch.cuda.is_available()) else "cpu")
     torch.set_num_threads(args.threads)
     torch.manual_seed(args.seed)
     rng = np.random.default_rng(args.seed)
@@ -307,6 +318,7 @@ def main():
     if args.init_onnx:
         n = onnx_weights.load_into(model, args.init_onnx)
         print(f"initialised {n} convolutions from {args.init_onnx}; BatchNorm statistics frozen", flush=True)
+    model.to(DEVICE)
     train_mode(model, freeze_bn)
     print(f"{len(files)} worlds, {len(data['truth'])} frames; model {count_params(model)} parameters", flush=True)
     if args.init_onnx and not args.resume and not args.smoke:
@@ -329,13 +341,13 @@ def main():
     if args.resume:
         if not args.checkpoint or not os.path.isfile(args.checkpoint):
             raise SystemExit(f"--resume: no checkpoint file '{args.checkpoint}'")
-        ck = torch.load(args.checkpoint)
+        ck = torch.load(args.checkpoint, map_location=DEVICE)
         model.load_state_dict(ck["model"])
         opt.load_state_dict(ck["optimizer"])
         step, log, lr_stage = ck["step"], ck["log"], ck["lr_stage"]
         t0 -= ck["elapsed"]  # the budget counts the earlier runs' time
         rng.bit_generator.state = ck["rng"]
-        torch.set_rng_state(ck["torch_rng"])
+        torch.set_rng_state(ck["torch_rng"].cpu())
         print(f"resumed {args.checkpoint} at step {step} ({ck['elapsed'] / 60:.1f} min)", flush=True)
 
     def save_checkpoint():
@@ -387,7 +399,7 @@ def main():
             return 1
         print("PASS: the training loss decreased")
         return 0
-    summary = {"steps": step, "seconds": round(elapsed, 1), "samples": step * args.batch,
+    summary = {"device": str(DEVICE), "steps": step, "seconds": round(elapsed, 1), "samples": step * args.batch,
                "frames": int(len(data["truth"])), "worlds": len(files), "batch": args.batch,
                "crop": args.crop, "lr": args.lr, "threads": args.threads, "weighting": args.weighting,
                "parameters": count_params(model), "init_onnx": args.init_onnx, "freeze_bn": freeze_bn,
