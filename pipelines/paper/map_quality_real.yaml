@@ -18,9 +18,11 @@
 # (slice_*.png, horizontal ESDF slices) are taken at vars.slice_z = 1.0 m: above the desks,
 # through monitors, partitions and walls, below the camera.
 description: Table III on real data — TUM fr1/rpy from a real-data sensor variant vs the full Kinect depth
-# voxel: 5 cm. The scene is an office desk seen from 1-4 m; at 2 m a 320x240 pixel spans 8 mm,
-# so a 5 cm voxel gets ~6x6 rays per frame and the Kinect's axial noise (~1 cm at 2 m, ~3 cm at
-# 4 m) stays below a voxel; 10 cm (the simulated study's) would merge desk, monitors and chairs.
+# voxel: 5 cm. The scene is an office (desks, monitors, walls) seen from 1-4 m; at 2 m a 320x240
+# pixel spans 8 mm, so a 5 cm voxel gets ~6x6 rays per frame, and the Kinect's axial noise (~6 mm
+# at 2 m, ~2.6 cm at 4 m) stays below a voxel; 10 cm (the simulated study's) would blur the
+# desk-top objects and monitor edges. The reference's bounds at 5 cm: ~5.5 x 6.3 x 3.4 m of mesh
+# (floor to ceiling), 1.47 M block-aligned voxels, 18 % of them observed (the rest count in no rate).
 # frames: max_frames of the dataset (0 = all) for tiny configurations.
 vars: {sensor: sparse, map: tsdf, voxel: 0.05, frames: 0, slice_z: 1.0, data: ../../../shared/data}
 include:
