@@ -10,9 +10,10 @@
 #     --out out/map_quality_real --jobs 2
 #   augplan collect out/map_quality_real --layout map_quality
 # (docs/results.md, "Table III on real data (TUM fr1/rpy)").
-# Frames: all of them. Frames 190-231 of this subset validate the completion network and 0-149
-# train it (configs/real_splits.yaml); the map study is no network-tuning number, so it uses the
-# whole sequence, training frames included: it is not a held-out measure of the network.
+# Frames: all of them (231; frame 147, without a mocap pose, dropped). configs/real_splits.yaml
+# gives frames 0-139 of this subset to the network's training, 150-189 to its calibration and
+# 196-231 to its validation; the map study is no network-tuning number, so it uses the whole
+# sequence, training frames included: it is not a held-out measure of the network.
 # World = the mocap frame of groundtruth.txt. Its z is about up: the reference mesh has the floor
 # at z ~ 0, desk tops at 0.7-0.8 m, the ceiling at ~3 m, the camera at 1.4-1.6 m. The slices
 # (slice_*.png, horizontal ESDF slices) are taken at vars.slice_z = 1.0 m: above the desks,
