@@ -27,7 +27,7 @@ struct Row {
 
 }  // namespace
 
-TEST_CASE("ece: |e| = b everywhere is calibrated in the bins: ece 0, ratio 1; its intervals are not", "[eval_depth][ece]") {
+TEST_CASE("ece: |e| = b everywhere is calibrated in the bins: ece 0, ratio 1, but its intervals are not", "[eval_depth][ece]") {
   // b = 0.25 and 0.5 m (two bins); 1 + b is exact in float, so |e| = b exactly.
   std::vector<double> b;
   for (int i = 0; i < 100; ++i) b.push_back(i % 2 ? 0.25 : 0.5);
@@ -47,7 +47,7 @@ TEST_CASE("ece: |e| = b everywhere is calibrated in the bins: ece 0, ratio 1; it
   CHECK(*m.value("calib.interval_ece") == Approx(expect));
 }
 
-TEST_CASE("ece: errors at the Laplace quantiles give interval_ece 0; zero errors give the mean of 1 - p", "[eval_depth][ece]") {
+TEST_CASE("ece: errors at the Laplace quantiles give interval_ece 0, zero errors give the mean of 1 - p", "[eval_depth][ece]") {
   // |e| = b ln(1/(1-q)) at q = 0.05, 0.15, ..., 0.95: a fraction p of them within every p interval.
   std::vector<double> e, b;
   for (int k = 0; k < 10; ++k) {
@@ -68,7 +68,7 @@ TEST_CASE("ece: errors at the Laplace quantiles give interval_ece 0; zero errors
   CHECK(g.calib.ratio_max() == 0.0);
 }
 
-TEST_CASE("ece: ratio_max skips bins under 1 % of the pixels; ece weights bins by their count", "[eval_depth][ece]") {
+TEST_CASE("ece: ratio_max skips bins under 1 % of the pixels, ece weights bins by their count", "[eval_depth][ece]") {
   // 990 calibrated pixels at b = 0.0625, 10 at b = 1 with |e| = 3 b (exactly 1 %): ratio 3.
   auto frame = [](int bad) {
     std::vector<double> e, b;
