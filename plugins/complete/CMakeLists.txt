@@ -5,6 +5,7 @@ add_library(augplan_complete_lib STATIC
   src/nearest_fill.cpp
   src/ip_basic.cpp
   src/model_card.cpp
+  src/scale_calibration.cpp
   src/network_completer.cpp
   src/complete_stages.cpp)
 target_include_directories(augplan_complete_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

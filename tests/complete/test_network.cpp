@@ -206,7 +206,8 @@ TEST_CASE("network: bad model files and card mismatches give the documented erro
         c + "output.depth.mode: 'residual' needs a prior_nearest input channel (the residual is added to it)");
   CHECK(card_error("format: other/2\n") == c + "format: unsupported format 'other/2' (expected 'augplan.depth_completion/1')");
   CHECK(card_error(card_text(32, 32, "  depth: {}\n", "  colour: bgr\n")) ==
-        c + "input.colour: unknown key (expected one of name, width, height, multiple_of, on_size_mismatch, channels)");
+        c + "input.colour: unknown key (expected one of name, width, height, multiple_of, on_size_mismatch, colour_free, "
+            "channels)");
 }
 
 TEST_CASE("network: the stage's check hook reports model errors as ParamError on 'model'", "[complete][network]") {
@@ -217,6 +218,7 @@ TEST_CASE("network: the stage's check hook reports model errors as ParamError on
   std::map<std::string, ParamValue, std::less<>> v{{"model", corrupt.string()}, {"on_size_mismatch", std::string("card")},
                                                    {"keep_measured", true}, {"report_ms", true}};
   PortTypes types;
+  types.inputs = {{"rgb", "RgbImage"}, {"depth", "DepthImage"}};  // as wired in a pipeline
   try {
     spec.check(Params(v), types);
     FAIL("expected a ParamError");

@@ -81,12 +81,16 @@ const ParamSet<IpBasicStageParams>& ip_basic_stage_params() {
 
 /// What complete.network does with frames not at the model's input size.
 enum class SizeMismatch { Card, Resize, Reject };
+/// Whether complete.network feeds the colour image (docs/depth-completion.md, "Colour-free input").
+enum class ColourMode { Auto, Use, Ignore };
 
 struct NetworkParams {
   std::string model;
   std::optional<std::string> card;  // default: the model path with extension .yaml
   SizeMismatch on_size_mismatch = SizeMismatch::Card;
   bool keep_measured = true;
+  ColourMode colour = ColourMode::Auto;
+  bool calibrated = true;  // calibration: card (else none)
   ReportParams report;
 };
 
@@ -99,6 +103,12 @@ const ParamSet<NetworkParams>& network_params() {
                    {{"card", SizeMismatch::Card}, {"resize", SizeMismatch::Resize}, {"reject", SizeMismatch::Reject}})
       .describe("frames not at the model size: as the card says, resize (and resize the output back), or reject")
       .bind("keep_measured", &P::keep_measured).describe("output = measured depth where the sparse input is valid")
+      .bind_choice("colour", &P::colour, {{"auto", ColourMode::Auto}, {"use", ColourMode::Use}, {"ignore", ColourMode::Ignore}})
+      .describe("auto: use the colour when it is registered to the depth (same frame_id), else feed the colour "
+                "channels at their mean if the card is colour_free; use: always; ignore: never (needs a "
+                "colour_free card; rgb may then be left unconnected)")
+      .bind_choice("calibration", &P::calibrated, {{"card", true}, {"none", false}})
+      .describe("card: apply the card's calibration block to b (when it has one); none: the raw b (for fitting it)")
       .include(&P::report, report_params());
   return set;
 }
@@ -106,7 +116,8 @@ const ParamSet<NetworkParams>& network_params() {
 // Shared output step: metrics with fill statistics (and the time when asked); `non_finite`
 // (network only): the fraction of the model's depth output that was NaN/inf.
 void emit_result(Io& io, const DepthImage& sparse, Image<float> dense, std::optional<Image<float>> scale,
-                 Clock::time_point t0, bool report_ms, std::optional<double> non_finite = std::nullopt) {
+                 Clock::time_point t0, bool report_ms, std::optional<double> non_finite = std::nullopt,
+                 std::optional<bool> colour_used = std::nullopt) {
   const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   std::size_t measured = 0, filled = 0;
   const float* s = sparse.depth.data();
@@ -128,6 +139,7 @@ void emit_result(Io& io, const DepthImage& sparse, Image<float> dense, std::opti
   if (report_ms) m->set("ms", ms);
   m->set("measured_fraction", measured / n).set("filled_fraction", filled / n).set("empty_input", measured == 0 ? 1.0 : 0.0);
   if (non_finite) m->set("non_finite_fraction", *non_finite);
+  if (colour_used) m->set("colour_used", *colour_used ? 1.0 : 0.0);
   kDense.emit(io, std::move(out));
   kMetrics.emit(io, std::move(m));
 }
@@ -189,30 +201,74 @@ std::shared_ptr<NetworkCompleter> load_network(const Params& p, const NetworkPar
   }
 }
 
+// The colour modes a card and a wiring allow; ParamError on `colour` otherwise. A card without
+// colour channels takes any mode (it never reads the colour).
+void check_colour(const NetworkParams& o, const ModelCard& card, bool rgb_connected) {
+  if (!card.has_colour_channels() || card.colour_free) {
+    if (o.colour == ColourMode::Use && !rgb_connected && card.has_colour_channels())
+      throw ParamError("colour", "'use' needs the rgb input connected");
+    return;
+  }
+  const std::string why = "the card '" + card.card_path.string() +
+                          "' does not say input.colour_free: true (its model was not trained with colour dropout)";
+  if (o.colour == ColourMode::Ignore) throw ParamError("colour", "'ignore' feeds the colour channels at their mean, but " + why);
+  if (!rgb_connected)
+    throw ParamError("colour", "the rgb input is not connected, and the colour cannot be left out: " + why);
+}
+
 class Network final : public Stage {
  public:
   explicit Network(StageContext& ctx)
-      : ctx_(ctx), params_(network_params().read(ctx.params())), net_(load_network(ctx.params(), params_)) {}
+      : ctx_(ctx), params_(network_params().read(ctx.params())), net_(load_network(ctx.params(), params_)),
+        rgb_connected_(ctx.port_types().inputs.count(kRgb.name()) > 0) {
+    check_colour(params_, net_->card(), rgb_connected_);
+  }
   void process(Io& io) override {
     auto rgb = kRgb(io);
     auto sparse = kSparse(io);
-    if (!rgb || !sparse) return;
+    if (!sparse || !kSparse.fresh(io)) return;
+    const std::optional<bool> use = use_colour(rgb.get(), *sparse);
+    if (!use) return;  // the colour is needed and has not come
     const auto t0 = Clock::now();
-    NetworkOutput r = net_->run(rgb->image, sparse->depth, params_.keep_measured);
+    RunOptions opt;
+    opt.keep_measured = params_.keep_measured;
+    opt.use_colour = *use;
+    opt.calibrate = params_.calibrated;
+    NetworkOutput r = net_->run(rgb ? &rgb->image : nullptr, sparse->depth, opt);
     const double non_finite = r.model_pixels ? static_cast<double>(r.non_finite) / r.model_pixels : 0.0;
     if (r.non_finite > 0 && !warned_) {  // once; the metrics carry it per frame
       ctx_.log().warn("model '{}' output NaN/inf depth at {} of {} pixels; those pixels are left invalid (0)",
                       net_->card().model_path.string(), r.non_finite, r.model_pixels);
       warned_ = true;
     }
-    emit_result(io, *sparse, std::move(r.depth), std::move(r.scale), t0, params_.report.report_ms, non_finite);
+    emit_result(io, *sparse, std::move(r.depth), std::move(r.scale), t0, params_.report.report_ms, non_finite, *use);
   }
 
  private:
+  // Whether this frame's colour is fed; nullopt: it is needed but absent (skip the frame).
+  // Registered colour shares the depth's frame_id (the ROS convention for registered depth).
+  std::optional<bool> use_colour(const RgbImage* rgb, const DepthImage& depth) {
+    const ModelCard& card = net_->card();
+    if (!card.has_colour_channels() || params_.colour == ColourMode::Ignore) return false;
+    if (params_.colour == ColourMode::Use) return rgb ? std::optional<bool>(true) : std::nullopt;
+    if (!rgb) return card.colour_free ? std::optional<bool>(false) : std::nullopt;
+    if (rgb->frame_id == depth.frame_id) return true;
+    if (card.colour_free) return false;
+    if (!warned_colour_) {
+      ctx_.log().warn("the colour image (frame '{}') is not registered to the depth (frame '{}'), but the card '{}' "
+                      "is not colour_free, so the colour is used anyway (colour: auto); the metrics say colour_used",
+                      rgb->frame_id, depth.frame_id, card.card_path.string());
+      warned_colour_ = true;
+    }
+    return true;
+  }
+
   StageContext& ctx_;
   const NetworkParams params_;
   std::shared_ptr<NetworkCompleter> net_;
+  bool rgb_connected_;
   bool warned_ = false;
+  bool warned_colour_ = false;
 };
 
 constexpr const char* kUnusedRgb = "colour image (unused; accepted so completers are interchangeable)";
@@ -252,14 +308,24 @@ StageSpec network_spec() {
       "complete.network",
       "Runs a depth-completion ONNX model through OpenCV DNN. The model's card (<model>.yaml, "
       "format in docs/depth-completion.md) says how to build the input channels and read the "
-      "outputs (depth, optional Laplace scale b -> confidence 'laplace_scale'). The model is "
+      "outputs (depth, optional Laplace scale b -> confidence 'laplace_scale'). With the card's "
+      "calibration block, b_out = b * scale(b) (piecewise-linear in log b; calibration: none gives "
+      "the raw b). colour: auto uses the colour when its frame_id is the depth's (registered), and "
+      "otherwise feeds the colour channels at their card mean when the card is colour_free (else "
+      "uses it, with one warning); ignore never reads it (colour_free cards only). The model is "
       "loaded and dry-run at validation time, so bad files fail before the first frame.");
-  s.inputs = {kRgb.declare("colour image (BGR)"), kSparse.declare(kSparseDoc)};
+  s.inputs = {kRgb.optional("colour image (BGR); frame_id = the depth's when registered; may be left out "
+                            "with colour: ignore or auto and a colour_free card"),
+              kSparse.declare(kSparseDoc)};
   s.outputs = {kDense.declare("dense z-depth (m; 0 where the model output NaN/inf), confidence = Laplace "
                               "scale b (m) when the model has one"),
-               kMetrics.declare(std::string(kMetricsDoc) + ", non_finite_fraction (of the model's depth output)")};
+               kMetrics.declare(std::string(kMetricsDoc) +
+                                ", non_finite_fraction (of the model's depth output), colour_used (0/1)")};
   add_params(s, network_params());
-  s.checked_by([](const Params& p, PortTypes&) { load_network(p, network_params().read(p)); });
+  s.checked_by([](const Params& p, PortTypes& types) {
+    const NetworkParams o = network_params().read(p);
+    check_colour(o, load_network(p, o)->card(), types.inputs.count(kRgb.name()) > 0);
+  });
   return s;
 }
 

@@ -29,6 +29,13 @@ const char* to_string(ChannelSource s) {
   return "?";
 }
 
+bool ModelCard::has_colour_channels() const {
+  return std::any_of(channels.begin(), channels.end(), [](const ChannelSpec& s) {
+    return s.source == ChannelSource::Red || s.source == ChannelSource::Green || s.source == ChannelSource::Blue ||
+           s.source == ChannelSource::Grey;
+  });
+}
+
 fs::path default_card_path(const fs::path& model) {
   fs::path c = model;
   c.replace_extension(".yaml");
@@ -94,6 +101,31 @@ struct Reader {
       fail(where, "expected an integer, got " + yaml::describe(*n));
     return static_cast<int>(*v);
   }
+  bool boolean(const ConfigNode& parent, const char* key, const std::string& where, bool def) const {
+    const ConfigNode* n = parent.find(key);
+    if (!n) return def;
+    const std::optional<bool> v = n->is_scalar() ? yaml::bool_value(*n) : std::nullopt;
+    if (!v) fail(where, "expected true or false, got " + yaml::describe(*n));
+    return *v;
+  }
+  // A non-empty list of finite numbers, each > 0.
+  std::vector<double> positive_list(const ConfigNode& parent, const char* key, const std::string& where,
+                                    const char* unit) const {
+    const ConfigNode* n = parent.find(key);
+    if (!n) fail(where, "missing (expected a non-empty list of numbers)");
+    if (!n->is_sequence() || n->items().empty())
+      fail(where, "expected a non-empty list of numbers, got " + yaml::describe(*n));
+    std::vector<double> out;
+    for (std::size_t i = 0; i < n->items().size(); ++i) {
+      const std::string w = where + "[" + std::to_string(i) + "]";
+      const std::optional<double> v = yaml::number_value(n->items()[i]);
+      if (!v) fail(w, "expected a number, got " + yaml::describe(n->items()[i]));
+      if (!std::isfinite(*v)) fail(w, "expected a finite number");
+      if (!(*v > 0)) fail(w, std::string("must be > 0") + unit + ", got " + num(*v));
+      out.push_back(*v);
+    }
+    return out;
+  }
   std::string text(const ConfigNode& parent, const char* key, const std::string& where, std::optional<std::string> def) const {
     const ConfigNode* n = parent.find(key);
     if (!n) {
@@ -125,7 +157,7 @@ ModelCard load_model_card(const fs::path& card_path, const fs::path& model_overr
     rd.fail(d.key, what);
   }
   if (!root.is_map()) rd.fail("", "expected a mapping at the top level");
-  rd.only_keys(root, "", {"format", "description", "model", "z_max", "input", "output"});
+  rd.only_keys(root, "", {"format", "description", "model", "z_max", "input", "output", "calibration"});
   const std::string format = rd.text(root, "format", "format", std::nullopt);
   if (format != "augplan.depth_completion/1")
     rd.fail("format", "unsupported format '" + format + "' (expected 'augplan.depth_completion/1')");
@@ -143,7 +175,7 @@ ModelCard load_model_card(const fs::path& card_path, const fs::path& model_overr
   if (c.z_max > kMaxGain) rd.fail("z_max", "must be at most " + num(kMaxGain) + " m, got " + num(c.z_max));
 
   const ConfigNode& in = *rd.map(root, "input", "input", true);
-  rd.only_keys(in, "input", {"name", "width", "height", "multiple_of", "on_size_mismatch", "channels"});
+  rd.only_keys(in, "input", {"name", "width", "height", "multiple_of", "on_size_mismatch", "colour_free", "channels"});
   c.input_name = rd.text(in, "name", "input.name", std::string());
   c.multiple_of = rd.integer(in, "multiple_of", "input.multiple_of", 16);
   if (c.multiple_of < 1) rd.fail("input.multiple_of", "must be >= 1");
@@ -159,6 +191,7 @@ ModelCard load_model_card(const fs::path& card_path, const fs::path& model_overr
   if (mismatch != "resize" && mismatch != "reject")
     rd.fail("input.on_size_mismatch", "must be 'resize' or 'reject', got '" + mismatch + "'");
   c.resize_on_mismatch = mismatch == "resize";
+  c.colour_free = rd.boolean(in, "colour_free", "input.colour_free", false);
 
   const ConfigNode* ch = in.find("channels");
   if (!ch || !ch->is_sequence() || ch->items().empty())
@@ -221,6 +254,25 @@ ModelCard load_model_card(const fs::path& card_path, const fs::path& model_overr
   }
   if (c.has_laplace_scale && c.depth_output.empty() != c.scale_output.empty())
     rd.fail("output", "name both outputs or neither");
+
+  if (const ConfigNode* cal = root.find("calibration")) {
+    if (!cal->is_map()) rd.fail("calibration", "expected a mapping {fitted_on: ..., b: [...], scale: [...]}");
+    rd.only_keys(*cal, "calibration", {"fitted_on", "b", "scale"});
+    if (!c.has_laplace_scale) rd.fail("calibration", "the card has no output.laplace_scale to calibrate");
+    ScaleCalibration k;
+    k.fitted_on = rd.text(*cal, "fitted_on", "calibration.fitted_on", std::nullopt);
+    k.b = rd.positive_list(*cal, "b", "calibration.b", " (m)");
+    k.scale = rd.positive_list(*cal, "scale", "calibration.scale", "");
+    for (std::size_t i = 1; i < k.b.size(); ++i)
+      if (!(k.b[i] > k.b[i - 1]))
+        rd.fail("calibration.b[" + std::to_string(i) + "]",
+                "must be greater than b[" + std::to_string(i - 1) + "] = " + num(k.b[i - 1]) +
+                    " (strictly increasing), got " + num(k.b[i]));
+    if (k.scale.size() != k.b.size())
+      rd.fail("calibration.scale", "has " + std::to_string(k.scale.size()) + " entries, calibration.b has " +
+                                       std::to_string(k.b.size()) + "; expected one factor per centre");
+    c.calibration = std::move(k);
+  }
   return c;
 }
 

@@ -149,17 +149,33 @@ NetworkCompleter::NetworkCompleter(ModelCard card) : card_(std::move(card)), imp
 NetworkCompleter::~NetworkCompleter() = default;
 
 NetworkOutput NetworkCompleter::run(const Image<std::uint8_t>& bgr, const Image<float>& sparse, bool keep_measured) {
+  RunOptions opt;
+  opt.keep_measured = keep_measured;
+  return run(&bgr, sparse, opt);
+}
+
+NetworkOutput NetworkCompleter::run(const Image<std::uint8_t>* bgr_in, const Image<float>& sparse, const RunOptions& opt) {
   const int W = card_.width, H = card_.height;
-  if (bgr.channels() != 3) throw std::invalid_argument("complete.network: rgb must have 3 channels (BGR)");
-  const bool rgb_fits = bgr.width() == W && bgr.height() == H;
+  const bool keep_measured = opt.keep_measured;
+  // Without colour the image is never read, so neither its size nor its presence matters.
+  const bool needs_colour = opt.use_colour && card_.has_colour_channels();
+  const Image<std::uint8_t>* bgr = needs_colour ? bgr_in : nullptr;
+  if (needs_colour && !bgr) throw std::invalid_argument("complete.network: no colour image given (rgb)");
+  if (bgr && bgr->channels() != 3) throw std::invalid_argument("complete.network: rgb must have 3 channels (BGR)");
+  const bool rgb_fits = !bgr || (bgr->width() == W && bgr->height() == H);
   const bool depth_fits = sparse.width() == W && sparse.height() == H;
   if ((!rgb_fits || !depth_fits) && !card_.resize_on_mismatch)
-    throw std::invalid_argument("complete.network: input is rgb " + std::to_string(bgr.width()) + "x" +
-                                std::to_string(bgr.height()) + ", depth " + std::to_string(sparse.width()) + "x" +
+    throw std::invalid_argument("complete.network: input is " +
+                                (bgr ? "rgb " + std::to_string(bgr->width()) + "x" + std::to_string(bgr->height()) + ", "
+                                     : std::string()) +
+                                "depth " + std::to_string(sparse.width()) + "x" +
                                 std::to_string(sparse.height()) + "; the model takes " + std::to_string(W) + "x" +
                                 std::to_string(H) + " and resizing is off (on_size_mismatch: reject)");
-  cv::Mat colour = as_mat(bgr);
-  if (!rgb_fits) cv::resize(colour, colour, cv::Size(W, H), 0, 0, cv::INTER_AREA);
+  cv::Mat colour;
+  if (bgr) {
+    colour = as_mat(*bgr);
+    if (!rgb_fits) cv::resize(colour, colour, cv::Size(W, H), 0, 0, cv::INTER_AREA);
+  }
   Image<float> sp_small;
   const Image<float>* sp = &sparse;
   if (!depth_fits) {
@@ -181,6 +197,13 @@ NetworkOutput NetworkCompleter::run(const Image<std::uint8_t>& bgr, const Image<
     const ChannelSpec& ch = card_.channels[c];
     float* dst = blob + c * plane;
     const float a = static_cast<float>(ch.scale / ch.std), b = static_cast<float>(-ch.mean / ch.std);
+    const bool colour_channel = ch.source == ChannelSource::Red || ch.source == ChannelSource::Green ||
+                                ch.source == ChannelSource::Blue || ch.source == ChannelSource::Grey;
+    if (colour_channel && !bgr) {
+      // The channel's mean: exactly 0 after normalisation, what colour dropout fed in training.
+      std::fill(dst, dst + plane, 0.0f);
+      continue;
+    }
     switch (ch.source) {
       case ChannelSource::Red:
       case ChannelSource::Green:
@@ -254,6 +277,7 @@ NetworkOutput NetworkCompleter::run(const Image<std::uint8_t>& bgr, const Image<
     else cv::resize(s, sf, sf.size(), 0, 0, cv::INTER_LINEAR);
     const auto lo = static_cast<float>(card_.min_scale);
     for (float& v : r.scale->storage()) v = std::isfinite(v) ? std::max(v, lo) : lo;
+    if (opt.calibrate && card_.calibration) card_.calibration->apply(*r.scale);
   }
   const float* in = sparse.data();
   float* out = r.depth.data();

@@ -3,9 +3,12 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "augplan/complete/scale_calibration.hpp"
 
 namespace augplan::complete {
 
@@ -43,11 +46,17 @@ struct ModelCard {
   bool resize_on_mismatch = true;    // else frames of another size are rejected
   std::string input_name;            // empty: the model's only input
   std::vector<ChannelSpec> channels;
+  /// input.colour_free: trained with colour dropout, so the colour channels may be given at
+  /// their mean (normalised value 0) when the colour image is missing or not registered.
+  bool colour_free = false;
   DepthOutputMode depth_mode = DepthOutputMode::Absolute;
   std::string depth_output;          // output names; empty: the model's outputs in order
   bool has_laplace_scale = false;
   std::string scale_output;
   double min_scale = 1e-3;           // m, floor of the predicted Laplace scale
+  std::optional<ScaleCalibration> calibration;  // applied to b after the floor
+
+  bool has_colour_channels() const;
 
   int output_count() const { return has_laplace_scale ? 2 : 1; }
 };

@@ -23,6 +23,15 @@ struct NetworkOutput {
   std::size_t model_pixels = 0;      // pixels of the network's depth (model width x height)
 };
 
+/// How one frame is run.
+struct RunOptions {
+  bool keep_measured = true;  // valid sparse pixels are copied to the output
+  /// false: every colour channel is 0 after normalisation (raw = its card mean / scale), as in
+  /// the colour dropout of training; the colour image is then not read (may be null).
+  bool use_colour = true;
+  bool calibrate = true;      // apply the card's calibration (if any) to b
+};
+
 class NetworkCompleter {
  public:
   /// Loads the model and runs a dry forward pass on zeros, checking the outputs against the
@@ -40,7 +49,12 @@ class NetworkCompleter {
   /// has the size of `sparse`. keep_measured: valid sparse pixels are copied to the output.
   /// NaN/inf network depth becomes invalid (0) and is counted; throws ModelError when no
   /// pixel of the network's depth is finite, and for an OpenCV failure in the forward pass.
+  /// b is floored at the card's min, then calibrated (b * scale(b)) when the card has a
+  /// calibration block; this overload uses the colour and the calibration.
   NetworkOutput run(const Image<std::uint8_t>& bgr, const Image<float>& sparse, bool keep_measured);
+  /// The same with options; `bgr` may be null when !opt.use_colour (std::invalid_argument
+  /// otherwise).
+  NetworkOutput run(const Image<std::uint8_t>* bgr, const Image<float>& sparse, const RunOptions& opt);
 
  private:
   struct Impl;
