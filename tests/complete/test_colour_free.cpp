@@ -3,7 +3,10 @@
 // frame ids (registered colour = the depth's frame_id); models without input.colour_free are
 // refused for ignore and get unregistered colour in auto.
 #include <catch2/catch.hpp>
+#include <fcntl.h>
+#include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <unistd.h>
 
 #include "augplan/messages.hpp"
@@ -81,6 +84,43 @@ std::shared_ptr<RgbImage> rgb(std::uint8_t value, const std::string& frame = "ca
   return c;
 }
 
+// What the process writes to stderr (the stage loggers' sink) while it lives, until text().
+class StderrCapture {
+ public:
+  StderrCapture() : file_(tmp_dir() / "stderr.txt") {
+    std::fflush(stderr);
+    saved_ = ::dup(2);
+    const int fd = ::open(file_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ::dup2(fd, 2);
+    ::close(fd);
+  }
+  ~StderrCapture() { restore(); }
+  std::string text() {
+    restore();
+    std::ifstream in(file_);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }
+
+ private:
+  void restore() {
+    if (saved_ < 0) return;
+    std::fflush(stderr);
+    ::dup2(saved_, 2);
+    ::close(saved_);
+    saved_ = -1;
+  }
+  fs::path file_;
+  int saved_ = -1;
+};
+
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (auto p = text.find(what); p != std::string::npos; p = text.find(what, p + 1)) ++n;
+  return n;
+}
+
 struct Result {
   std::vector<float> depth;
   double colour_used;
@@ -141,8 +181,13 @@ TEST_CASE("colour: auto uses registered colour and ignores unregistered colour w
 }
 
 TEST_CASE("colour: a card without colour_free takes unregistered colour in auto and refuses ignore", "[complete][colour]") {
-  StageRunner runner(network(false, "auto"));  // warns once (stderr) about the unregistered colour
+  StageRunner runner(network(false, "auto"));
+  StderrCapture log;
   const Result a = run(runner, rgb(230, "colour_camera")), b = run(runner, rgb(20, "colour_camera"));
+  const std::string warnings = log.text();
+  // One warning for the run, naming the reason.
+  CHECK(count(warnings, "the colour image (frame 'colour_camera') is not registered to the depth (frame 'camera'), "
+                        "but the card '" + card(false).string() + "' is not colour_free") == 1);
   CHECK(a.colour_used == 1);
   CHECK(b.colour_used == 1);
   CHECK(a.depth != b.depth);
