@@ -58,7 +58,7 @@ validate() {  # validate PIPELINE OVERRIDES...
   "$augplan" validate "pipelines/paper/$1.yaml" "${@:2}" > "$t/validate.log" 2>&1 \
     || { cat "$t/validate.log"; fail "$1 does not validate with ${*:2}"; }
 }
-for p in online_planning map_quality hall_map; do
+for p in online_planning map_quality hall_map map_quality_real; do
   for m in tsdf octomap; do validate $p vars.map=$m; done
 done
 "$augplan" sweep pipelines/paper/online_planning.yaml -m vars.map=octomap vars.sensor=ground_truth,sparse vars.pair=2 \
