@@ -29,12 +29,19 @@ def reader_segments(pipeline):
     """{folder name: (start, last)} of every dataset stage with start/max_frames in a pipeline."""
     with open(os.path.join(root, "pipelines", pipeline)) as f:
         doc = yaml.safe_load(f)
+    defaults = doc.get("vars", {}) or {}
+
+    def value(v):  # a "${name}" parameter takes the pipeline's default for that variable
+        m = re.fullmatch(r"\$\{(\w+)\}", str(v))
+        return int(defaults[m.group(1)]) if m else int(v)
+
     out = {}
     for name, st in doc.get("stages", {}).items():
         p = st.get("params", {}) if isinstance(st, dict) else {}
         if str(st.get("type", "")).startswith("dataset.") and "start" in p:
-            folder = re.sub(r".*/", "", str(p["folder"]))
-            out[folder] = (p["start"], p["start"] + p["max_frames"] - 1)
+            folder = re.sub(r".*/", "", str(p["folder"]).replace("${data}/", ""))
+            start = value(p["start"])
+            out[folder] = (start, start + value(p["max_frames"]) - 1)
     return out
 
 

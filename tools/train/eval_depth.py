@@ -106,7 +106,10 @@ def main():
     model = os.path.abspath(args.model)
     rows = []
     synth = {m: Pool() for m in METHODS}
-    calib = {"synthetic": Calibration(), "real": Calibration()}
+    calib = {"synthetic": Calibration(), "real": Calibration(),
+             # The pixels the network predicts: with keep_measured a measured pixel's error is 0
+             # against the same sensor whatever b says, so the calibration target uses these.
+             "real, unobserved pixels": Calibration("pixel.calib_unobserved.")}
     if args.generated:
         sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
         from make_dataset import split_range  # noqa: E402
@@ -155,6 +158,7 @@ def main():
         pools = {m: Pool() for m in METHODS}
         for prefix in prefixes:
             calib["real"].add(s[f"{prefix}_eval_network"])
+            calib["real, unobserved pixels"].add(s[f"{prefix}_eval_network"])
             for m in METHODS:
                 pools[m].add(s[f"{prefix}_eval_{m}"])
         for m in METHODS:
@@ -185,11 +189,17 @@ def main():
     for name, c in calib.items():
         bins, gap = c.rows()
         calibration[name] = {"bins": bins, "mean_gap": gap}
-        print(f"\ncalibration, {name} (all pixels with truth): mean gap {gap:.3f} m")
-        print("| b bin | pixels | mean abs error (m) | mean b (m) |")
-        print("|---|---|---|---|")
+        total = sum(r[1] for r in bins)
+        big = [e / b for k, n, e, b in bins if total and n >= 0.01 * total]
+        within = all(1 / 1.3 <= r <= 1.3 for r in big)
+        calibration[name]["ratio_range"] = [min(big), max(big)] if big else None
+        print(f"\ncalibration, {name}: mean gap {gap:.3f} m; mean |e| / mean b in the bins with >= 1 % "
+              f"of the pixels: {min(big) if big else float('nan'):.2f} to {max(big) if big else float('nan'):.2f} "
+              f"(target within 1.3x: {'met' if within else 'NOT met'})")
+        print("| b bin | pixels | mean abs error (m) | mean b (m) | ratio |")
+        print("|---|---|---|---|---|")
         for k, n, e, b in bins:
-            print(f"| {k} | {n} | {e:.3f} | {b:.3f} |")
+            print(f"| {k} | {n} | {e:.3f} | {b:.3f} | {e / b:.2f} |")
     with open(os.path.join(args.out, "summary.json"), "w") as f:
         json.dump({"rows": result, "calibration": calibration, "real_targets": targets}, f, indent=1)
 
