@@ -24,8 +24,10 @@ description: Table III on real data — TUM fr1/rpy from a real-data sensor vari
 # at 2 m, ~2.6 cm at 4 m) stays below a voxel; 10 cm (the simulated study's) would blur the
 # desk-top objects and monitor edges. The reference's bounds at 5 cm: ~5.5 x 6.3 x 3.4 m of mesh
 # (floor to ceiling), 1.47 M block-aligned voxels, 18 % of them observed (the rest count in no rate).
-# frames: max_frames of the dataset (0 = all) for tiny configurations.
-vars: {sensor: sparse, map: tsdf, voxel: 0.05, frames: 0, slice_z: 1.0, data: ../../../shared/data}
+# frames: max_frames of the dataset (0 = all) for tiny configurations; start: the first frame
+# played. The held-out run maps only the network's validation segment (TUM frames 196-231): with
+# require_pose the frame without a pose (147) is dropped, so that segment is start 195, frames 36.
+vars: {sensor: sparse, map: tsdf, voxel: 0.05, start: 0, frames: 0, slice_z: 1.0, data: ../../../shared/data}
 include:
   - ../../configs/sensors/real/${sensor}.yaml
   - ../../configs/maps/map_quality_real/${map}.yaml   # both maps: tsdf | octomap
@@ -35,7 +37,7 @@ stages:
   camera:
     type: dataset.tum
     params: {folder: "${data}/tum_fr1_rpy_subset", camera: fr1, width: 320, height: 240,
-             require_pose: true, max_frames: "${frames}"}
+             require_pose: true, start: "${start}", max_frames: "${frames}"}
   reference_map:
     inputs: {depth: camera.depth, info: camera.info, pose: camera.pose}
   quality:
