@@ -12,6 +12,7 @@
 #include "augplan/runtime/graph.hpp"
 #include "augplan/runtime/pipeline_loader.hpp"
 #include "augplan/runtime/plugin_registry.hpp"
+#include "fuzz_support.hpp"
 
 namespace {
 
@@ -47,10 +48,7 @@ const PluginRegistry& registry() {
 }
 
 const std::filesystem::path& input_file() {
-  static const std::filesystem::path p = std::filesystem::temp_directory_path() /
-                                         ("augplan_fuzz_" + std::to_string(::getpid())) / "p.yaml";
-  static const bool made = std::filesystem::create_directories(p.parent_path());
-  (void)made;
+  static const std::filesystem::path p = augplan::fuzz::scratch_dir() / "p.yaml";
   return p;
 }
 
