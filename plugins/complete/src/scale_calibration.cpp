@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace augplan::complete {
 
@@ -16,7 +17,24 @@ double ScaleCalibration::factor(double raw_b) const {
 }
 
 void ScaleCalibration::apply(Image<float>& b_image) const {
-  for (float& v : b_image.storage()) v = static_cast<float>(v * factor(v));
+  if (b.empty()) return;
+  // factor() per pixel, with the centres' logarithms taken once per frame: one log per pixel
+  // (76 800 per 320x240 frame) instead of three.
+  std::vector<double> log_b(b.size());
+  for (std::size_t i = 0; i < b.size(); ++i) log_b[i] = std::log(b[i]);
+  for (float& v : b_image.storage()) {
+    double f;
+    if (!(v > b.front())) {
+      f = scale.front();
+    } else if (v >= b.back()) {
+      f = scale.back();
+    } else {
+      const std::size_t k = static_cast<std::size_t>(std::upper_bound(b.begin(), b.end(), v) - b.begin());
+      const double t = (std::log(static_cast<double>(v)) - log_b[k - 1]) / (log_b[k] - log_b[k - 1]);
+      f = scale[k - 1] + t * (scale[k] - scale[k - 1]);
+    }
+    v = static_cast<float>(v * f);
+  }
 }
 
 }  // namespace augplan::complete
