@@ -10,6 +10,7 @@
 #include "augplan/complete/network_completer.hpp"
 #include "augplan/testing/stage_runner.hpp"
 #include "onnx_writer.hpp"
+#include "augplan_test_support.hpp"
 
 using namespace augplan;
 using namespace augplan::complete;
@@ -21,12 +22,7 @@ namespace onnx = augplan::test::onnx;
 namespace {
 
 fs::path tmp_dir() {
-  static const fs::path d = [] {
-    const fs::path p = fs::temp_directory_path() / ("augplan_calibration_" + std::to_string(::getpid()));
-    fs::remove_all(p);
-    fs::create_directories(p);
-    return p;
-  }();
+  static const fs::path d = augplan::test::temp_dir("calibration");
   return d;
 }
 
@@ -133,7 +129,7 @@ TEST_CASE("calibration: the network's b is multiplied by scale(b), raw without c
   model();  // written on first use
   auto run_b = [](const fs::path& c, bool calibrate) {
     NetworkCompleter net(load_model_card(c));
-    RunOptions opt;
+    augplan::complete::RunOptions opt;
     opt.calibrate = calibrate;
     const NetworkOutput out = net.run(nullptr, sparse_frame(), opt);  // no colour channel: none needed
     REQUIRE(out.scale);

@@ -13,6 +13,7 @@
 #include "augplan/complete/model_card.hpp"
 #include "augplan/testing/stage_runner.hpp"
 #include "onnx_writer.hpp"
+#include "augplan_test_support.hpp"
 
 using namespace augplan;
 using augplan::testing::StageRunner;
@@ -23,12 +24,7 @@ namespace onnx = augplan::test::onnx;
 namespace {
 
 fs::path tmp_dir() {
-  static const fs::path d = [] {
-    const fs::path p = fs::temp_directory_path() / ("augplan_colour_free_" + std::to_string(::getpid()));
-    fs::remove_all(p);
-    fs::create_directories(p);
-    return p;
-  }();
+  static const fs::path d = augplan::test::temp_dir("colour_free");
   return d;
 }
 

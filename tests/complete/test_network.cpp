@@ -12,6 +12,7 @@
 #include "augplan/complete/nearest_fill.hpp"
 #include "augplan/complete/network_completer.hpp"
 #include "onnx_writer.hpp"
+#include "augplan_test_support.hpp"
 
 using namespace augplan;
 using namespace augplan::complete;
@@ -21,12 +22,7 @@ namespace onnx = augplan::test::onnx;
 namespace {
 
 fs::path tmp_dir() {
-  static const fs::path d = [] {
-    const fs::path p = fs::temp_directory_path() / ("augplan_network_" + std::to_string(::getpid()));
-    fs::remove_all(p);
-    fs::create_directories(p);
-    return p;
-  }();
+  static const fs::path d = augplan::test::temp_dir("network");
   return d;
 }
 

@@ -11,6 +11,7 @@
 #include "augplan/runtime/runner.hpp"
 #include "depth_test_data.hpp"
 #include "onnx_writer.hpp"
+#include "augplan_test_support.hpp"
 
 using namespace augplan;
 namespace fs = std::filesystem;
@@ -18,12 +19,7 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path dir() {
-  static const fs::path d = [] {
-    const fs::path p = fs::temp_directory_path() / ("augplan_complete_pipe_" + std::to_string(::getpid()));
-    fs::remove_all(p);
-    fs::create_directories(p);
-    return p;
-  }();
+  static const fs::path d = augplan::test::temp_dir("complete_pipeline");
   return d;
 }
 
