@@ -23,8 +23,13 @@ add_library(augplan SHARED
   src/input_checks.cpp
   src/yaml_reader.cpp)
 add_library(augplan::augplan ALIAS augplan)
+# augplan/version.hpp is generated from project(augplan VERSION ...): one version for the SDK
+# header, the library's SOVERSION and the package's version file.
+set(AUGPLAN_GENERATED_INCLUDE_DIR ${CMAKE_CURRENT_BINARY_DIR}/include CACHE INTERNAL "generated SDK headers")
+configure_file(src/version.hpp.in ${AUGPLAN_GENERATED_INCLUDE_DIR}/augplan/version.hpp @ONLY)
 target_include_directories(augplan PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${AUGPLAN_GENERATED_INCLUDE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(augplan
   PUBLIC Eigen3::Eigen spdlog::spdlog
@@ -61,4 +66,5 @@ install(TARGETS augplan sdk augplan_manifest EXPORT augplanTargets
 # augplan/runtime/ is host-only (CLI, tools, tests in this tree): not installed, so that no
 # out-of-tree plugin can come to depend on it (docs/architecture.md).
 install(DIRECTORY include/augplan DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} PATTERN runtime EXCLUDE)
+install(FILES ${AUGPLAN_GENERATED_INCLUDE_DIR}/augplan/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/augplan)
 add_subdirectory(testing)  # augplan::testing: the stage runner and fixtures for plugin tests

@@ -130,7 +130,7 @@ class Reader {
 };
 
 PlanStatus plan_status_from(std::uint8_t v) {
-  if (v > static_cast<std::uint8_t>(PlanStatus::Failed)) throw std::runtime_error("corrupt plan status in recording");
+  if (v > static_cast<std::uint8_t>(PlanStatus::Unknown)) throw std::runtime_error("corrupt plan status in recording");
   return static_cast<PlanStatus>(v);
 }
 
@@ -174,7 +174,7 @@ void encode_message(const Message& msg, std::string& out) {
     w.str(m.frame_id);
   } else if (t == Pose::kTypeName) {
     const auto& m = static_cast<const Pose&>(msg);
-    w.iso(m.T_world_body);
+    w.iso(m.T_parent_child);
     w.str(m.frame_id);
     w.str(m.child_frame_id);
   } else if (t == VehicleState::kTypeName) {
@@ -276,7 +276,7 @@ std::shared_ptr<const Message> decode_message(std::string_view t, std::string_vi
     out = m;
   } else if (t == Pose::kTypeName) {
     auto m = std::make_shared<Pose>();
-    m->T_world_body = r.iso("T_world_body");
+    m->T_parent_child = r.iso("T_parent_child");
     m->frame_id = r.str();
     m->child_frame_id = r.str();
     out = m;

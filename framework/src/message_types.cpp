@@ -73,6 +73,7 @@ const char* to_string(PlanStatus s) {
     case PlanStatus::Timeout: return "timeout";
     case PlanStatus::InCollision: return "in_collision";
     case PlanStatus::Failed: return "failed";
+    case PlanStatus::Unknown: return "unknown";
   }
   return "unknown";
 }

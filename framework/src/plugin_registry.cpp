@@ -9,6 +9,8 @@
 #include <set>
 #include <sstream>
 
+#include "augplan/messages.hpp"
+
 namespace augplan {
 namespace fs = std::filesystem;
 
@@ -45,9 +47,81 @@ void check_spec(const StageSpec& s, const PluginLibrary& lib) {
   for (const auto& p : s.params) {
     if (!names.insert("param:" + p.name).second) fail("parameter '" + p.name + "' declared twice");
   }
+  // Bare type names belong to the core messages; a plugin's own message is "family.Name"
+  // (AUGPLAN_MESSAGE_NAMED), so two plugins cannot both mean different things by "Lap".
+  auto check_type = [&](const std::string& type, const char* dir, const std::string& port) {
+    if (type == kAnyType || type.find('.') != std::string::npos || is_core_message_name(type)) return;
+    fail(std::string(dir) + " '" + port + "' has message type '" + type +
+         "', which is no core message: a plugin-defined message needs a namespaced name, e.g. "
+         "AUGPLAN_MESSAGE_NAMED(" + type + ", \"family." + type + "\") (augplan/message.hpp)");
+  };
+  for (const auto& i : s.inputs) check_type(i.type, "input", i.name);
+  for (const auto& o : s.outputs) check_type(o.type, "output", o.name);
+}
+
+// Every typed port of a library's specs: (type, layout, where it is declared).
+struct PortDeclaration {
+  const std::string* type;
+  const std::string* layout;
+  std::string where;
+};
+std::vector<PortDeclaration> typed_ports(const PluginLibrary& lib) {
+  std::vector<PortDeclaration> out;
+  auto where = [&](const StageSpec& s, const char* dir, const std::string& port) {
+    return "library '" + lib.name + "' ('" + lib.path.string() + "'), stage '" + s.type + "' " + dir + " '" +
+           port + "'";
+  };
+  for (const auto& s : lib.specs) {
+    for (const auto& i : s.inputs)
+      if (!i.layout.empty()) out.push_back({&i.type, &i.layout, where(s, "input", i.name)});
+    for (const auto& o : s.outputs)
+      if (!o.layout.empty()) out.push_back({&o.type, &o.layout, where(s, "output", o.name)});
+  }
+  return out;
 }
 
 }  // namespace
+
+PluginRegistry::PluginRegistry() {
+  // The core messages as libaugplan was built: a plugin compiled against another
+  // augplan/messages.hpp (or with flags that change Eigen's alignment) is refused by name.
+  const std::string where = "augplan's core messages (augplan/messages.hpp, libaugplan)";
+  auto core = [&](std::string_view name, std::string layout) {
+    message_layouts_[std::string(name)] = {std::move(layout), where};
+  };
+  core(RgbImage::kTypeName, message_layout<RgbImage>());
+  core(DepthImage::kTypeName, message_layout<DepthImage>());
+  core(LabelImage::kTypeName, message_layout<LabelImage>());
+  core(CameraInfo::kTypeName, message_layout<CameraInfo>());
+  core(Pose::kTypeName, message_layout<Pose>());
+  core(VehicleState::kTypeName, message_layout<VehicleState>());
+  core(PointCloud::kTypeName, message_layout<PointCloud>());
+  core(Path::kTypeName, message_layout<Path>());
+  core(Trajectory::kTypeName, message_layout<Trajectory>());
+  core(Goal::kTypeName, message_layout<Goal>());
+  core(Metrics::kTypeName, message_layout<Metrics>());
+  core(MapHandle::kTypeName, message_layout<MapHandle>());
+  core(WorldHandle::kTypeName, message_layout<WorldHandle>());
+}
+
+void PluginRegistry::check_message_layouts(const PluginLibrary& lib) const {
+  const auto ports = typed_ports(lib);
+  // All of the library's ports first, so that a refused library records nothing.
+  std::map<std::string, const PortDeclaration*> own;
+  for (const auto& p : ports) {
+    const PortDeclaration* first = own.emplace(*p.type, &p).first->second;
+    const auto known = message_layouts_.find(*p.type);
+    const std::string& layout = known != message_layouts_.end() ? known->second.layout : *first->layout;
+    const std::string& there = known != message_layouts_.end() ? known->second.where : first->where;
+    if (*p.layout != layout)
+      throw PluginError("message type '" + *p.type + "' is declared with two layouts: " + layout + " by " + there +
+                        ", and " + *p.layout + " by " + p.where +
+                        ": the plugins were built from different definitions of the message; rebuild both "
+                        "from one header, or give the new layout another name or layout version "
+                        "(AUGPLAN_MESSAGE_NAMED(Name, \"family.Name\", version))");
+  }
+  for (const auto& [type, p] : own) message_layouts_.emplace(type, MessageDeclaration{*p->layout, p->where});
+}
 
 std::vector<fs::path> PluginRegistry::search_path(const std::vector<fs::path>& cli_paths) {
   std::vector<fs::path> path = cli_paths;
@@ -264,6 +338,7 @@ void PluginRegistry::index(PluginLibrary& lib) {
                         lib.path.string() + "' (library '" + lib.name + "')");
     }
   }
+  if (lib.loaded) check_message_layouts(lib);
   for (const auto& t : lib.types) by_type_[t] = {nullptr, &lib};
   for (const auto& s : lib.specs) by_type_[s.type].first = &s;
 }
@@ -275,6 +350,7 @@ const StageSpec* PluginRegistry::find(const std::string& type) const {
   if (!it->second.second->loaded) {
     load_into(*it->second.second);
     for (const auto& s : it->second.second->specs) check_spec(s, *it->second.second);
+    check_message_layouts(*it->second.second);
   }
   return it->second.first;
 }

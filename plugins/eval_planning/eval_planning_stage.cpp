@@ -122,13 +122,19 @@ class EvalPlanningStage final : public Stage {
     kMetrics.emit(io, std::move(rec));
   }
 
-  std::shared_ptr<Metrics> judge(int goal_id, PlanStatus status, const std::string& detail, const TimedPoints& curve) {
+  std::shared_ptr<Metrics> judge(int goal_id, PlanStatus status, std::string detail, const TimedPoints& curve) {
     judged_.insert(goal_id);
     auto rec = std::make_shared<Metrics>();
     rec->set("goal_id", goal_id);
     const auto goal = goal_of(goal_id);
     std::string failure = "none";
     if (status != PlanStatus::Success) failure = to_string(status);
+    // A planner that never set its status (the default Unknown) did not say it succeeded: the
+    // trial fails, with a cause of its own, so that the bug shows in the failure table.
+    if (status == PlanStatus::Unknown) {
+      failure = "status_not_set";
+      if (detail.empty()) detail = "status not set by the planner";
+    }
     if (!curve.p.empty() && goal) {
       const Eigen::Vector3d start = start_.value_or(curve.p.front());
       const PlanningEvalResult r = evaluate_curve(curve, start, *goal, map(), world(), params_);
@@ -297,7 +303,8 @@ StageSpec eval_planning_spec() {
       "'tolerance') without collision against the map (unknown counts as collision) or the "
       "ground-truth world at collision_radius; path length absolute and relative to the straight "
       "start-goal line; time. Global mode (no 'state'): each Trajectory (sampled every sample_dt) or, "
-      "without a trajectory input, each Path is one trial. Online mode ('state' connected): the flown "
+      "without a trajectory input, each Path is one trial; one whose status its planner left Unknown "
+      "fails with failure 'status_not_set'. Online mode ('state' connected): the flown "
       "states are accumulated until the goal is reached (then, with stop_on_success, the run stops) or "
       "max_time passes (failure 'timeout', the run stops); the flight is judged against the newest map. "
       "One Metrics record per trial; the judged curves go to trajectory_file (CSV goal_id,t,x,y,z).");

@@ -50,10 +50,10 @@ inline void emit_vehicle(Io& io, const VehicleState& state, const Eigen::Isometr
   *st = state;
   st->stamp = io.time();
   auto pose = io.make<Pose>();
-  pose->T_world_body = state.T_world_body();
+  pose->T_parent_child = state.T_world_body();
   pose->child_frame_id = "body";
   auto cam = io.make<Pose>();
-  cam->T_world_body = pose->T_world_body * T_body_camera;
+  cam->T_parent_child = pose->T_parent_child * T_body_camera;
   cam->child_frame_id = "camera";
   kState.emit(io, std::move(st));
   kPose.emit(io, std::move(pose));

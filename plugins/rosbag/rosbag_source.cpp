@@ -109,7 +109,7 @@ class RosbagSource final : public Stage {
     if (f.T_world_camera) {
       auto pose = io.make<Pose>();
       pose->stamp = stamp;
-      pose->T_world_body = T_world_dataset_ * *f.T_world_camera;
+      pose->T_parent_child = T_world_dataset_ * *f.T_world_camera;
       pose->frame_id = "world";
       pose->child_frame_id = "camera";
       kPose.emit(io, pose);

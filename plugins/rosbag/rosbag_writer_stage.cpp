@@ -127,12 +127,12 @@ class RosbagWriter final : public Stage {
                    c->image.data());
     std::vector<StampedTransform> tf;
     if (const auto v = kVehicle(io); v && kVehicle.fresh(io)) {
-      tf.push_back({v->stamp, p_.world_frame, p_.vehicle_frame, v->T_world_body});
-      vehicle_path_.push_back({v->stamp, p_.world_frame, p_.vehicle_frame, v->T_world_body});
+      tf.push_back({v->stamp, p_.world_frame, p_.vehicle_frame, v->T_parent_child});
+      vehicle_path_.push_back({v->stamp, p_.world_frame, p_.vehicle_frame, v->T_parent_child});
     }
     if (const auto c = kCameraPose(io); c && kCameraPose.fresh(io)) {
-      tf.push_back({c->stamp, p_.world_frame, p_.camera_frame, c->T_world_body});
-      camera_path_.push_back({c->stamp, p_.world_frame, p_.camera_frame, c->T_world_body});
+      tf.push_back({c->stamp, p_.world_frame, p_.camera_frame, c->T_parent_child});
+      camera_path_.push_back({c->stamp, p_.world_frame, p_.camera_frame, c->T_parent_child});
     }
     if (!tf.empty()) bag_->tf(topic("/tf"), tf.front().stamp, tf);
     if (const auto c = kCloud(io); c && kCloud.fresh(io)) {

@@ -72,7 +72,7 @@ class Lidar final : public Stage {
     auto world = kWorld(io);
     auto pose = kPose(io);
     if (!world->world) throw std::runtime_error("input 'world' holds no world model");
-    const Eigen::Isometry3d T_world_sensor = pose->T_world_body * T_body_sensor_;
+    const Eigen::Isometry3d T_world_sensor = pose->T_parent_child * T_body_sensor_;
     LidarScan scan = simulate_lidar(*world->world, T_world_sensor, params_.scanner, ctx_.rng());
     auto out = io.make<PointCloud>();
     out->stamp = pose->stamp;

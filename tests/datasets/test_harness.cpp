@@ -34,7 +34,7 @@ TEST_CASE("harness: dataset.tum_writer writes a TUM folder", "[datasets][harness
       depth->depth = Image<float>(8, 6, 1, 2.0f);
       auto pose = std::make_shared<Pose>();
       pose->stamp = depth->stamp;
-      pose->T_world_body.translation() = Eigen::Vector3d(1, 2, 3 + k);
+      pose->T_parent_child.translation() = Eigen::Vector3d(1, 2, 3 + k);
       writer.feed("depth", depth);
       writer.feed("pose", pose);
       writer.tick();

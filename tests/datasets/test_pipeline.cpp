@@ -134,7 +134,7 @@ stages:
     for (std::size_t k = 0; k < a.size(); ++k) worst = std::max(worst, std::abs(a.storage()[k] - b.storage()[k]));
     CHECK(worst <= 0.0001f + 1e-6f);  // half a 0.2 mm step
     CHECK(back.rgb[i]->image == original.rgb[i]->image);  // PNG is lossless
-    const Eigen::Matrix4d d = back.pose[i]->T_world_body.matrix() - original.pose[i]->T_world_body.matrix();
+    const Eigen::Matrix4d d = back.pose[i]->T_parent_child.matrix() - original.pose[i]->T_parent_child.matrix();
     CHECK(d.cwiseAbs().maxCoeff() < 1e-6);
     CHECK(back.pose[i]->child_frame_id == "camera");
     CHECK(back.info[i]->fx == 585.0);  // from camera.yaml
@@ -142,8 +142,8 @@ stages:
     CHECK(back.info[i]->width == 640);
   }
   // Frame 153's pose came through the whole chain.
-  CHECK(back.pose[1]->T_world_body.translation().x() ==
-        Approx(original.pose[1]->T_world_body.translation().x()).margin(1e-9));
+  CHECK(back.pose[1]->T_parent_child.translation().x() ==
+        Approx(original.pose[1]->T_parent_child.translation().x()).margin(1e-9));
 }
 
 TEST_CASE("pipeline: resized 7-Scenes frames carry consistent intrinsics", "[datasets][pipeline]") {
@@ -169,7 +169,7 @@ stages:
   CHECK(got.info[0]->cx == Approx((320.0 + 0.5) * 0.4 - 0.5));
   // world_transform pre-multiplies the dataset poses; stamps: dataset = frame number / 30 Hz.
   REQUIRE(got.pose.size() == 2);
-  CHECK((got.pose[0]->T_world_body.translation() - Eigen::Vector3d(1 - 0.91287065, 2 - 0.34388667, 3 + 0.75986093))
+  CHECK((got.pose[0]->T_parent_child.translation() - Eigen::Vector3d(1 - 0.91287065, 2 - 0.34388667, 3 + 0.75986093))
             .norm() < 1e-9);
   CHECK(got.depth[0]->stamp == Approx(150 / 30.0));
   CHECK(got.depth[1]->stamp == Approx(151 / 30.0));

@@ -45,3 +45,38 @@ TEST_CASE("harness: plan.mission issues goals as the vehicle reaches them", "[ev
   CHECK(mission.ended());  // last goal reached
   CHECK(mission.outputs<Goal>("goal").size() == 2);
 }
+
+namespace {
+std::string label_of(const Metrics& m, const std::string& key) {
+  for (const auto& [k, v] : m.labels)
+    if (k == key) return v;
+  return "(none)";
+}
+}  // namespace
+
+TEST_CASE("harness: eval.planning fails a path whose planner left its status Unknown", "[eval_planning][harness]") {
+  StageRunner judge(StageSetup("eval.planning").unconnected("trajectory").unconnected("state"));
+  Goal goal;
+  goal.id = 3;
+  goal.position = {2, 0, 1};
+  judge.feed("goal", goal);
+  Path path;  // status not set: the default PlanStatus::Unknown
+  path.goal_id = 3;
+  path.waypoints = {{0, 0, 1}, {2, 0, 1}};
+  judge.feed("path", path);
+  judge.tick();
+  auto rec = judge.output<Metrics>("metrics");
+  REQUIRE(rec);
+  CHECK(rec->value("success") == 0.0);
+  CHECK(label_of(*rec, "failure") == "status_not_set");
+  CHECK(label_of(*rec, "status") == "unknown");
+  CHECK(label_of(*rec, "detail") == "status not set by the planner");
+
+  path.status = PlanStatus::Success;  // the same path, said to be a success, is one
+  judge.feed("path", path);
+  judge.tick();
+  rec = judge.output<Metrics>("metrics");
+  REQUIRE(rec);
+  CHECK(rec->value("success") == 1.0);
+  CHECK(label_of(*rec, "failure") == "none");
+}

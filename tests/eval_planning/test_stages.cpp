@@ -59,6 +59,7 @@ class Vehicle final : public Stage {
 /// Constant-velocity trajectory a -> b in `duration` seconds.
 std::shared_ptr<Trajectory> line(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double duration) {
   auto t = std::make_shared<Trajectory>();
+  t->status = PlanStatus::Success;
   PolynomialSegment s;
   s.duration = duration;
   s.coefficients = Eigen::MatrixXd::Zero(3, 2);
@@ -82,6 +83,7 @@ class PlannerStandIn final : public Stage {
     g->position = {4, 2, 1};
     io.emit<Goal>("goal", std::move(g));
     auto p = io.make<Path>();
+    p->status = PlanStatus::Success;
     p->goal_id = static_cast<int>(k);
     p->waypoints = {{1, 1, 1}, {2, 2, 1}, {4, 2, 1}};
     io.emit<Path>("path", std::move(p));

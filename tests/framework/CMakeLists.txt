@@ -6,7 +6,17 @@ add_dependencies(test_bad_pipelines augplan_testkit augplan_core)
 augplan_add_test(test_loader LABEL core SOURCES test_loader.cpp)
 add_dependencies(test_config augplan_testkit augplan_core)
 add_dependencies(test_loader augplan_testkit augplan_core augplan_bad_not_a_plugin augplan_bad_abi_mismatch
-  augplan_bad_framework_mismatch augplan_bad_missing_symbol augplan_bad_duplicate)
+  augplan_bad_framework_mismatch augplan_bad_missing_symbol augplan_bad_duplicate augplan_bad_layout_a
+  augplan_bad_layout_b augplan_bad_bare_name)
+augplan_add_test(test_message_contract LABEL core SOURCES test_message_contract.cpp)
+add_dependencies(test_message_contract augplan_bad_layout_a augplan_bad_layout_b augplan_bad_bare_name)
+target_compile_definitions(test_message_contract PRIVATE AUGPLAN_PROJECT_VERSION="${PROJECT_VERSION}")
+# AUGPLAN_MESSAGE takes only the core names: a plugin message declared with it does not compile.
+add_test(NAME framework_bare_plugin_message_does_not_compile
+         COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only -I${PROJECT_SOURCE_DIR}/framework/include
+                 ${CMAKE_CURRENT_SOURCE_DIR}/bare_plugin_message.cpp)
+set_tests_properties(framework_bare_plugin_message_does_not_compile PROPERTIES LABELS core
+  PASS_REGULAR_EXPRESSION "only the core messages of <augplan/messages.hpp> have bare names")
 augplan_add_test(test_scheduler LABEL core SOURCES test_scheduler.cpp)
 add_dependencies(test_scheduler augplan_testkit augplan_core)
 augplan_add_test(test_codec LABEL core SOURCES test_codec.cpp)

@@ -14,6 +14,13 @@ python3 "$source_dir/tests/framework/check_doc_snippets.py" \
   "$source_dir/docs/writing-plugins.md" "$source_dir/docs/examples"
 
 cmake --install "$build_dir" --prefix "$work/prefix" >/dev/null
+# The installed version header is generated from the same project version as the package's
+# version file, so the two cannot disagree.
+version_file=$(find "$work/prefix" -name augplanConfigVersion.cmake | head -n 1)
+package_version=$(sed -n 's/^set(PACKAGE_VERSION "\(.*\)")$/\1/p' "$version_file")
+test -n "$package_version"
+grep -q "kFrameworkVersion = \"$package_version\";" "$work/prefix/include/augplan/version.hpp" \
+  || { echo "installed augplan/version.hpp does not say $package_version"; exit 1; }
 cmake -S "$example" -B "$work/build" -G Ninja \
   -DCMAKE_PREFIX_PATH="$work/prefix" -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$work/build" >/dev/null
@@ -28,7 +35,7 @@ grep -q "100% tests passed" "$work/ctest.log"
 
 augplan="$work/prefix/bin/augplan"
 "$augplan" inspect example.circle_path --plugin-path "$work/build" | grep -q "radius (double, m)"
-"$augplan" inspect example.lap_report --plugin-path "$work/build" | grep -q "lap .*CircleLap .*required"
+"$augplan" inspect example.lap_report --plugin-path "$work/build" | grep -q "lap .*example.CircleLap .*required"
 "$augplan" validate "$example/pipeline.yaml" --plugin-path "$work/build" >/dev/null
 # A custom-message input wired to a Pose output is a located type error (exit 2).
 set +e
@@ -37,7 +44,7 @@ set +e
 rc=$?
 set -e
 test "$rc" -eq 2
-grep -q "input 'lap' expects CircleLap but 'path.pose' carries Pose" "$work/bad.log"
+grep -q "input 'lap' expects example.CircleLap but 'path.pose' carries Pose" "$work/bad.log"
 
 "$augplan" run "$example/pipeline.yaml" --plugin-path "$work/build" --output-dir "$work/out" --quiet
 test -f "$work/out/poses.aprec"

@@ -7,6 +7,7 @@
 set(_sdk_include_dir ${PROJECT_SOURCE_DIR}/framework/include)
 file(GLOB_RECURSE _sdk_headers RELATIVE ${_sdk_include_dir} CONFIGURE_DEPENDS ${_sdk_include_dir}/augplan/*.hpp)
 list(FILTER _sdk_headers EXCLUDE REGEX "^augplan/runtime/")
+list(APPEND _sdk_headers augplan/version.hpp)  # generated (framework/src/version.hpp.in), installed too
 
 set(_sdk_header_targets)
 foreach(_header IN LISTS _sdk_headers)

@@ -48,10 +48,10 @@ TEST_CASE("every recordable type survives encode/decode", "[codec]") {
     ci.cx = 159.5;
     CHECK(round_trip(ci)->fx == 262.5);
     Pose p;
-    p.T_world_body.translate(Eigen::Vector3d(1, 2, 3)).rotate(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()));
+    p.T_parent_child.translate(Eigen::Vector3d(1, 2, 3)).rotate(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()));
     p.child_frame_id = "camera";
     auto pb = round_trip(p);
-    CHECK(pb->T_world_body.isApprox(p.T_world_body, 0.0));
+    CHECK(pb->T_parent_child.isApprox(p.T_parent_child, 0.0));
     CHECK(pb->child_frame_id == "camera");
     PointCloud pc;
     pc.points = {{1, 2, 3}, {4, 5, 6}};
@@ -89,6 +89,7 @@ TEST_CASE("every recordable type survives encode/decode", "[codec]") {
     Path path;
     path.waypoints = {{0, 0, 1}, {3, 4, 1}, {3, 4, 2}};
     path.goal_id = 2;
+    path.status = PlanStatus::Success;
     auto pb = round_trip(path);
     CHECK(pb->waypoints == path.waypoints);
     CHECK(pb->length() == Approx(6.0));

@@ -20,7 +20,7 @@ TEST_CASE("harness: core.recorder then core.replay gives the packets back", "[co
     for (int k = 0; k < 3; ++k) {
       auto pose = std::make_shared<Pose>();
       pose->stamp = 0.1 * k;
-      pose->T_world_body.translation() = Eigen::Vector3d(k, 2.0 * k, 1.5);
+      pose->T_parent_child.translation() = Eigen::Vector3d(k, 2.0 * k, 1.5);
       recorder.feed("in", pose);
       recorder.tick();
     }
@@ -35,7 +35,7 @@ TEST_CASE("harness: core.recorder then core.replay gives the packets back", "[co
     const auto pose = replay.output<Pose>("out");
     REQUIRE(pose);
     CHECK(pose->stamp == Approx(0.1 * k));
-    CHECK(pose->T_world_body.translation() == Eigen::Vector3d(k, 2.0 * k, 1.5));
+    CHECK(pose->T_parent_child.translation() == Eigen::Vector3d(k, 2.0 * k, 1.5));
   }
   CHECK_FALSE(replay.ended());
   replay.tick();  // the recording is exhausted: the stage ends its stream

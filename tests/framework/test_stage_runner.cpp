@@ -176,11 +176,11 @@ TEST_CASE("stage runner: misspelled ports are errors naming the stage and the po
   CHECK_THROWS_WITH(runner.feed("inn", number(1)), Contains("stage 'harness_test_gain' (harness_test.gain) has no input 'inn'") &&
                                                      Contains("did you mean 'in'?"));
   CHECK_THROWS_WITH(runner.output<TestNumber>("oot"), Contains("has no output 'oot'") && Contains("did you mean 'out'?"));
-  CHECK_THROWS_WITH(runner.feed("in", std::make_shared<Goal>()), Contains("takes TestNumber, not Goal"));
+  CHECK_THROWS_WITH(runner.feed("in", std::make_shared<Goal>()), Contains("takes test.TestNumber, not Goal"));
   runner.feed(kIn, number(1));
   CHECK_THROWS_WITH(runner.feed(kIn, number(2)), Contains("already fed"));
   runner.tick();
-  CHECK_THROWS_WITH(runner.output<Goal>("out"), Contains("carries TestNumber, read as Goal"));
+  CHECK_THROWS_WITH(runner.output<Goal>("out"), Contains("carries test.TestNumber, read as Goal"));
   StageRunner without(StageSetup(gain_spec()).unconnected("offset"));
   CHECK_THROWS_WITH(without.feed(kOffset, number(1)), Contains("left unconnected"));
 }

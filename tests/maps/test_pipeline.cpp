@@ -30,7 +30,7 @@ class FrameSource final : public Stage {
     info->width = cam.width, info->height = cam.height;
     info->fx = info->fy = cam.f, info->cx = cam.cx, info->cy = cam.cy;
     auto pose = io.make<Pose>();
-    pose->T_world_body = T;
+    pose->T_parent_child = T;
     io.emit<DepthImage>("depth", std::move(d));
     io.emit<CameraInfo>("info", std::move(info));
     io.emit<Pose>("pose", std::move(pose));

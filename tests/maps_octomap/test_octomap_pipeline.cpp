@@ -41,7 +41,7 @@ class RoomCamera final : public Stage {
     *i = info_;
     i->stamp = io.time();
     auto p = io.make<Pose>();
-    p->T_world_body = T;
+    p->T_parent_child = T;
     p->child_frame_id = "camera";
     io.emit<DepthImage>("depth", std::move(d));
     io.emit<CameraInfo>("info", std::move(i));

@@ -14,7 +14,7 @@ TEST_CASE("harness: sim.path_follower follows its waypoints in time", "[motion][
   body.tick(0.25);
   CHECK(body.output<VehicleState>("state")->position.isApprox(Eigen::Vector3d(0.5, 0, 1)));
   CHECK(body.output<VehicleState>("state")->velocity.isApprox(Eigen::Vector3d(2, 0, 0)));
-  CHECK(body.output<Pose>("pose")->T_world_body.translation().isApprox(Eigen::Vector3d(0.5, 0, 1)));
+  CHECK(body.output<Pose>("pose")->T_parent_child.translation().isApprox(Eigen::Vector3d(0.5, 0, 1)));
   CHECK(body.output<Pose>("pose")->stamp == 0.25);
   body.tick(1.25);  // 2.5 m along: half way up the second leg
   CHECK(body.output<VehicleState>("state")->position.isApprox(Eigen::Vector3d(2, 0.5, 1)));

@@ -90,6 +90,7 @@ namespace {
 // Two quadratic/cubic pieces: p(t) = c0 + c1 t + c2 t^2 + c3 t^3 (local time).
 std::shared_ptr<Trajectory> make_trajectory(double t_start, const Eigen::Vector3d& start) {
   auto tr = std::make_shared<Trajectory>();
+  tr->status = PlanStatus::Success;
   tr->t_start = t_start;
   PolynomialSegment a;
   a.duration = 2.0;
@@ -173,6 +174,7 @@ namespace {
 /// 1 m/s along +y from the origin for 5 s (one linear segment).
 std::shared_ptr<Trajectory> along_y_trajectory() {
   auto tr = std::make_shared<Trajectory>();
+  tr->status = PlanStatus::Success;
   PolynomialSegment s;
   s.duration = 5.0;
   s.coefficients = Eigen::MatrixXd::Zero(3, 2);

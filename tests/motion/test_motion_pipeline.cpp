@@ -34,6 +34,7 @@ class LinePlanner final : public Stage {
     else if (std::abs(io.time() - 1.5) < 1e-9) dir = Eigen::Vector3d(0, 1, 0);
     else return;
     auto tr = io.make<Trajectory>();
+    tr->status = PlanStatus::Success;
     tr->t_start = io.time() + 0.1;  // the back edge delivers it on the next tick
     PolynomialSegment s;
     s.duration = 2.0;
@@ -93,17 +94,17 @@ stages:
   // 3 m at 2 m/s: arrives at 1.5 s = tick 15; 16 packets.
   REQUIRE(g_sink.at("pose").size() == 16);
   CHECK(r.ticks == 16);
-  CHECK(at<Pose>("pose", 10)->T_world_body.translation().isApprox(Eigen::Vector3d(2, 0, 1)));
-  CHECK(at<Pose>("pose", 15)->T_world_body.translation().isApprox(Eigen::Vector3d(2, 1, 1)));
+  CHECK(at<Pose>("pose", 10)->T_parent_child.translation().isApprox(Eigen::Vector3d(2, 0, 1)));
+  CHECK(at<Pose>("pose", 15)->T_parent_child.translation().isApprox(Eigen::Vector3d(2, 1, 1)));
   CHECK(at<VehicleState>("state", 5)->velocity.isApprox(Eigen::Vector3d(2, 0, 0)));
   // Camera optical axis: body x pitched 20 deg down; heading +x on the first leg.
   const auto cam = at<Pose>("cam", 3);
   const double p = 20.0 * 3.14159265358979323846 / 180;
-  CHECK(cam->T_world_body.linear().col(2).isApprox(Eigen::Vector3d(std::cos(p), 0, -std::sin(p))));
+  CHECK(cam->T_parent_child.linear().col(2).isApprox(Eigen::Vector3d(std::cos(p), 0, -std::sin(p))));
   CHECK(cam->child_frame_id == "camera");
   // Second leg heads +y: camera z rotates with the body.
   const auto cam2 = at<Pose>("cam", 13);
-  CHECK(cam2->T_world_body.linear().col(2).isApprox(Eigen::Vector3d(0, std::cos(p), -std::sin(p))));
+  CHECK(cam2->T_parent_child.linear().col(2).isApprox(Eigen::Vector3d(0, std::cos(p), -std::sin(p))));
 }
 
 TEST_CASE("pipeline: MAV in a closed loop with a planner over a back edge", "[motion][pipeline]") {

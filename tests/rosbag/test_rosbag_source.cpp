@@ -86,13 +86,13 @@ stages:
     CHECK(bag.info[k]->cy == folder.info[i]->cy);
     CHECK(bag.info[k]->width == 640);
     // /tf world -> kinect (interpolated) * /tf_static kinect -> optical = groundtruth.txt interpolated.
-    const Eigen::Isometry3d& a = bag.pose[k]->T_world_body;
-    const Eigen::Isometry3d& b = folder.pose[i]->T_world_body;
+    const Eigen::Isometry3d& a = bag.pose[k]->T_parent_child;
+    const Eigen::Isometry3d& b = folder.pose[i]->T_parent_child;
     CHECK((a.translation() - b.translation()).norm() < 1e-6);
     CHECK(Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle() < 1e-6);
   }
   // Poses really are interpolated: frame 0 lies between ground-truth samples, not on one.
-  CHECK(bag.pose[0]->T_world_body.translation().x() != Approx(1.3357).margin(1e-6));
+  CHECK(bag.pose[0]->T_parent_child.translation().x() != Approx(1.3357).margin(1e-6));
 }
 
 TEST_CASE("dataset.rosbag: poses from a PoseStamped or Odometry topic, no gap there", "[rosbag]") {
@@ -114,7 +114,7 @@ stages:
     CHECK(bag.rgb.empty());
     for (std::size_t i = 0; i < 6; ++i) {
       INFO(topic << " frame " << i);
-      CHECK((bag.pose[i]->T_world_body.translation() - folder.pose[i]->T_world_body.translation()).norm() < 1e-6);
+      CHECK((bag.pose[i]->T_parent_child.translation() - folder.pose[i]->T_parent_child.translation()).norm() < 1e-6);
       CHECK(bag.pose[i]->stamp == Approx(0.1 * i));  // stamps: tick (the default)
     }
   }
@@ -182,7 +182,7 @@ stages:
       for (int u = 0; u < depth.width(); u += 16) valid += depth.at(u, v) > 0;
     CHECK(f.cloud[k]->points.size() == valid);
     // The cloud shares the depth image's frame and stamp: the same pose.
-    CHECK((f.cloud[k]->T_world_sensor.matrix() - f.pose[k]->T_world_body.matrix()).cwiseAbs().maxCoeff() < 1e-9);
+    CHECK((f.cloud[k]->T_world_sensor.matrix() - f.pose[k]->T_parent_child.matrix()).cwiseAbs().maxCoeff() < 1e-9);
     CHECK(f.cloud[k]->frame_id == "openni_rgb_optical_frame");
     // The first point is the first grid pixel with depth, back-projected with the fr1 intrinsics.
     int u0 = -1, v0 = -1;

@@ -123,7 +123,7 @@ stages:
     CHECK(g.depth[i]->depth == f.depth[i]->depth);
     CHECK(g.rgb[i]->image == f.rgb[i]->image);
     CHECK(g.info[i]->fx == f.info[i]->fx);
-    CHECK((g.pose[i]->T_world_body.matrix() - f.pose[i]->T_world_body.matrix()).cwiseAbs().maxCoeff() < 1e-12);
+    CHECK((g.pose[i]->T_parent_child.matrix() - f.pose[i]->T_parent_child.matrix()).cwiseAbs().maxCoeff() < 1e-12);
   }
 
   // 4) The map built from the bag equals the folder's, voxel by voxel.

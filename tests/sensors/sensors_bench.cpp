@@ -57,6 +57,7 @@ BENCHMARK(BM_LidarScanBoxWorld)->Unit(benchmark::kMillisecond);
 void BM_MavStep(benchmark::State& state) {
   motion::MavSimulator mav(motion::MavParams{});
   auto tr = std::make_shared<Trajectory>();
+  tr->status = PlanStatus::Success;
   PolynomialSegment s;
   s.duration = 1e6;
   s.coefficients = Eigen::MatrixXd::Random(3, 6) * 1e-3;

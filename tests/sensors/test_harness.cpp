@@ -19,13 +19,13 @@ TEST_CASE("harness: sensor.lidar returns lie on the box room's surfaces", "[sens
   runner.feed("world", world);  // latched: fed once
   for (int k = 0; k < 2; ++k) {
     auto pose = std::make_shared<Pose>();
-    pose->T_world_body.translation() = Eigen::Vector3d(0.5 * k, 0.25, 0.0);
+    pose->T_parent_child.translation() = Eigen::Vector3d(0.5 * k, 0.25, 0.0);
     runner.feed("pose", pose);
     runner.tick();
     const auto cloud = runner.output<PointCloud>("cloud");
     REQUIRE(cloud);
     CHECK(cloud->points.size() == 16u * 360u);  // a closed room: every ray returns
-    CHECK(cloud->T_world_sensor.translation().isApprox(pose->T_world_body.translation()));
+    CHECK(cloud->T_world_sensor.translation().isApprox(pose->T_parent_child.translation()));
     double worst = 0;
     for (const auto& p : cloud->points)
       worst = std::max(worst, std::abs(world->world->signed_distance(cloud->T_world_sensor * p.cast<double>())));

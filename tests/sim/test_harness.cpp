@@ -23,8 +23,8 @@ TEST_CASE("harness: sim.rgbd_camera renders the exact depth of the box room", "[
                          .param("pose_frame", "optical"));
   camera.feed("world", world);
   auto pose = std::make_shared<Pose>();
-  pose->T_world_body.linear() << 0, 0, 1, -1, 0, 0, 0, -1, 0;  // optical z = world +x, x = -y, y = -z
-  pose->T_world_body.translation() = Eigen::Vector3d(-1, 0, 1.2);
+  pose->T_parent_child.linear() << 0, 0, 1, -1, 0, 0, 0, -1, 0;  // optical z = world +x, x = -y, y = -z
+  pose->T_parent_child.translation() = Eigen::Vector3d(-1, 0, 1.2);
   camera.feed("pose", pose);
   camera.tick();
 
@@ -33,8 +33,8 @@ TEST_CASE("harness: sim.rgbd_camera renders the exact depth of the box room", "[
   REQUIRE(depth);
   REQUIRE(info);
   CHECK(info->width == 40);
-  CHECK(camera.output<Pose>("pose")->T_world_body.isApprox(pose->T_world_body));
-  const Image<float> exact = testing::render_depth(room, *info, pose->T_world_body);
+  CHECK(camera.output<Pose>("pose")->T_parent_child.isApprox(pose->T_parent_child));
+  const Image<float> exact = testing::render_depth(room, *info, pose->T_parent_child);
   double worst = 0;
   std::size_t holes = 0;
   for (std::size_t i = 0; i < exact.size(); ++i) {

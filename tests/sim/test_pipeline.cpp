@@ -36,7 +36,7 @@ class PosePath final : public Stage {
       return;
     }
     auto p = io.make<Pose>();
-    p->T_world_body = test_pose(k_++);
+    p->T_parent_child = test_pose(k_++);
     io.emit<Pose>("pose", std::move(p));
   }
 
@@ -125,7 +125,7 @@ TEST_CASE("world + camera + pose source run as a pipeline", "[sim][pipeline]") {
     CHECK(g_collected.material[k]->meaning == "material");
     CHECK(g_collected.info[k]->fx == Approx(cam.fx));
     CHECK(g_collected.info[k]->cx == Approx(79.5));
-    CHECK(g_collected.pose[k]->T_world_body.isApprox(test_pose(k)));
+    CHECK(g_collected.pose[k]->T_parent_child.isApprox(test_pose(k)));
     CHECK(g_collected.pose[k]->child_frame_id == "camera");
     // The pipeline renders exactly what the library renders for that pose.
     sim::RenderOutput out;
@@ -187,7 +187,7 @@ stages:
     REQUIRE(r.ok);
     CHECK(r.ticks == 12);  // ends its stream after the last pose
     std::vector<Eigen::Isometry3d> poses;
-    for (const auto& p : g_collected.pose) poses.push_back(p->T_world_body);
+    for (const auto& p : g_collected.pose) poses.push_back(p->T_parent_child);
     return poses;
   };
   const auto poses = run_once({});

@@ -28,10 +28,10 @@ inline void check_map_stage_on_box_room(augplan::testing::StageSetup setup, cons
   mapper.feed("info", info);  // latched
   for (int k = 0; k < 3; ++k) {
     auto pose = std::make_shared<Pose>();
-    pose->T_world_body.linear() << 0, 0, 1, -1, 0, 0, 0, -1, 0;  // looking along world +x
-    pose->T_world_body.translation() = Eigen::Vector3d(0, 0.2 * k, 1.5);
+    pose->T_parent_child.linear() << 0, 0, 1, -1, 0, 0, 0, -1, 0;  // looking along world +x
+    pose->T_parent_child.translation() = Eigen::Vector3d(0, 0.2 * k, 1.5);
     auto depth = std::make_shared<DepthImage>();
-    depth->depth = augplan::testing::render_depth(room, *info, pose->T_world_body);
+    depth->depth = augplan::testing::render_depth(room, *info, pose->T_parent_child);
     mapper.feed("depth", depth);
     mapper.feed("pose", pose);
     mapper.tick();

@@ -12,6 +12,7 @@ using augplan::testing::StageSetup;
 TEST_CASE("harness: plan.richter smooths a path into a trajectory", "[trajectory][harness]") {
   StageRunner richter(StageSetup("plan.richter"));
   Path path;
+  path.status = PlanStatus::Success;  // a planner says so (the default is Unknown)
   path.waypoints = {{0, 0, 1}, {2, 0, 1}, {2, 2, 1}};
   path.goal_id = 4;
   richter.feed("path", path);

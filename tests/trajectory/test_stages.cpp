@@ -33,6 +33,7 @@ class PathSource final : public Stage {
           testing::AnalyticMap::sphere(Eigen::Vector3d(sphere_[0], sphere_[1], sphere_[2]), sphere_[3]));
       io.emit<MapHandle>("map", std::move(m));
       auto p = io.make<Path>();
+      p->status = PlanStatus::Success;
       for (const auto& w : waypoints_) p->waypoints.emplace_back(w[0], w[1], w[2]);
       p->goal_id = 7;
       io.emit<Path>("path", std::move(p));

@@ -5,6 +5,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <iomanip>
 #include <iostream>
 
@@ -176,16 +177,21 @@ int cmd_inspect(const CommonOptions& common, const std::string& type) {
   }
   const PluginLibrary* lib = registry.library_of(type);
   std::cout << s->type << "  (library " << lib->name << " " << lib->version << ")\n  " << s->doc << "\n";
+  // The type column fits the longest type: namespaced message names ("example.CircleLap") are long.
+  std::size_t type_width = 14;
+  for (const auto& i : s->inputs) type_width = std::max(type_width, i.type.size() + 2);
+  for (const auto& o : s->outputs) type_width = std::max(type_width, o.type.size() + 2);
+  const int tw = static_cast<int>(type_width);
   std::cout << "\ninputs:\n";
   if (s->inputs.empty()) std::cout << "  (none: a source)\n";
   for (const auto& i : s->inputs)
-    std::cout << "  " << std::left << std::setw(14) << i.name << std::setw(14) << i.type
+    std::cout << "  " << std::left << std::setw(14) << i.name << std::setw(tw) << i.type
               << (i.required ? "required" : "optional") << (i.latched ? ", latched" : "") << "  "
               << i.doc << "\n";
   std::cout << "\noutputs:\n";
   if (s->outputs.empty()) std::cout << "  (none)\n";
   for (const auto& o : s->outputs)
-    std::cout << "  " << std::left << std::setw(14) << o.name << std::setw(14) << o.type << o.doc << "\n";
+    std::cout << "  " << std::left << std::setw(14) << o.name << std::setw(tw) << o.type << o.doc << "\n";
   std::cout << "\nparameters:\n";
   if (s->params.empty()) std::cout << "  (none)\n";
   for (const auto& p : s->params) {

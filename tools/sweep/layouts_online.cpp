@@ -142,6 +142,8 @@ std::string online_table(const Collected& c, const LayoutOptions& o) {
       out << "\n";
     }
     out << "\nUnsuccessful trials by the record's `failure` label; run_failed: a failed cell without a record.\n";
+    if (causes.count("status_not_set"))  // eval.planning's label for PlanStatus::Unknown
+      out << "status_not_set: the planner emitted a Path/Trajectory without setting its status (PlanStatus::Unknown).\n";
   }
 
   // Per family of generated worlds, when the sweep varies it (and it is not a row key).

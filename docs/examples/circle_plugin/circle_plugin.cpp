@@ -51,10 +51,10 @@ class CirclePath final : public Stage {
   void process(Io& io) override {  // once per tick: a source runs every tick
     const double angle = p_.speed / p_.radius * io.time();  // rad
     auto pose = io.make<Pose>();                              // stamped with io.time()
-    pose->T_world_body.translation() =
+    pose->T_parent_child.translation() =
         Eigen::Vector3d(p_.radius * std::cos(angle), p_.radius * std::sin(angle), p_.height);
     // Face along the direction of travel (tangent of the circle).
-    pose->T_world_body.linear() =
+    pose->T_parent_child.linear() =
         Eigen::AngleAxisd(angle + std::numbers::pi / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     kPoseOut.emit(io, pose);  // immutable from here on
   }
@@ -70,7 +70,7 @@ class PathLength final : public Stage {
   explicit PathLength(StageContext& ctx) : ctx_(ctx) {}
 
   void process(Io& io) override {
-    const Eigen::Vector3d p = kPoseIn(io)->T_world_body.translation();  // required: never null here
+    const Eigen::Vector3d p = kPoseIn(io)->T_parent_child.translation();  // required: never null here
     if (last_) length_ += (p - *last_).norm();
     last_ = p;
     auto m = io.make<Metrics>();
@@ -98,7 +98,7 @@ class LapCounter final : public Stage {
   explicit LapCounter(StageContext&) {}
 
   void process(Io& io) override {
-    const Eigen::Vector3d p = kPoseIn(io)->T_world_body.translation();
+    const Eigen::Vector3d p = kPoseIn(io)->T_parent_child.translation();
     const double angle = std::atan2(p.y(), p.x());
     if (!last_angle_) {
       last_angle_ = angle;
@@ -131,7 +131,7 @@ class LapCounter final : public Stage {
 // [doc:entry]
 AUGPLAN_PLUGIN("circle_plugin", "1.0.0") {
   StageSpec circle = StageSpec::of<CirclePath>("example.circle_path", "A body moving on a horizontal circle.");
-  circle.outputs = {kPoseOut.declare("T_world_body, facing along the path")};
+  circle.outputs = {kPoseOut.declare("the body pose in the world, facing along the path")};
   add_params(circle, circle_params());
   registry.add(circle);
 

@@ -28,9 +28,9 @@ TEST_CASE("circle_path starts on the x axis and moves at the given speed") {
   runner.tick();  // tick 0 at t = 0
   auto pose = runner.output(kPoseOut);
   REQUIRE(pose);
-  CHECK(pose->T_world_body.translation().isApprox(Eigen::Vector3d(2.0, 0.0, 1.2)));
+  CHECK(pose->T_parent_child.translation().isApprox(Eigen::Vector3d(2.0, 0.0, 1.2)));
   runner.tick();  // t = dt = 0.1 s (the default clock): 0.1 m of arc, 0.05 rad
-  CHECK(runner.output(kPoseOut)->T_world_body.translation().y() == Approx(2.0 * std::sin(0.05)));
+  CHECK(runner.output(kPoseOut)->T_parent_child.translation().y() == Approx(2.0 * std::sin(0.05)));
 }
 
 TEST_CASE("a radius out of range is refused before the stage exists") {
@@ -44,7 +44,7 @@ TEST_CASE("lap_counter emits one CircleLap per turn") {
   for (int k = 0; k <= 8; ++k) {  // eight eighths of a turn, one per tick (dt = 0.1 s)
     augplan::Pose pose;
     const double a = k * std::numbers::pi / 4;
-    pose.T_world_body.translation() = Eigen::Vector3d(3 * std::cos(a), 3 * std::sin(a), 1);
+    pose.T_parent_child.translation() = Eigen::Vector3d(3 * std::cos(a), 3 * std::sin(a), 1);
     runner.feed(kPoseIn, pose);
     runner.tick();
     if (k < 8) CHECK_FALSE(runner.output(kLapOut));

@@ -3,7 +3,8 @@
 // Conventions (all messages):
 //  * SI units; depth and distances in metres (float for images), time in seconds.
 //  * World frame: z up, right-handed. Camera optical frame: x right, y down, z forward.
-//  * Transforms are named T_<to>_<from>: p_world = T_world_camera * p_camera.
+//  * Transforms are named T_<to>_<from>: p_world = T_world_camera * p_camera; Pose names its
+//    frames in frame_id / child_frame_id and its transform T_parent_child.
 //  * Invalid depth is 0.
 #pragma once
 
@@ -70,12 +71,15 @@ struct CameraInfo : Message {
   }
 };
 
-/// Rigid pose of `child_frame` in `frame` (normally "world"): p_frame = T_world_body * p_child.
+/// Rigid pose of frame `child_frame_id` in frame `frame_id` (normally "world"):
+/// p_parent = T_parent_child * p_child. The same message carries body poses (child "body") and
+/// camera poses (child "camera", the optical frame), so the field is named by the roles of the
+/// two frames, not by one of them.
 struct Pose : Message {
   AUGPLAN_MESSAGE(Pose)
-  Eigen::Isometry3d T_world_body = Eigen::Isometry3d::Identity();
-  std::string frame_id = "world";
-  std::string child_frame_id = "body";
+  Eigen::Isometry3d T_parent_child = Eigen::Isometry3d::Identity();
+  std::string frame_id = "world";        // the parent frame
+  std::string child_frame_id = "body";   // the frame whose pose this is
 };
 
 /// Kinematic state of a vehicle in the world frame.
@@ -120,16 +124,19 @@ enum class PlanStatus : std::uint8_t {
   Timeout = 4,       // time budget spent before any solution
   InCollision = 5,   // a trajectory was produced but fails the collision check
   Failed = 6,        // anything else (e.g. solver failure); see `detail`
+  // Appended so that the values above (recordings, tables) keep their meaning.
+  Unknown = 7,       // not set by the producer: the default of Path and Trajectory
 };
 
 const char* to_string(PlanStatus s);
 
 /// A geometric path (piecewise-linear, world frame, metres) from a global planner such as RRT*.
 /// waypoints.front() is the start, waypoints.back() the goal; empty unless status == Success.
+/// The producer sets `status` (Success too): a consumer treats the default Unknown as a failure.
 struct Path : Message {
   AUGPLAN_MESSAGE(Path)
   std::vector<Eigen::Vector3d> waypoints;
-  PlanStatus status = PlanStatus::Success;
+  PlanStatus status = PlanStatus::Unknown;
   std::string detail;  // human-readable reason for a failure
   int goal_id = 0;     // Goal::id of the request this answers
   double length() const;
@@ -137,13 +144,14 @@ struct Path : Message {
 
 /// Piecewise-polynomial position trajectory in the world frame, starting at absolute
 /// simulated time `t_start`. Evaluation clamps to [0, duration()].
-/// Planners set `status` (and `detail`); a trajectory that is not Success must not be flown
-/// as if it were safe (it may be empty, or present for inspection).
+/// Planners set `status` (Success too) and `detail`; a trajectory that is not Success (the
+/// default Unknown included) must not be flown as if it were safe (it may be empty, or present
+/// for inspection).
 struct Trajectory : Message {
   AUGPLAN_MESSAGE(Trajectory)
   double t_start = 0.0;
   std::vector<PolynomialSegment> segments;
-  PlanStatus status = PlanStatus::Success;
+  PlanStatus status = PlanStatus::Unknown;
   std::string detail;
   int goal_id = 0;
 

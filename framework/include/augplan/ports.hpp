@@ -35,10 +35,10 @@ class Input {
 
   /// Spec entries: required (the stage runs only when a packet is there), optional, latched
   /// (sample-and-hold across ticks; required unless `required` is false).
-  InputSpec declare(std::string doc) const { return {std::string(name_), std::string(T::kTypeName), true, false, std::move(doc)}; }
-  InputSpec optional(std::string doc) const { return {std::string(name_), std::string(T::kTypeName), false, false, std::move(doc)}; }
+  InputSpec declare(std::string doc) const { return {std::string(name_), std::string(T::kTypeName), true, false, std::move(doc), message_layout<T>()}; }
+  InputSpec optional(std::string doc) const { return {std::string(name_), std::string(T::kTypeName), false, false, std::move(doc), message_layout<T>()}; }
   InputSpec latched(std::string doc, bool required = true) const {
-    return {std::string(name_), std::string(T::kTypeName), required, true, std::move(doc)};
+    return {std::string(name_), std::string(T::kTypeName), required, true, std::move(doc), message_layout<T>()};
   }
 
   /// This call's packet, or nullptr.
@@ -57,7 +57,9 @@ class Output {
   constexpr explicit Output(std::string_view name) : name_(name) {}
   constexpr std::string_view name() const { return name_; }
 
-  OutputSpec declare(std::string doc) const { return {std::string(name_), std::string(T::kTypeName), std::move(doc)}; }
+  OutputSpec declare(std::string doc) const {
+    return {std::string(name_), std::string(T::kTypeName), std::move(doc), message_layout<T>()};
+  }
 
   /// Emits `msg` (at most once per tick); the message must not be modified afterwards.
   template <typename M>
@@ -75,8 +77,8 @@ class AnyInput {
  public:
   constexpr explicit AnyInput(std::string_view name) : name_(name) {}
   constexpr std::string_view name() const { return name_; }
-  InputSpec declare(std::string doc) const { return {std::string(name_), std::string(kAnyType), true, false, std::move(doc)}; }
-  InputSpec optional(std::string doc) const { return {std::string(name_), std::string(kAnyType), false, false, std::move(doc)}; }
+  InputSpec declare(std::string doc) const { return {std::string(name_), std::string(kAnyType), true, false, std::move(doc), {}}; }
+  InputSpec optional(std::string doc) const { return {std::string(name_), std::string(kAnyType), false, false, std::move(doc), {}}; }
   std::shared_ptr<const Message> operator()(const Io& io) const { return io.input<Message>(name_); }
   bool fresh(const Io& io) const { return io.fresh(name_); }
 
@@ -89,7 +91,7 @@ class AnyOutput {
  public:
   constexpr explicit AnyOutput(std::string_view name) : name_(name) {}
   constexpr std::string_view name() const { return name_; }
-  OutputSpec declare(std::string doc) const { return {std::string(name_), std::string(kAnyType), std::move(doc)}; }
+  OutputSpec declare(std::string doc) const { return {std::string(name_), std::string(kAnyType), std::move(doc), {}}; }
   void emit(Io& io, std::shared_ptr<const Message> msg) const { io.emit<Message>(name_, std::move(msg)); }
 
  private:

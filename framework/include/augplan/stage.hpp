@@ -32,18 +32,22 @@ struct Metrics;
 /// `latched`: the port holds the most recent packet from any earlier or current tick
 /// (sample-and-hold), e.g. a world handle emitted once; non-latched inputs see only packets
 /// produced in the current tick, and a fresh packet on any of them triggers the stage.
+/// `layout`: the fingerprint message_layout<T>() of the port's type as the declaring library
+/// was compiled (empty for kAnyType); the plugin registry refuses one type name with two layouts.
 struct InputSpec {
   std::string name;
   std::string type;  // message type name or kAnyType
   bool required = true;
   bool latched = false;
   std::string doc;
+  std::string layout;
 };
 
 struct OutputSpec {
   std::string name;
   std::string type;  // message type name; kAnyType when decided by the check hook
   std::string doc;
+  std::string layout;
 };
 
 /// Port types seen by a stage's check hook: the type connected to each input, and the type
@@ -85,30 +89,30 @@ struct StageSpec {
   }
   template <typename T>
   StageSpec& input(std::string name, std::string doc) {
-    inputs.push_back({std::move(name), std::string(T::kTypeName), true, false, std::move(doc)});
+    inputs.push_back({std::move(name), std::string(T::kTypeName), true, false, std::move(doc), message_layout<T>()});
     return *this;
   }
   template <typename T>
   StageSpec& optional_input(std::string name, std::string doc) {
-    inputs.push_back({std::move(name), std::string(T::kTypeName), false, false, std::move(doc)});
+    inputs.push_back({std::move(name), std::string(T::kTypeName), false, false, std::move(doc), message_layout<T>()});
     return *this;
   }
   template <typename T>
   StageSpec& latched_input(std::string name, std::string doc, bool required = true) {
-    inputs.push_back({std::move(name), std::string(T::kTypeName), required, true, std::move(doc)});
+    inputs.push_back({std::move(name), std::string(T::kTypeName), required, true, std::move(doc), message_layout<T>()});
     return *this;
   }
   StageSpec& any_input(std::string name, std::string doc) {
-    inputs.push_back({std::move(name), std::string(kAnyType), true, false, std::move(doc)});
+    inputs.push_back({std::move(name), std::string(kAnyType), true, false, std::move(doc), {}});
     return *this;
   }
   template <typename T>
   StageSpec& output(std::string name, std::string doc) {
-    outputs.push_back({std::move(name), std::string(T::kTypeName), std::move(doc)});
+    outputs.push_back({std::move(name), std::string(T::kTypeName), std::move(doc), message_layout<T>()});
     return *this;
   }
   StageSpec& any_output(std::string name, std::string doc) {
-    outputs.push_back({std::move(name), std::string(kAnyType), std::move(doc)});
+    outputs.push_back({std::move(name), std::string(kAnyType), std::move(doc), {}});
     return *this;
   }
   StageSpec& param(ParamSpec p) {

@@ -76,7 +76,7 @@ class DatasetSource final : public Stage {
     if (f.T_world_camera) {
       auto pose = io.make<Pose>();
       pose->stamp = stamp;
-      pose->T_world_body = src_.T_world_dataset * *f.T_world_camera;
+      pose->T_parent_child = src_.T_world_dataset * *f.T_world_camera;
       pose->frame_id = "world";
       pose->child_frame_id = kCameraFrame;
       kPose.emit(io, pose);

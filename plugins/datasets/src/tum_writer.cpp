@@ -62,7 +62,7 @@ class TumWriter final : public Stage {
       write_png((fs::path(params_.folder) / "rgb" / (rs + ".png")).string(), rgb->image);
       rgb_txt_ += rs + " rgb/" + rs + ".png\n";
     }
-    if (const auto pose = kPose(io)) gt_txt_ += tum_pose_line(pose->stamp, pose->T_world_body);
+    if (const auto pose = kPose(io)) gt_txt_ += tum_pose_line(pose->stamp, pose->T_parent_child);
     if (const auto info = kInfo(io)) {
       TumCameraFile c;
       c.camera = {info->width, info->height, info->fx, info->fy, info->cx, info->cy};

@@ -157,7 +157,7 @@ class TsdfStage final : public Stage {
         if (!warned_++) ctx_.log().warn("depth frame without a pose of the same tick or camera info: skipped");
       } else {
         integrate_depth(*depth, *info, *pose, kRgb(io), ist);
-        robot = pose->T_world_body.translation();
+        robot = pose->T_parent_child.translation();
         trajectory_.push_back(*robot);
         integrated = true;
       }
@@ -226,7 +226,7 @@ class TsdfStage final : public Stage {
     f.width = d.depth.width();
     f.height = d.depth.height();
     f.fx = info.fx, f.fy = info.fy, f.cx = info.cx, f.cy = info.cy;
-    f.T_world_camera = pose.T_world_body;
+    f.T_world_camera = pose.T_parent_child;
     if (rgb && rgb->image.width() == d.depth.width() && rgb->image.height() == d.depth.height() && rgb->image.channels() == 3) f.bgr = rgb->image.data();
     if (d.confidence && d.confidence->same_size(d.depth)) {
       f.confidence = d.confidence->data();

@@ -155,9 +155,9 @@ class OctomapStage final : public Stage {
           ctx_.log().warn("tick {}: depth image without {} in the same tick, frame skipped", io.tick(),
                           info ? "a pose" : "camera info");
       } else {
-        const auto pts = depth_to_world_points(depth->depth, *info, pose->T_world_body, params_.pixel_stride);
-        st = mapper_.integrate_points(pts, pose->T_world_body.translation());
-        mapper_.apply_clear_sphere(pose->T_world_body.translation());
+        const auto pts = depth_to_world_points(depth->depth, *info, pose->T_parent_child, params_.pixel_stride);
+        st = mapper_.integrate_points(pts, pose->T_parent_child.translation());
+        mapper_.apply_clear_sphere(pose->T_parent_child.translation());
       }
     }
     if (cloud) {

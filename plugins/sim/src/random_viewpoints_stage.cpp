@@ -69,7 +69,7 @@ class RandomViewpoints final : public Stage {
       kWorld.emit(io, std::move(w));
     }
     auto pose = io.make<Pose>();
-    pose->T_world_body = sample();
+    pose->T_parent_child = sample();
     pose->child_frame_id = "camera";
     kPose.emit(io, std::move(pose));
     if (++emitted_ >= v_.count) io.end_of_stream();

@@ -113,7 +113,7 @@ class RgbdCamera final : public Stage {
     const auto world = kWorld(io);
     const auto pose = kPoseIn(io);
     if (!world || !world->world || !pose) return;
-    const Eigen::Isometry3d T_world_camera = body_ ? pose->T_world_body * T_body_camera_ : pose->T_world_body;
+    const Eigen::Isometry3d T_world_camera = body_ ? pose->T_parent_child * T_body_camera_ : pose->T_parent_child;
     RenderOutput out;
     render(*world->world, camera_, T_world_camera, options_, out);
 
@@ -136,7 +136,7 @@ class RgbdCamera final : public Stage {
     info->cy = camera_.cy;
     info->frame_id = frame_id_;
     auto cam_pose = io.make<Pose>();
-    cam_pose->T_world_body = T_world_camera;
+    cam_pose->T_parent_child = T_world_camera;
     cam_pose->frame_id = "world";
     cam_pose->child_frame_id = frame_id_;
     kRgb.emit(io, std::move(rgb));

@@ -5,7 +5,7 @@ target_link_libraries(augplan_testkit PRIVATE augplan::sdk)
 set_target_properties(augplan_testkit PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${_good}
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
-foreach(_bad NOT_A_PLUGIN ABI_MISMATCH FRAMEWORK_MISMATCH MISSING_SYMBOL DUPLICATE)
+foreach(_bad NOT_A_PLUGIN ABI_MISMATCH FRAMEWORK_MISMATCH MISSING_SYMBOL DUPLICATE LAYOUT_A LAYOUT_B BARE_NAME)
   string(TOLOWER ${_bad} _name)
   add_library(augplan_bad_${_name} MODULE bad_plugins.cpp)
   target_compile_definitions(augplan_bad_${_name} PRIVATE BAD_${_bad})

@@ -6,7 +6,7 @@
 namespace augplan::testkit {
 
 struct TestNumber : Message {
-  AUGPLAN_MESSAGE(TestNumber)
+  AUGPLAN_MESSAGE_NAMED(TestNumber, "test.TestNumber")
   double value = 0.0;
 };
 

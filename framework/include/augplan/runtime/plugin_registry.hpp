@@ -32,7 +32,8 @@ struct PluginLibrary {
 /// All stage types known to this process.
 class PluginRegistry {
  public:
-  PluginRegistry() = default;
+  /// Knows the layouts of the core messages (augplan/messages.hpp) as libaugplan was built.
+  PluginRegistry();
   PluginRegistry(const PluginRegistry&) = delete;
   PluginRegistry& operator=(const PluginRegistry&) = delete;
 
@@ -67,10 +68,18 @@ class PluginRegistry {
   void index(PluginLibrary& lib);
   bool index_from_manifest(const std::filesystem::path& file);
   void load_into(PluginLibrary& lib) const;
+  /// One layout per message type name: the ports of a loaded library against every library
+  /// loaded before it (and the core messages). Throws PluginError naming both declarations.
+  void check_message_layouts(const PluginLibrary& lib) const;
   std::vector<std::unique_ptr<PluginLibrary>> libraries_;
   // type -> (spec once loaded, library)
   mutable std::map<std::string, std::pair<const StageSpec*, PluginLibrary*>> by_type_;
   std::vector<std::string> loaded_file_names_;
+  struct MessageDeclaration {
+    std::string layout;  // message_layout<T>()
+    std::string where;   // "library 'x' ('file'), stage 't' output 'p'"
+  };
+  mutable std::map<std::string, MessageDeclaration> message_layouts_;  // type name -> first declaration
   mutable std::mutex mutex_;
 };
 

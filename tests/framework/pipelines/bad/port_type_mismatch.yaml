@@ -2,7 +2,7 @@
 # expect-column: 18
 # expect-stage: scale
 # expect-key: inputs.in
-# expect-message: input 'in' expects TestNumber but 'goals.goal' carries Goal
+# expect-message: input 'in' expects test.TestNumber but 'goals.goal' carries Goal
 stages:
   goals: {type: test.goal_source}
   scale:

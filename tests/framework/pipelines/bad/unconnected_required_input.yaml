@@ -2,7 +2,7 @@
 # expect-column: 13
 # expect-stage: add
 # expect-key: inputs.b
-# expect-message: required input 'b' (TestNumber) is not connected: second
+# expect-message: required input 'b' (test.TestNumber) is not connected: second
 stages:
   counter: {type: test.counter}
   add:
