@@ -91,6 +91,9 @@ class RosbagSource final : public Stage {
       rgb->stamp = stamp;
       rgb->image = Image<std::uint8_t>(c->width, c->height, 3);
       rgb->image.storage() = std::move(c->bgr);
+      const bool registered = p.colour_registered.value_or(c->frame_id == d.frame_id);
+      rgb->frame_id = registered ? "camera" : "colour_camera";  // the depth is always 'camera'
+
       kRgb.emit(io, rgb);
     }
     auto depth = io.make<DepthImage>();

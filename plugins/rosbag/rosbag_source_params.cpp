@@ -42,6 +42,9 @@ const ParamSet<RosbagSourceParams>& rosbag_source_params() {
       .describe("poses: topic; T_body_camera as [tx, ty, tz, qx, qy, qz, qw]")
       .bind("colour_tolerance", &P::colour_tolerance).range(0, 10).in("s")
       .describe("largest depth/colour stamp difference that pairs them (nearest colour image)")
+      .bind("colour_registered", &P::colour_registered)
+      .describe("colour registered to the depth (rgb frame_id 'camera', else 'colour_camera'); unset: when the "
+                "colour and depth headers name the same frame_id")
       .bind("pose_tolerance", &P::pose_tolerance).range(0, 10).in("s")
       .describe("poses are interpolated between samples within this of the image stamp on both sides; else the frame is skipped")
       .bind("depth_unit", &P::depth_unit).range(1e-9, 1).in("m").describe("metres per unit of 16UC1 depth (REP 118: 0.001)")

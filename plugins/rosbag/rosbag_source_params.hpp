@@ -30,6 +30,10 @@ struct RosbagSourceParams {
   std::string camera_frame;  // "" = the depth image's header.frame_id
   std::vector<double> camera_in_body{0, 0, 0, 0, 0, 0, 1};  // poses: topic; T_body_camera
   double colour_tolerance = 0.02;  // s
+  // Whether the colour is registered to the depth (stamped frame 'camera' like the depth, else
+  // 'colour_camera'; complete.network's colour: auto reads it). Unset: registered when the two
+  // images' header.frame_id are equal, the ROS convention for registered depth.
+  std::optional<bool> colour_registered;
   double pose_tolerance = 0.05;    // s
   double depth_unit = 0.001;       // m per 16UC1 unit (REP 118: mm)
   double max_depth = 0.0;          // m, 0 = no limit

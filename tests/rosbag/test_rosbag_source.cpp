@@ -93,6 +93,27 @@ stages:
   }
   // Poses really are interpolated: frame 0 lies between ground-truth samples, not on one.
   CHECK(bag.pose[0]->T_parent_child.translation().x() != Approx(1.3357).margin(1e-6));
+  // Both headers name openni_rgb_optical_frame: registered, so the colour shares the depth's frame.
+  CHECK(bag.rgb[0]->frame_id == "camera");
+  CHECK(bag.depth[0]->frame_id == "camera");
+}
+
+TEST_CASE("dataset.rosbag: colour_registered overrides the header rule for complete.network's colour: auto",
+          "[rosbag]") {
+  AUGPLAN_REQUIRE_TUM_DATA();
+  const RunResult r = run_yaml(temp_dir("bag_unregistered"), R"(
+clock: {dt: 0.1}
+stages:
+  src:
+    type: dataset.rosbag
+    params: {bag: ")" + sample_bag().string() + R"(", depth_topic: /camera/depth/image_raw, depth_unit: 0.0002,
+             poses: none, colour_registered: false, max_frames: 2}
+)" + collect("bag_unregistered"));
+  REQUIRE(r.ok);
+  const Frames& bag = collected()["bag_unregistered"];
+  REQUIRE(bag.rgb.size() == 2);
+  CHECK(bag.rgb[0]->frame_id == "colour_camera");
+  CHECK(bag.depth[0]->frame_id == "camera");
 }
 
 TEST_CASE("dataset.rosbag: poses from a PoseStamped or Odometry topic, no gap there", "[rosbag]") {
