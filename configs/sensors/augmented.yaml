@@ -1,4 +1,7 @@
 # Sensor variant "augmented": the "sparse" sensor completed by the shipped completion network (depth + Laplace scale, which map.tsdf turns into weights).
+# Simulated sensor: the simulation network (models/augplan_completion_sim.*, trained on synthetic frames only). The
+# real-sensor network (models/augplan_completion.*) was chosen against it on validation worlds 2000-2002 and lost
+# (18 vs 21 of 24 online trials), so simulated studies keep this one (docs/depth-completion.md).
 stages:
   noisy:
     type: sensor.kinect_noise
@@ -10,6 +13,6 @@ stages:
   perception:
     type: complete.network
     inputs: {rgb: camera.rgb, depth: sparse.depth}
-    params: {model: ../../models/augplan_completion.onnx, report_ms: false}
+    params: {model: ../../models/augplan_completion_sim.onnx, report_ms: false}
   map:
     inputs: {depth: perception.depth, info: camera.info, pose: camera.pose}
