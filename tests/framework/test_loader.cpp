@@ -10,15 +10,7 @@ namespace {
 const fs::path kBad = AUGPLAN_BINARY_DIR "/test_plugins/bad";
 const fs::path kGood = AUGPLAN_BINARY_DIR "/test_plugins/good";
 
-std::string load_error(const std::vector<fs::path>& path) {
-  PluginRegistry r;
-  try {
-    r.load_search_path(path);
-  } catch (const PluginError& e) {
-    return e.what();
-  }
-  return "loaded";
-}
+using augplan::test::load_error;
 }  // namespace
 
 TEST_CASE("a good plugin registers its stage types with their library", "[loader]") {

@@ -22,15 +22,7 @@ struct Nothing final : Stage {
   void process(Io&) override {}
 };
 
-std::string load_error(const std::vector<fs::path>& path) {
-  PluginRegistry r;
-  try {
-    r.load_search_path(path);
-  } catch (const PluginError& e) {
-    return e.what();
-  }
-  return "loaded";
-}
+using augplan::test::load_error;
 }  // namespace
 
 TEST_CASE("the version header is the project's version, the ABI is 3", "[messages]") {

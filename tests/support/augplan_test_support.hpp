@@ -26,6 +26,17 @@ inline fs::path temp_dir(const std::string& name) {
   return d;
 }
 
+/// What loading the plugins of `path` says: the PluginError's message, or "loaded".
+inline std::string load_error(const std::vector<fs::path>& path) {
+  PluginRegistry r;
+  try {
+    r.load_search_path(path);
+  } catch (const PluginError& e) {
+    return e.what();
+  }
+  return "loaded";
+}
+
 inline fs::path write_file(const fs::path& path, const std::string& content) {
   fs::create_directories(path.parent_path());
   std::ofstream(path, std::ios::binary) << content;
