@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <iterator>
 #include <cstdlib>
 #include <regex>
 #include <set>
@@ -82,26 +83,20 @@ std::vector<PortDeclaration> typed_ports(const PluginLibrary& lib) {
 
 }  // namespace
 
+template <class... Core>
+void PluginRegistry::add_core_layouts() {
+  // kCoreMessageNames (message.hpp) is the list AUGPLAN_MESSAGE admits; this one must be the same.
+  static_assert(sizeof...(Core) == std::size(kCoreMessageNames), "register every core message once");
+  static_assert((is_core_message_name(Core::kTypeName) && ...), "only core messages here");
+  const std::string where = "augplan's core messages (augplan/messages.hpp, libaugplan)";
+  ((message_layouts_[std::string(Core::kTypeName)] = {message_layout<Core>(), where}), ...);
+}
+
 PluginRegistry::PluginRegistry() {
   // The core messages as libaugplan was built: a plugin compiled against another
   // augplan/messages.hpp (or with flags that change Eigen's alignment) is refused by name.
-  const std::string where = "augplan's core messages (augplan/messages.hpp, libaugplan)";
-  auto core = [&](std::string_view name, std::string layout) {
-    message_layouts_[std::string(name)] = {std::move(layout), where};
-  };
-  core(RgbImage::kTypeName, message_layout<RgbImage>());
-  core(DepthImage::kTypeName, message_layout<DepthImage>());
-  core(LabelImage::kTypeName, message_layout<LabelImage>());
-  core(CameraInfo::kTypeName, message_layout<CameraInfo>());
-  core(Pose::kTypeName, message_layout<Pose>());
-  core(VehicleState::kTypeName, message_layout<VehicleState>());
-  core(PointCloud::kTypeName, message_layout<PointCloud>());
-  core(Path::kTypeName, message_layout<Path>());
-  core(Trajectory::kTypeName, message_layout<Trajectory>());
-  core(Goal::kTypeName, message_layout<Goal>());
-  core(Metrics::kTypeName, message_layout<Metrics>());
-  core(MapHandle::kTypeName, message_layout<MapHandle>());
-  core(WorldHandle::kTypeName, message_layout<WorldHandle>());
+  add_core_layouts<RgbImage, DepthImage, LabelImage, CameraInfo, Pose, VehicleState, PointCloud, Path, Trajectory,
+                   Goal, Metrics, MapHandle, WorldHandle>();
 }
 
 void PluginRegistry::check_message_layouts(const PluginLibrary& lib) const {

@@ -29,35 +29,13 @@ import tempfile
 
 import numpy as np
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from real_splits import SPLITS, segments as split_segments  # noqa: E402
+
 REPO = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 DEFAULT_PIPELINE = os.path.join(REPO, "pipelines", "depth_calibration_real.yaml")
-SPLITS = os.path.join(REPO, "configs", "real_splits.yaml")
 # Source folder in configs/real_splits.yaml -> the default pipeline's variables for its segment.
 SEGMENT_VARS = {"tum_fr1_rpy_subset": "tum", "7scenes_redkitchen_50": "s7"}
-# The segments used when configs/real_splits.yaml does not exist (the same numbers).
-DEFAULT_SEGMENTS = {"tum_fr1_rpy_subset": (150, 189), "7scenes_redkitchen_50": (0, 19)}
-
-
-def calibration_segments(path):
-    """{source: (first, last)} of the `calibration:` entries of a real_splits.yaml (its simple
-    form: a top-level key per source, an indented `calibration: [first, last]`)."""
-    segments, source = {}, None
-    with open(path) as f:
-        for n, line in enumerate(f, 1):
-            text = line.split("#", 1)[0].rstrip()
-            if not text:
-                continue
-            top = re.fullmatch(r"([A-Za-z0-9_.-]+):", text)
-            if top:
-                source = top.group(1)
-                continue
-            m = re.fullmatch(r"\s+calibration:\s*\[\s*(\d+)\s*,\s*(\d+)\s*\]", text)
-            if m and source:
-                first, last = int(m.group(1)), int(m.group(2))
-                if last < first:
-                    sys.exit(f"{path}:{n}: calibration segment [{first}, {last}] ends before it starts")
-                segments[source] = (first, last)
-    return segments
 
 
 def card_model(card):
@@ -221,10 +199,9 @@ def main():
     with open(a.pipeline) as f:
         pipeline_text = f.read()
 
-    segments = calibration_segments(a.splits) if os.path.exists(a.splits) else {}
+    segments = split_segments("calibration", a.splits)
     if not segments:
-        print(f"{a.splits}: no calibration segments; using the defaults {DEFAULT_SEGMENTS}")
-        segments = dict(DEFAULT_SEGMENTS)
+        sys.exit(f"{a.splits}: no calibration segments")
     overrides = [f"vars.model={model}", f"vars.card={card}"]
     described = []
     for source, (first, last) in sorted(segments.items()):

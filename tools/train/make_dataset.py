@@ -60,12 +60,10 @@ def to_mm(depth):
 
 
 def real_segments(split):
-    """{source folder: (first, last)} of one use in configs/real_splits.yaml (index segments)."""
-    import yaml  # Debian's python3-yaml; only the real-data path needs it
-    with open(os.path.join(REPO, "configs", "real_splits.yaml")) as f:
-        doc = yaml.safe_load(f)
-    return {src: tuple(uses[split]) for src, uses in doc.items()
-            if src in REAL_SOURCES and split in uses}
+    """{source folder: (first, last)} of one use in configs/real_splits.yaml, for the sources
+    trained on (REAL_SOURCES)."""
+    import real_splits  # needs python3-yaml; only the real-data path does
+    return {src: seg for src, seg in real_splits.segments(split).items() if src in REAL_SOURCES}
 
 
 def run_world(binary, layout, seed, views, out_npz, tmp, threads):

@@ -145,11 +145,10 @@ def sample_batch(data, rng, batch, crop_h, crop_w, real=None, real_fraction=0.0,
     pr = np.empty_like(sp)
     gt = np.empty_like(sp)
     kept = np.ones(batch, bool)
+    streams = {False: (data, list(INPUTS), np.array(list(INPUTS.values()))),
+               True: (real, list(REAL_INPUTS), np.array(list(REAL_INPUTS.values())))}
     for i in range(batch):
-        from_real = real is not None and rng.random() < real_fraction
-        d, inputs = (real, REAL_INPUTS) if from_real else (data, INPUTS)
-        names = list(inputs)
-        probs = np.array([inputs[k] for k in names])
+        d, names, probs = streams[real is not None and rng.random() < real_fraction]
         n, H, W = d["truth"].shape
         f = rng.integers(n)
         src = names[rng.choice(len(names), p=probs)]

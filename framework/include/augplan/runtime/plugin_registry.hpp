@@ -79,6 +79,8 @@ class PluginRegistry {
     std::string layout;  // message_layout<T>()
     std::string where;   // "library 'x' ('file'), stage 't' output 'p'"
   };
+  template <class... Core>
+  void add_core_layouts();  // the core messages' layouts, as libaugplan was built
   mutable std::map<std::string, MessageDeclaration> message_layouts_;  // type name -> first declaration
   mutable std::mutex mutex_;
 };
