@@ -71,11 +71,6 @@ grep -q '"backend": "octomap"' "$t"/online_oct/0/metrics.json || fail "the onlin
   --out "$t/mq_oct" --progress-interval 60 > "$t/mq_oct.log" 2>&1 || { cat "$t/mq_oct.log"; fail "map-quality sweep, octomap"; }
 "$augplan" collect "$t/mq_oct" --layout map_quality > /dev/null
 expect "$t/mq_oct/collect/table_map_quality.md" "| sparse |"
-# No leak check for this one sweep under ASan: GCC 12's LeakSanitizer misreads the dynamic TLS that
-# glibc 2.36 gives the OctoMap plugin's libraries (a DTLS range of ~1 TiB) and crashes at exit
-# ("Tracer caught signal 11"); use_tls=0 avoids that but reports GDAL's TLS-held buffers as leaks
-# in every OpenCV-using test. Address and UB checks stay on.
-ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" \
 "$augplan" sweep pipelines/paper/hall_map.yaml -m vars.map=octomap vars.sensor=lidar "vars.hall_flight=[[2.0, 2.0, 1.5], [10.0, 2.5, 1.5]]" \
   vars.map_dir="$t/maps" --out "$t/maps_oct" --progress-interval 60 > "$t/maps_oct.log" 2>&1 || { cat "$t/maps_oct.log"; fail "map sweep, octomap"; }
 [[ -f "$t/maps/hall_lidar.bt" ]] || fail "no hall_lidar.bt"

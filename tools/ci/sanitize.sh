@@ -13,5 +13,11 @@ dir=${BUILD_DIR:-build-asan}
 cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g" "-DCMAKE_C_FLAGS_DEBUG=-O1 -g" \
   -DAUGPLAN_CORE_ONLY=OFF -DAUGPLAN_FAMILIES= -DAUGPLAN_BUILD_BENCH=OFF -DAUGPLAN_SANITIZE=address,undefined
 cmake --build "$dir" -j "$(nproc)"
-ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+# intercept_tls_get_addr=0: up to GCC 13 the runtime's __tls_get_addr interceptor takes a dynamic TLS
+# block for one with a pre-2.25 glibc header whenever its address happens to sit at that header's
+# size past a page boundary, reads a bogus range from it and the leak checker's tracer dies at exit
+# ("Tracer caught signal 11", google/sanitizers#1322): a failure that depends on where malloc put
+# a plugin's TLS, i.e. a flake. Without the interceptor the dynamic TLS of the dlopen'ed plugins
+# is not scanned as a root; none of our plugins keeps heap memory only through thread_local.
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:intercept_tls_get_addr=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir "$dir" --output-on-failure -j "$(nproc)" "$@"
