@@ -20,7 +20,7 @@ JOBS=${JOBS:-$(nproc)}
 PACKAGES=(
   cmake ninja-build g++ ccache pkg-config git python3
   libyaml-cpp-dev libeigen3-dev libspdlog-dev libfmt-dev nlohmann-json3-dev libcli11-dev
-  libopencv-dev libembree-dev libpcl-dev liboctomap-dev libdynamicedt3d-dev libompl-dev
+  libopencv-dev libembree-dev libpcl-dev liboctomap-dev libompl-dev
   libnlopt-cxx-dev libceres-dev libtbb-dev
   catch2 libbenchmark-dev clang libclang-rt-14-dev
   python3-numpy python3-torch python3-onnx python3-yaml

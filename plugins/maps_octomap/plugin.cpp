@@ -1,4 +1,4 @@
-// augplan_maps_octomap: OctoMap occupancy maps with a DynamicEDT3D distance field.
+// augplan_maps_octomap: OctoMap occupancy maps with an incremental distance field.
 #include "augplan/plugin.hpp"
 #include "src/octomap_stages.hpp"
 

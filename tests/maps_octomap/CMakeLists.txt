@@ -1,8 +1,8 @@
 if(NOT TARGET augplan_maps_octomap_lib)
-  return()  # octomap / dynamicEDT3D not installed
+  return()  # octomap not installed
 endif()
 augplan_add_test(test_octomap LABEL maps_octomap
-  SOURCES test_octomap.cpp test_octomap_files.cpp
+  SOURCES test_octomap.cpp test_octomap_files.cpp test_incremental_edt.cpp
   LIBS augplan_maps_octomap_lib augplan_testing)
 # Loads the built plugin libraries, so they must exist before the test runs.
 augplan_add_test(test_octomap_pipeline LABEL maps_octomap

@@ -142,8 +142,8 @@ TEST_CASE("EDT distances match the exact distance in observed space", "[maps_oct
     });
     const double rmse = std::sqrt(se / n), rmse_band = std::sqrt(se_band / n_band);
     std::printf("[EDT unknown_is_occupied=%d] RMSE %.4f m over %ld free voxels, %.4f m within 0.5 m of surfaces "
-                "(%ld), %ld voxels over-estimated by > half a diagonal, %d rebuilds\n",
-                unknown_occ, rmse, n, rmse_band, n_band, optimistic, mapper.edt_rebuilds());
+                "(%ld), %ld voxels over-estimated by > half a diagonal\n",
+                unknown_occ, rmse, n, rmse_band, n_band, optimistic);
     if (!unknown_occ) {
       CHECK(rmse < 2 * p.resolution);
       CHECK(rmse_band < 1 * p.resolution);
@@ -300,16 +300,20 @@ TEST_CASE("mapper options: cloud input, lazy evaluation, fixed EDT box, no EDT",
     same += sa->state(q) == sb->state(q);
   });
   CHECK(same >= 0.99 * n);  // float rounding moves endpoints that lie on voxel faces
-  CHECK(a.edt_rebuilds() == 1);  // fixed box: initialised once
-  REQUIRE(sa->distance_grid());
-  CHECK(sa->distance_grid()->min_corner().x() <= -4.5);
+  REQUIRE(sa->distance_field());
+  REQUIRE(sa->distance_field()->box);
+  CHECK(sa->distance_field()->box->min().x() == -4.5);
+  // Inside the box a distance, outside none (the box of edt_bounds restricts the answers).
+  const Eigen::Vector3d inside = box_room::camera_pose(0, kFrames).translation();
+  CHECK(sa->distance(inside));
+  CHECK(sb->distance(inside));
 
   OctomapParams none;
   none.edt = false;
   OctomapMapper m(none);
   integrate(m, 0, 2);
   const auto s = m.snapshot();
-  CHECK_FALSE(s->distance_grid());
+  CHECK_FALSE(s->distance_field());
   CHECK_FALSE(s->distance(box_room::camera_pose(0, kFrames).translation()));
 
   OctomapParams bad;

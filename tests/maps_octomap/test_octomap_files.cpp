@@ -72,8 +72,8 @@ TEST_CASE(".bt and .ot files round-trip", "[maps_octomap][files]") {
 
   // The loaded tree as a map: same states, distances from a fresh EDT agree.
   auto shared = std::shared_ptr<octomap::OcTree>(load_octomap(ot));
-  const auto grid = compute_distance_grid(*shared, snap->bounds(), 2.0, true);
-  const OctomapSnapshot loaded(shared, grid);
+  const auto field = compute_distance_field(*shared, 2.0, true);
+  const OctomapSnapshot loaded(shared, field);
   long probes = 0, state_eq = 0, dist_close = 0, dist_n = 0;
   for (double x = -3.95; x < 4; x += 0.2)
     for (double y = -2.95; y < 3; y += 0.2)

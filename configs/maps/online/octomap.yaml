@@ -1,5 +1,5 @@
 # Map backend "octomap" of the online-planning study (vars.map=octomap): an OctoMap occupancy
-# octree at vars.voxel with a DynamicEDT3D distance field, the same planning spheres as the
+# octree at vars.voxel with an incremental distance field (docs/octomap.md), the same planning spheres as the
 # "tsdf" backend: unknown space is an obstacle for the distance field (unknown_is_occupied: the
 # occupied sphere without a radius limit) and within 1 m of the camera assumed free (the clear
 # sphere); rays clear space up to 5 m. What each MapQuery answer means: docs/maps.md.

@@ -26,7 +26,6 @@ struct OctomapLoadParams {
   bool unknown_is_occupied = true;
   // min < max is checked in load_snapshot(), only when the distance field is computed.
   std::optional<std::vector<double>> edt_bounds;  // [xmin, ymin, zmin, xmax, ymax, zmax]
-  double edt_margin = 0.5;
 };
 
 const ParamSet<OctomapLoadParams>& octomap_load_params() {
@@ -37,8 +36,7 @@ const ParamSet<OctomapLoadParams>& octomap_load_params() {
       .bind("max_distance", &P::max_distance).range(1e-3, 100.0).in("m").describe("distance-field clamp")
       .bind("unknown_is_occupied", &P::unknown_is_occupied).describe("distance field treats unknown voxels as obstacles")
       .bind("edt_bounds", &P::edt_bounds).with_length(6).in("m")
-      .describe("distance-field box [xmin, ymin, zmin, xmax, ymax, zmax]; default: the tree's bounds plus edt_margin")
-      .bind("edt_margin", &P::edt_margin).range(0.0, 100.0).in("m").describe("margin around the tree's bounds");
+      .describe("answer distances only inside this box [xmin, ymin, zmin, xmax, ymax, zmax]; default: the whole tree");
   return set;
 }
 
@@ -50,31 +48,24 @@ std::shared_ptr<const OctomapSnapshot> load_snapshot(const OctomapLoadParams& p,
   } catch (const OctomapFileError& e) {
     throw ParamError("file", e.what());
   }
-  std::shared_ptr<const DistanceGrid> grid;
+  std::shared_ptr<const DistanceField> field;
   if (p.edt && tree->size() > 0) {
-    Eigen::AlignedBox3d box;
+    std::optional<Eigen::AlignedBox3d> box;
     if (p.edt_bounds) {
       const auto& v = *p.edt_bounds;
       box = Eigen::AlignedBox3d(Eigen::Vector3d(v[0], v[1], v[2]), Eigen::Vector3d(v[3], v[4], v[5]));
-      if (box.isEmpty()) throw ParamError("edt_bounds", "expected [xmin, ymin, zmin, xmax, ymax, zmax] with min < max");
-    } else {
-      double x0, y0, z0, x1, y1, z1;
-      tree->getMetricMin(x0, y0, z0);
-      tree->getMetricMax(x1, y1, z1);
-      const double m = p.edt_margin;
-      box = Eigen::AlignedBox3d(Eigen::Vector3d(x0 - m, y0 - m, z0 - m), Eigen::Vector3d(x1 + m, y1 + m, z1 + m));
+      if (box->isEmpty()) throw ParamError("edt_bounds", "expected [xmin, ymin, zmin, xmax, ymax, zmax] with min < max");
     }
     try {
-      grid = compute_distance_grid(*tree, box, p.max_distance, p.unknown_is_occupied);
+      field = compute_distance_field(*tree, p.max_distance, p.unknown_is_occupied, box);
     } catch (const std::invalid_argument& e) {
-      // The file's resolution sizes the grid: name it (and the resolution) in either case.
-      throw ParamError(p.edt_bounds ? "edt_bounds" : "file",
-                       fmt::format("{} (resolution {} m): {}", path, tree->getResolution(), e.what()));
+      // The file's resolution sizes the field: name it (and the resolution).
+      throw ParamError("file", fmt::format("{} (resolution {} m): {}", path, tree->getResolution(), e.what()));
     }
   }
   log.info("loaded {}: {} nodes, resolution {} m{}", path, tree->size(), tree->getResolution(),
-           grid ? "" : " (no distance field)");
-  return std::make_shared<const OctomapSnapshot>(std::move(tree), std::move(grid));
+           field ? "" : " (no distance field)");
+  return std::make_shared<const OctomapSnapshot>(std::move(tree), std::move(field));
 }
 
 class OctomapLoad final : public Stage {
@@ -103,7 +94,7 @@ StageSpec map_octomap_load_spec() {
   StageSpec s = StageSpec::of<OctomapLoad>(
       "map.octomap_load",
       "Reads an OctoMap .bt (binary, max likelihood) or .ot (full) file of an OcTree, computes "
-      "its DynamicEDT3D distance field, and emits it once (tick 0) as a MapHandle (backend "
+      "its distance field, and emits it once (tick 0) as a MapHandle (backend "
       "'octomap'), then ends. The file header is checked when the pipeline is validated.");
   s.outputs = {kMap.declare("the loaded map (emitted once)")};
   add_params(s, octomap_load_params());

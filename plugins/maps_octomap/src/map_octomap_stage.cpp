@@ -42,8 +42,6 @@ struct OctomapStageParams {
   double max_distance = 2.0;
   bool unknown_is_occupied = true;
   std::optional<std::vector<double>> edt_bounds;  // [xmin, ymin, zmin, xmax, ymax, zmax]
-  double edt_margin = 0.5;
-  double edt_growth = 2.0;
   double clear_sphere_radius = 0.0;
   std::int64_t edt_every = 1;
   std::int64_t snapshot_every = 1;
@@ -68,8 +66,6 @@ struct OctomapStageParams {
       o.edt_box = Eigen::AlignedBox3d(Eigen::Vector3d((*v)[0], (*v)[1], (*v)[2]),
                                       Eigen::Vector3d((*v)[3], (*v)[4], (*v)[5]));
     }
-    o.edt_margin = edt_margin;
-    o.edt_growth = edt_growth;
     o.clear_sphere_radius = clear_sphere_radius;
     return o;
   }
@@ -108,18 +104,14 @@ const ParamSet<OctomapStageParams>& octomap_stage_params() {
       .bind("lazy_eval", &P::lazy_eval)
       .describe("skip inner-node updates while inserting; they are brought up to date before EDT updates and snapshots")
       .bind("pixel_stride", &P::pixel_stride).range(1, 64).describe("use every n-th depth row and column")
-      .bind("edt", &P::edt).describe("maintain the DynamicEDT3D distance field (distance() queries)")
+      .bind("edt", &P::edt).describe("maintain the distance field (distance() queries; incremental, chunked)")
       .bind("max_distance", &P::max_distance).range(1e-3, 100.0).in("m").describe("distance-field clamp")
       .bind("unknown_is_occupied", &P::unknown_is_occupied)
       .describe("distance field treats unknown voxels as obstacles (free-space distances never exceed the distance "
                 "to unknown space)")
       .bind("edt_bounds", &P::edt_bounds).with_length(6).in("m")
-      .describe("fixed distance-field box [xmin, ymin, zmin, xmax, ymax, zmax]; default: the observed bounds plus "
-                "edt_margin, re-initialised when the map outgrows it")
-      .bind("edt_margin", &P::edt_margin).range(0.0, 100.0).in("m").describe("margin around the observed bounds (automatic box)")
-      .bind("edt_growth", &P::edt_growth).range(0.0, 100.0).in("m")
-      .describe("automatic box: a face the map outgrew moves this far beyond the margin, so that re-initialisations "
-                "of the distance field happen every few metres of new space, not every frame")
+      .describe("answer distances only inside this box [xmin, ymin, zmin, xmax, ymax, zmax]; default: wherever "
+                "observed")
       .bind("clear_sphere_radius", &P::clear_sphere_radius).range(0.0, 100.0).in("m")
       .describe("unknown voxels this close to the sensor are assumed free, sticky until observed (voxblox's clear sphere, "
                 "as map.tsdf's parameter); state() reports them Free, observed_state() Unknown; not saved (0: off)")
@@ -183,8 +175,7 @@ class OctomapStage final : public Stage {
         .set("edt_ms", edt_ms)
         .set("snapshot_ms", snap_ms)
         .set("points", static_cast<double>(st.points))
-        .set("nodes", static_cast<double>(mapper_.num_nodes()))
-        .set("edt_rebuilds", mapper_.edt_rebuilds());
+        .set("nodes", static_cast<double>(mapper_.num_nodes()));
     kMetrics.emit(io, std::move(m));
   }
 
@@ -220,9 +211,10 @@ StageSpec map_octomap_spec() {
   StageSpec s = StageSpec::of<OctomapStage>(
       "map.octomap",
       "OctoMap occupancy octree (Hornung et al. 2013) built from z-depth images and/or point "
-      "clouds with insertPointCloud, plus a DynamicEDT3D Euclidean distance field (Lau et al. "
-      "2010). Emits an immutable MapHandle snapshot (backend 'octomap': a copy of the tree and "
-      "of the distance grid) every snapshot_every frames, and per-frame timing metrics. Unknown "
+      "clouds with insertPointCloud, plus an incremental Euclidean distance field over 8^3-voxel "
+      "chunks (Lau et al.'s dynamic brushfire, as DynamicEDT3D, fed by the tree's change detection). "
+      "Emits an immutable MapHandle snapshot (backend 'octomap': a copy of the tree and a "
+      "copy-on-write view of the distance field) every snapshot_every frames, and per-frame timing metrics. Unknown "
       "space is Unknown and has no distance. Saves .bt/.ot files at the end when asked. "
       "See docs/octomap.md.");
   s.inputs = {kDepth.optional("z-depth image (m, 0 = invalid)"),
@@ -230,7 +222,7 @@ StageSpec map_octomap_spec() {
               kPose.optional("T_world_camera (optical frame) of the depth image, same tick"),
               kCloud.optional("points in the sensor frame with T_world_sensor (e.g. a lidar)")};
   s.outputs = {kMap.declare("immutable snapshot (MapQuery backend 'octomap')"),
-               kMetrics.declare("insert_ms, edt_ms, snapshot_ms, points, nodes, edt_rebuilds per frame")};
+               kMetrics.declare("insert_ms, edt_ms, snapshot_ms, points, nodes per frame")};
   add_params(s, octomap_stage_params());
   s.checked_by([](const Params& p, PortTypes& types) {
     octomap_stage_params().read(p);

@@ -1,6 +1,5 @@
 #include "augplan/maps_octomap/octomap_mapper.hpp"
 
-#include <dynamicEDT3D/dynamicEDTOctomap.h>
 #include <octomap/OcTree.h>
 
 #include <chrono>
@@ -10,6 +9,7 @@
 #include <string>
 
 #include "augplan/maps_octomap/depth_cloud.hpp"
+#include "augplan/maps_octomap/incremental_edt.hpp"
 
 namespace augplan::maps_octomap {
 
@@ -24,59 +24,13 @@ octomap::point3d to_octo(const Eigen::Vector3d& p) {
   return {static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())};
 }
 
-/// DynamicEDT3D's cell record (dynamicEDT3D.h, dataCell): float + 4 ints + 2 bytes, padded.
-constexpr std::size_t kEdtCellBytes = 24;
-
-struct EdtBox {
-  Eigen::AlignedBox3d box;
-  std::array<int, 3> key_min{0, 0, 0};
-  std::array<int, 3> size{0, 0, 0};
-};
-
-EdtBox edt_box_of(const octomap::OcTree& tree, const Eigen::AlignedBox3d& box) {
-  EdtBox b;
-  b.box = box;
-  // DynamicEDTOctomap covers the keys coordToKey(min) .. coordToKey(max), inclusive.
-  const octomap::OcTreeKey k0 = tree.coordToKey(to_octo(box.min())), k1 = tree.coordToKey(to_octo(box.max()));
-  for (int a = 0; a < 3; ++a) {
-    b.key_min[a] = k0[a];
-    b.size[a] = k1[a] - k0[a] + 1;
-  }
-  return b;
+VoxelIndex voxel_of(const octomap::OcTreeKey& k) {
+  return {static_cast<int>(k[0]) - 32768, static_cast<int>(k[1]) - 32768, static_cast<int>(k[2]) - 32768};
 }
 
-std::shared_ptr<const DistanceGrid> extract_grid(const DynamicEDTOctomap& edt, const EdtBox& b, double res,
-                                                 double max_distance) {
-  auto g = std::make_shared<DistanceGrid>();
-  g->resolution = res;
-  g->max_distance = max_distance;
-  g->key_min = b.key_min;
-  g->size = b.size;
-  g->values.resize(static_cast<std::size_t>(b.size[0]) * b.size[1] * b.size[2]);
-  const float clamp = static_cast<float>(max_distance);
-  std::size_t n = 0;
-  for (int k = 0; k < b.size[2]; ++k)
-    for (int j = 0; j < b.size[1]; ++j)
-      for (int i = 0; i < b.size[0]; ++i) {
-        const octomap::OcTreeKey key(static_cast<octomap::key_type>(b.key_min[0] + i),
-                                     static_cast<octomap::key_type>(b.key_min[1] + j),
-                                     static_cast<octomap::key_type>(b.key_min[2] + k));
-        g->values[n++] = std::min(edt.getDistance_unsafe(key), clamp);
-      }
-  return g;
-}
-
-void check_box(const Eigen::AlignedBox3d& box, double res) {
-  if (box.isEmpty()) throw std::invalid_argument("distance-field box is empty");
-  const double cells = (box.sizes() / res).array().ceil().prod();
-  // Written so that NaN fails too; the count is printed as a double: a tiny resolution makes it
-  // inf, which no integer type holds.
-  if (!(cells <= 2.0e8)) {
-    char count[32];
-    std::snprintf(count, sizeof count, "%.3g", cells);
-    throw std::invalid_argument(std::string("distance-field box of ") + count +
-                                " voxels is too large (limit 2e8); give a smaller box or a coarser resolution");
-  }
+Occupancy occupancy_of(const octomap::OcTree& tree, const octomap::OcTreeNode* node) {
+  if (!node) return Occupancy::Unknown;
+  return tree.isNodeOccupied(node) ? Occupancy::Occupied : Occupancy::Free;
 }
 
 }  // namespace
@@ -92,8 +46,7 @@ void OctomapParams::validate() const {
     bad("clamping_max must be in (occupancy_threshold, 1)");
   if (edt && !(max_distance > 0)) bad("max_distance must be positive");
   if (edt_box && edt_box->isEmpty()) bad("edt box is empty (min must be below max)");
-  if (edt_margin < 0) bad("edt margin must not be negative");
-  if (!(edt_growth >= 0)) bad("edt growth must not be negative");
+  if (edt && !(max_distance / resolution <= 30000.0)) bad("max_distance must be at most 30000 voxels");
   if (!(clear_sphere_radius >= 0)) bad("clear sphere radius must not be negative");
 }
 
@@ -103,18 +56,21 @@ float OctomapParams::assumed_free_logodds() const {
 }
 
 struct OctomapMapper::Impl {
-  explicit Impl(double res) : tree(res) {}
+  Impl(double res, double max_distance, bool unknown_is_occupied) : tree(res), edt(res, max_distance, unknown_is_occupied) {}
   octomap::OcTree tree;
   octomap::Pointcloud cloud;  // reused between frames
-  std::unique_ptr<DynamicEDTOctomap> edt;
-  EdtBox box;
-  std::shared_ptr<const DistanceGrid> grid;  // cache of the current EDT state
+  IncrementalEdt edt;
+  std::shared_ptr<const DistanceField> field;  // view of the current EDT state (null: changed)
 };
 
 OctomapMapper::OctomapMapper(const OctomapParams& params) : params_(params) {
   params_.validate();
-  impl_ = std::make_unique<Impl>(params_.resolution);
+  impl_ = std::make_unique<Impl>(params_.resolution, params_.edt ? params_.max_distance : 1.0,
+                                 params_.unknown_is_occupied);
   auto& t = impl_->tree;
+  // The distance field follows the tree through its change detection: new nodes and occupancy
+  // flips are the only changes that move a distance.
+  t.enableChangeDetection(params_.edt);
   t.setProbHit(params_.prob_hit);
   t.setProbMiss(params_.prob_miss);
   t.setClampingThresMin(params_.clamping_min);
@@ -164,12 +120,7 @@ std::shared_ptr<octomap::OcTree> OctomapMapper::observed_tree() const {
 std::size_t OctomapMapper::num_nodes() const { return impl_->tree.size(); }
 
 double OctomapMapper::memory_mb() const {
-  double bytes = static_cast<double>(impl_->tree.memoryUsage());
-  if (impl_->edt) {
-    const auto& s = impl_->box.size;
-    bytes += static_cast<double>(s[0]) * s[1] * s[2] * kEdtCellBytes;
-  }
-  return bytes / (1024.0 * 1024.0);
+  return static_cast<double>(impl_->tree.memoryUsage()) / (1024.0 * 1024.0) + impl_->edt.memory_mb();
 }
 
 IntegrationStats OctomapMapper::integrate_points(const std::vector<Eigen::Vector3f>& points,
@@ -199,7 +150,7 @@ IntegrationStats OctomapMapper::integrate_points(const std::vector<Eigen::Vector
   const Eigen::Vector3d hi = ((seen.max() / res).array().floor() + 1.0) * res;
   observed_.extend(Eigen::AlignedBox3d(lo, hi));
   edt_stale_ = params_.edt;
-  impl_->grid.reset();
+  impl_->field.reset();
   return st;
 }
 
@@ -247,44 +198,34 @@ std::size_t OctomapMapper::apply_clear_sphere(const Eigen::Vector3d& c) {
     const Eigen::Vector3d lo = ((c.array() - r) / res).floor() * res, hi = (((c.array() + r) / res).floor() + 1.0) * res;
     observed_.extend(Eigen::AlignedBox3d(lo, hi));  // allocated: the distance-field box must hold it
     edt_stale_ = params_.edt;
-    impl_->grid.reset();
+    impl_->field.reset();
   }
   return marked;
 }
 
-Eigen::AlignedBox3d OctomapMapper::grown_box(const Eigen::AlignedBox3d& old) const {
-  const double m = params_.edt_margin;
-  Eigen::AlignedBox3d box(observed_.min().array() - m, observed_.max().array() + m);
-  if (old.isEmpty()) return box;
-  // Each face the map crossed moves edt_growth beyond the margin, so that a vehicle flying into
-  // new space pays a full re-initialisation every few metres rather than every frame.
-  for (int a = 0; a < 3; ++a) {
-    box.min()[a] = observed_.min()[a] < old.min()[a] ? box.min()[a] - params_.edt_growth : old.min()[a];
-    box.max()[a] = observed_.max()[a] > old.max()[a] ? box.max()[a] + params_.edt_growth : old.max()[a];
+/// Feeds the tree's changes since the last call to the distance field.
+static void apply_changes(octomap::OcTree& tree, IncrementalEdt& edt, std::optional<float> assumed_tag) {
+  for (auto it = tree.changedKeysBegin(); it != tree.changedKeysEnd(); ++it) {
+    const octomap::OcTreeNode* node = tree.search(it->first);
+    edt.set(voxel_of(it->first), occupancy_of(tree, node), node && assumed_tag && node->getLogOdds() == *assumed_tag);
   }
-  return box;
+  tree.resetChangeDetection();
 }
 
 double OctomapMapper::update_edt() {
-  if (!params_.edt || observed_.isEmpty()) return 0.0;
+  if (!params_.edt) return 0.0;
   const auto t0 = Clock::now();
   auto& im = *impl_;
   if (params_.lazy_eval) im.tree.updateInnerOccupancy();
-  const bool grow = !params_.edt_box && !im.box.box.contains(observed_);
-  if (!im.edt || grow) {
-    Eigen::AlignedBox3d box = params_.edt_box ? *params_.edt_box : grown_box(im.edt ? im.box.box : Eigen::AlignedBox3d());
-    check_box(box, params_.resolution);
-    im.edt.reset();
-    im.box = edt_box_of(im.tree, box);
-    im.edt = std::make_unique<DynamicEDTOctomap>(static_cast<float>(params_.max_distance), &im.tree,
-                                                 to_octo(box.min()), to_octo(box.max()), params_.unknown_is_occupied);
-    im.tree.resetChangeDetection();  // the constructor copied the current occupancy
-    ++edt_rebuilds_;
-  }
-  im.edt->update(true);
-  im.grid.reset();
+  apply_changes(im.tree, im.edt, assumed_tag());
+  im.edt.update();
+  im.field.reset();
   edt_stale_ = false;
   return ms_since(t0);
+}
+
+std::optional<float> OctomapMapper::assumed_tag() const {
+  return params_.clear_sphere_radius > 0 ? std::optional<float>(params_.assumed_free_logodds()) : std::nullopt;
 }
 
 std::shared_ptr<const OctomapSnapshot> OctomapMapper::snapshot() {
@@ -294,22 +235,25 @@ std::shared_ptr<const OctomapSnapshot> OctomapMapper::snapshot() {
   auto copy = std::make_shared<octomap::OcTree>(im.tree);  // deep copy (OcTreeBaseImpl copy ctor)
   copy->enableChangeDetection(false);
   copy->resetChangeDetection();
-  if (im.edt && !im.grid) im.grid = extract_grid(*im.edt, im.box, params_.resolution, params_.max_distance);
-  const std::optional<float> tag =
-      params_.clear_sphere_radius > 0 ? std::optional<float>(params_.assumed_free_logodds()) : std::nullopt;
-  return std::make_shared<const OctomapSnapshot>(std::move(copy), im.grid, observed_, tag);
+  if (params_.edt && !im.field) im.field = im.edt.field(params_.edt_box);
+  return std::make_shared<const OctomapSnapshot>(std::move(copy), im.field, observed_, assumed_tag());
 }
 
-std::shared_ptr<const DistanceGrid> compute_distance_grid(octomap::OcTree& tree, const Eigen::AlignedBox3d& box,
-                                                          double max_distance, bool unknown_is_occupied) {
-  check_box(box, tree.getResolution());
-  const EdtBox b = edt_box_of(tree, box);
-  DynamicEDTOctomap edt(static_cast<float>(max_distance), &tree, to_octo(box.min()), to_octo(box.max()),
-                        unknown_is_occupied);
-  tree.resetChangeDetection();
-  edt.update(true);
-  tree.enableChangeDetection(false);
-  return extract_grid(edt, b, tree.getResolution(), max_distance);
+std::shared_ptr<const DistanceField> compute_distance_field(const octomap::OcTree& tree, double max_distance,
+                                                            bool unknown_is_occupied,
+                                                            const std::optional<Eigen::AlignedBox3d>& box) {
+  IncrementalEdt edt(tree.getResolution(), max_distance, unknown_is_occupied);
+  const unsigned depth_max = tree.getTreeDepth();
+  for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
+    const Occupancy state = occupancy_of(tree, &*it);
+    const VoxelIndex lo = voxel_of(it.getIndexKey());  // the lowest voxel of a pruned leaf
+    const int n = 1 << (depth_max - it.getDepth());   // voxels per axis
+    for (int dz = 0; dz < n; ++dz)
+      for (int dy = 0; dy < n; ++dy)
+        for (int dx = 0; dx < n; ++dx) edt.set(lo + VoxelIndex(dx, dy, dz), state);
+  }
+  edt.update();
+  return edt.field(box);
 }
 
 }  // namespace augplan::maps_octomap

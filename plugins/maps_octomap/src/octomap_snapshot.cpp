@@ -9,8 +9,6 @@ namespace augplan::maps_octomap {
 
 namespace {
 
-constexpr int kKeyOffset = 32768;
-
 octomap::point3d to_octo(const Eigen::Vector3d& p) {
   return {static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())};
 }
@@ -26,9 +24,9 @@ Eigen::AlignedBox3d tree_bounds(const octomap::OcTree& tree) {
 }  // namespace
 
 OctomapSnapshot::OctomapSnapshot(std::shared_ptr<const octomap::OcTree> tree,
-                                 std::shared_ptr<const DistanceGrid> grid, Eigen::AlignedBox3d observed_bounds,
+                                 std::shared_ptr<const DistanceField> field, Eigen::AlignedBox3d observed_bounds,
                                  std::optional<float> assumed_free_logodds)
-    : tree_(std::move(tree)), grid_(std::move(grid)), assumed_free_logodds_(assumed_free_logodds) {
+    : tree_(std::move(tree)), field_(std::move(field)), assumed_free_logodds_(assumed_free_logodds) {
   bounds_ = observed_bounds.isEmpty() ? tree_bounds(*tree_) : observed_bounds;
 }
 
@@ -53,45 +51,38 @@ VoxelState OctomapSnapshot::observed_state(const Eigen::Vector3d& p) const {
 }
 
 std::optional<DistanceSample> OctomapSnapshot::distance(const Eigen::Vector3d& p) const {
-  if (!grid_ || grid_->empty()) return std::nullopt;
+  if (!field_) return std::nullopt;
   if (state(p) == VoxelState::Unknown) return std::nullopt;
-  const DistanceGrid& g = *grid_;
+  const DistanceField& g = *field_;
   const double res = g.resolution;
-  // Continuous grid coordinate: integers are voxel centres.
-  double f[3];
-  int c[3];
-  for (int a = 0; a < 3; ++a) {
-    const double pa = p[a] / res;
-    c[a] = static_cast<int>(std::floor(pa)) + kKeyOffset - g.key_min[a];
-    f[a] = pa - 0.5 + kKeyOffset - g.key_min[a];
-  }
-  if (!g.contains(c[0], c[1], c[2])) return std::nullopt;
-  auto at = [&](int i, int j, int k) { return static_cast<double>(g.values[g.index(i, j, k)]); };
+  const VoxelIndex c = g.voxel_of(p);
+  const std::optional<double> centre = g.distance(c);
+  if (!centre) return std::nullopt;
 
   DistanceSample s;
-  const int i0 = static_cast<int>(std::floor(f[0])), j0 = static_cast<int>(std::floor(f[1])),
-            k0 = static_cast<int>(std::floor(f[2]));
-  if (g.contains(i0, j0, k0) && g.contains(i0 + 1, j0 + 1, k0 + 1)) {
-    const double tx = f[0] - i0, ty = f[1] - j0, tz = f[2] - k0;
-    double d = 0.0;
-    for (int dz = 0; dz < 2; ++dz)
-      for (int dy = 0; dy < 2; ++dy)
-        for (int dx = 0; dx < 2; ++dx)
-          d += (dx ? tx : 1 - tx) * (dy ? ty : 1 - ty) * (dz ? tz : 1 - tz) * at(i0 + dx, j0 + dy, k0 + dz);
-    s.distance = d;
-  } else {
-    s.distance = at(c[0], c[1], c[2]);
+  // Continuous voxel coordinate: integers are voxel centres.
+  const Eigen::Vector3d f = p / res - Eigen::Vector3d::Constant(0.5);
+  const VoxelIndex v0(static_cast<int>(std::floor(f.x())), static_cast<int>(std::floor(f.y())),
+                      static_cast<int>(std::floor(f.z())));
+  double d = 0.0;
+  bool all = true;
+  for (int n = 0; n < 8 && all; ++n) {
+    const VoxelIndex v = v0 + VoxelIndex(n & 1, (n >> 1) & 1, (n >> 2) & 1);
+    const std::optional<double> dv = g.distance(v);
+    if (!dv) {
+      all = false;
+      break;
+    }
+    const Eigen::Vector3d t = f - v0.cast<double>();
+    d += ((n & 1) ? t.x() : 1 - t.x()) * (((n >> 1) & 1) ? t.y() : 1 - t.y()) * (((n >> 2) & 1) ? t.z() : 1 - t.z()) * *dv;
   }
+  s.distance = all ? d : *centre;  // the containing voxel's value where a neighbour has none
   // Central differences of the voxel values around the containing voxel.
   for (int a = 0; a < 3; ++a) {
-    int lo[3] = {c[0], c[1], c[2]}, hi[3] = {c[0], c[1], c[2]};
-    lo[a] -= 1;
-    hi[a] += 1;
-    const bool has_lo = g.contains(lo[0], lo[1], lo[2]), has_hi = g.contains(hi[0], hi[1], hi[2]);
-    const double v0 = has_lo ? at(lo[0], lo[1], lo[2]) : at(c[0], c[1], c[2]);
-    const double v1 = has_hi ? at(hi[0], hi[1], hi[2]) : at(c[0], c[1], c[2]);
-    const int span = (has_lo ? 1 : 0) + (has_hi ? 1 : 0);
-    s.gradient[a] = span ? (v1 - v0) / (span * res) : 0.0;
+    const VoxelIndex step = VoxelIndex::Unit(a);
+    const std::optional<double> lo = g.distance(c - step), hi = g.distance(c + step);
+    const int span = (lo ? 1 : 0) + (hi ? 1 : 0);
+    s.gradient[a] = span ? (hi.value_or(*centre) - lo.value_or(*centre)) / (span * res) : 0.0;
   }
   const double n = s.gradient.norm();
   s.gradient = n > 1e-9 ? Eigen::Vector3d(s.gradient / n) : Eigen::Vector3d::Zero();

@@ -204,7 +204,7 @@ int main(int argc, char** argv) {
     std::printf(" voxel  tsdf_ms  tsdf_rmse  esdf_ms  esdf_rmse   blocks  observed  B/voxel  rss_MiB\n");
     for (double v : voxels) run(frames, v, sphere);
 #ifdef AUGPLAN_WITH_OCTOMAP
-    std::printf("\nOctoMap on the same frames (insertPointCloud, 5 m range; dynamicEDT3D updated every frame)\n");
+    std::printf("\nOctoMap on the same frames (insertPointCloud, 5 m range; incremental EDT updated every frame)\n");
     std::printf(" voxel  discretize  insert_ms   edt_ms   edt_rmse      nodes   rss_MiB\n");
     for (double v : voxels)
       for (bool d : {false, true}) run_octomap(frames, v, d);

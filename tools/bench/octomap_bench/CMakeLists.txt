@@ -1,9 +1,8 @@
-# augplan_octomap_bench: OctoMap insertPointCloud / DynamicEDT3D update / snapshot cost on the
+# augplan_octomap_bench: OctoMap insertPointCloud / incremental EDT update / snapshot cost on the
 # box_room_320x240 frames. Added by tools/bench/CMakeLists.txt (before the plugin families, so
 # the library target is referenced by name and resolved at generate time).
 find_package(octomap QUIET)
-find_package(dynamicEDT3D QUIET)
-if(NOT octomap_FOUND OR NOT dynamicEDT3D_FOUND)
+if(NOT octomap_FOUND)
   return()
 endif()
 find_package(CLI11 REQUIRED)

@@ -1,6 +1,6 @@
 // augplan_octomap_bench — per-frame cost of the OctoMap backend on box_room_320x240, one thread:
-// insertPointCloud at 5 and 10 cm (with and without discretize), DynamicEDT3D update, snapshot
-// copy (tree copy + distance-grid copy), peak memory. Each configuration runs in its own
+// insertPointCloud at 5 and 10 cm (with and without discretize), incremental EDT update, snapshot
+// (tree copy + copy-on-write view of the distance field), peak memory. Each configuration runs in its own
 // process so that peak RSS is its own. Prints medians.
 #include <octomap/OcTree.h>
 #include <sys/resource.h>
@@ -59,7 +59,7 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-void run(const std::vector<Frame>& frames, double res, bool discretize, bool edt, bool auto_box, int snapshot_every) {
+void run(const std::vector<Frame>& frames, double res, bool discretize, bool edt, int snapshot_every) {
   CameraInfo info;
   info.width = 320;
   info.height = 240;
@@ -71,7 +71,6 @@ void run(const std::vector<Frame>& frames, double res, bool discretize, bool edt
   p.max_range = 5.0;
   p.discretize = discretize;
   p.edt = edt;
-  if (!auto_box) p.edt_box = Eigen::AlignedBox3d(Eigen::Vector3d(-4.5, -3.5, -0.5), Eigen::Vector3d(4.5, 3.5, 3.5));
   OctomapMapper mapper(p);
   std::vector<double> insert, edt_ms, snap_ms;
   double edt_first = 0.0;
@@ -93,9 +92,9 @@ void run(const std::vector<Frame>& frames, double res, bool discretize, bool edt
   }
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);
-  std::printf("%5.0f cm | %-10s | %10.1f | %8.1f | %10.1f | %8.1f | %8d | %9zu | %8.1f | %9.1f\n", res * 100,
+  std::printf("%5.0f cm | %-10s | %10.1f | %8.1f | %10.1f | %8.1f | %9zu | %8.1f | %9.1f\n", res * 100,
               discretize ? "yes" : "no", median(insert), edt ? median(edt_ms) : 0.0, edt ? edt_first : 0.0,
-              median(snap_ms), mapper.edt_rebuilds(), mapper.num_nodes(), mapper.memory_mb(), ru.ru_maxrss / 1024.0);
+              median(snap_ms), mapper.num_nodes(), mapper.memory_mb(), ru.ru_maxrss / 1024.0);
   std::fflush(stdout);
 }
 
@@ -105,14 +104,13 @@ int main(int argc, char** argv) {
   CLI::App app{"OctoMap backend benchmark on box_room_320x240 (one thread, medians over frames)"};
   std::string dir = std::string(AUGPLAN_SHARED_DATA) + "/box_room_320x240";
   int frames_n = 100, snapshot_every = 1;
-  bool no_edt = false, auto_box = false;
+  bool no_edt = false;
   std::vector<double> resolutions{0.05, 0.10};
   app.add_option("--data", dir, "box_room_320x240 folder");
   app.add_option("--frames", frames_n, "frames to integrate (at most 100)");
   app.add_option("--resolution", resolutions, "voxel sizes (m)");
   app.add_option("--snapshot-every", snapshot_every, "take a snapshot every n frames (0: never)");
   app.add_flag("--no-edt", no_edt, "skip the distance field");
-  app.add_flag("--auto-box", auto_box, "EDT box from the observed bounds (default: the room + 0.5 m)");
   CLI11_PARSE(app, argc, argv);
 
   const auto frames = load(dir, frames_n);
@@ -120,15 +118,15 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "no frames found in %s (expected depth_NNNN.f32 and poses_T_G_C.txt)\n", dir.c_str());
     return 1;
   }
-  std::printf("OctoMap %s backend, %zu frames 320x240, max range 5 m, EDT max distance 2 m, %s EDT box, 1 thread\n",
-              "1.9.7", frames.size(), auto_box ? "automatic" : "fixed (room + 0.5 m)");
-  std::printf("  res    | discretize | insert ms  | edt ms   | edt 1st ms | snap ms  | rebuilds | nodes     | map MB   | peak RSS MB\n");
+  std::printf("OctoMap %s backend, %zu frames 320x240, max range 5 m, EDT max distance 2 m, 1 thread\n", "1.9.7",
+              frames.size());
+  std::printf("  res    | discretize | insert ms  | edt ms   | edt 1st ms | snap ms  | nodes     | map MB   | peak RSS MB\n");
   for (double res : resolutions)
     for (bool disc : {false, true}) {
       std::fflush(stdout);  // the child must not inherit (and print) buffered output
       const pid_t pid = fork();
       if (pid == 0) {
-        run(frames, res, disc, !no_edt, auto_box, snapshot_every);
+        run(frames, res, disc, !no_edt, snapshot_every);
         _exit(0);
       }
       int status = 0;
@@ -136,6 +134,6 @@ int main(int argc, char** argv) {
       if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) std::fprintf(stderr, "configuration failed\n");
     }
   std::printf("medians over frames; 'edt ms' excludes the first frame (initialisation, 'edt 1st'); 'snap ms' = "
-              "tree copy + distance-grid copy; map MB = OcTree::memoryUsage + EDT cells.\n");
+              "tree copy + copy-on-write view of the distance field; map MB = OcTree::memoryUsage + EDT chunks.\n");
   return 0;
 }

@@ -1,4 +1,4 @@
-// augplan maps_octomap — incremental OctoMap building with a DynamicEDT3D distance field.
+// augplan maps_octomap — incremental OctoMap building with an incremental distance field.
 #pragma once
 
 #include <Eigen/Core>
@@ -26,9 +26,7 @@ struct OctomapParams {
   bool edt = true;                        // maintain the distance field
   double max_distance = 2.0;              // m, EDT clamp
   bool unknown_is_occupied = true;        // EDT treats unknown voxels as obstacles
-  std::optional<Eigen::AlignedBox3d> edt_box;  // fixed EDT box; none = observed bounds + margin
-  double edt_margin = 0.5;                // m, added around the observed bounds (auto box)
-  double edt_growth = 2.0;                // m, extra step of a face the map outgrew (auto box)
+  std::optional<Eigen::AlignedBox3d> edt_box;  // distances answered only inside; none = everywhere observed
   /// m; unknown voxels this close to the robot are assumed free (voxblox's clear sphere, the same
   /// meaning as map.tsdf's clear_sphere_radius): the camera frustum is too narrow near the camera
   /// to fly otherwise. Sticky until observed; observed_state() keeps reporting them Unknown.
@@ -74,15 +72,13 @@ class OctomapMapper {
   /// Returns the number of voxels marked.
   std::size_t apply_clear_sphere(const Eigen::Vector3d& centre_world);
 
-  /// Brings the distance field up to date (incremental; rebuilt when the automatic box must
-  /// grow). Returns the time taken (ms); 0 when the EDT is disabled or nothing changed.
+  /// Brings the distance field up to date (incremental: the voxels the tree's change detection
+  /// reports since the last call). Returns the time taken (ms); 0 when the EDT is disabled.
   double update_edt();
   bool edt_stale() const { return edt_stale_; }
-  /// Number of full EDT (re)initialisations so far.
-  int edt_rebuilds() const { return edt_rebuilds_; }
 
-  /// An immutable copy of the current map (tree copy + distance grid copy); updates the EDT
-  /// first when it is stale.
+  /// An immutable copy of the current map (tree copy + a view of the distance field, whose
+  /// chunks are shared copy-on-write); updates the EDT first when it is stale.
   std::shared_ptr<const OctomapSnapshot> snapshot();
 
   /// The working tree (for inspection; do not modify). Holds the assumed-free voxels too.
@@ -94,7 +90,7 @@ class OctomapMapper {
   /// widened to whole voxels).
   Eigen::AlignedBox3d observed_bounds() const { return observed_; }
   std::size_t num_nodes() const;
-  /// Heap memory of the tree (OcTree::memoryUsage, walks the tree) plus the EDT arrays (MB).
+  /// Heap memory of the tree (OcTree::memoryUsage, walks the tree) plus the EDT chunks (MB).
   double memory_mb() const;
 
  private:
@@ -103,21 +99,20 @@ class OctomapMapper {
   std::unique_ptr<Impl> impl_;
   Eigen::AlignedBox3d observed_;
   bool edt_stale_ = false;
-  int edt_rebuilds_ = 0;
   std::optional<Eigen::Vector3d> last_sphere_centre_;
 
-  /// The automatic distance-field box after the map outgrew `old` (empty: the first box).
-  Eigen::AlignedBox3d grown_box(const Eigen::AlignedBox3d& old) const;
+  /// The log-odds assumed-free voxels carry, when the clear sphere is on.
+  std::optional<float> assumed_tag() const;
 };
 
 }  // namespace augplan::maps_octomap
 
 namespace augplan::maps_octomap {
 
-/// Computes a distance grid for `tree` over `box` from scratch with DynamicEDT3D (max distance
-/// `max_distance` m, unknown voxels as obstacles when `unknown_is_occupied`). The tree's
-/// occupancy is only read; its change detection is switched on and reset.
-std::shared_ptr<const DistanceGrid> compute_distance_grid(octomap::OcTree& tree, const Eigen::AlignedBox3d& box,
-                                                          double max_distance, bool unknown_is_occupied);
+/// Computes the distance field of `tree` from scratch (max distance `max_distance` m, unknown
+/// voxels as obstacles when `unknown_is_occupied`; answered only inside `box` when given).
+std::shared_ptr<const DistanceField> compute_distance_field(const octomap::OcTree& tree, double max_distance,
+                                                            bool unknown_is_occupied,
+                                                            const std::optional<Eigen::AlignedBox3d>& box = {});
 
 }  // namespace augplan::maps_octomap

@@ -5,7 +5,7 @@
 #include <optional>
 
 #include "augplan/map_query.hpp"
-#include "augplan/maps_octomap/distance_grid.hpp"
+#include "augplan/maps_octomap/distance_field.hpp"
 
 namespace octomap {
 class OcTree;
@@ -14,31 +14,33 @@ class OcTree;
 namespace augplan::maps_octomap {
 
 /// Read-only view of one OctoMap state. Owns (shares) a tree that nobody modifies any more
-/// and a copy of the distance field computed for that tree, so every method is const and safe
+/// and a view of the distance field computed for that tree (its chunks shared copy-on-write with
+/// the mapper), so every method is const and safe
 /// to call from several threads while the mapper integrates the next frame.
 ///
 /// Semantics (world frame, metres):
 ///  * state(): the leaf containing p — no node = Unknown, else occupied iff its occupancy
 ///    probability exceeds the tree's threshold (OcTree::isNodeOccupied).
-///  * distance(): nullopt in Unknown space and outside the distance grid. Otherwise the
-///    DynamicEDT3D distance between voxel centres to the nearest obstacle voxel, trilinearly
+///  * distance(): nullopt in Unknown space and outside the distance field (its chunks, and its
+///    box when one was given). Otherwise the distance between voxel centres to the nearest
+///    obstacle voxel (IncrementalEdt: Lau et al.'s dynamic brushfire, as DynamicEDT3D), trilinearly
 ///    interpolated between the 8 surrounding voxel centres (the containing voxel's value where
-///    a neighbour lies outside the grid), clamped at max_distance. Occupied voxels are 0:
+///    a neighbour has no value), clamped at max_distance. Occupied voxels are 0:
 ///    OctoMap stores surfaces, not interiors (the space behind a surface is Unknown), so the
-///    distance is never negative. When the grid was computed with unknown-as-occupied, the
+///    distance is never negative. When the field was computed with unknown-as-occupied, the
 ///    distance in free space is to the nearest occupied *or unknown* voxel (conservative).
 ///    gradient: central differences of the voxel values around the containing voxel (one-sided
-///    at the grid border), normalised; zero where flat (e.g. beyond max_distance).
+///    at the field's border), normalised; zero where flat (e.g. beyond max_distance).
 ///  * raycast(): OcTree::castRay; returns the ray's entry point into the first blocking voxel.
 ///  * observed_state(): as state(), except that voxels the mapper assumed free (its clear sphere,
 ///    stored with the log-odds `assumed_free_logodds`) are Unknown.
 class OctomapSnapshot final : public MapQuery {
  public:
   /// `observed_bounds`: bounds() of this map (e.g. accumulated by the mapper); when empty, the
-  /// tree's metric bounds are used. `grid` may be empty (no distances).
+  /// tree's metric bounds are used. `field` may be null (no distances).
   /// `assumed_free_logodds`: the value OctomapParams::assumed_free_logodds() marks assumed-free
   /// leaves with (none: every node was observed).
-  OctomapSnapshot(std::shared_ptr<const octomap::OcTree> tree, std::shared_ptr<const DistanceGrid> grid,
+  OctomapSnapshot(std::shared_ptr<const octomap::OcTree> tree, std::shared_ptr<const DistanceField> field,
                   Eigen::AlignedBox3d observed_bounds = {},
                   std::optional<float> assumed_free_logodds = std::nullopt);
   ~OctomapSnapshot() override;
@@ -53,11 +55,11 @@ class OctomapSnapshot final : public MapQuery {
                                          double max_range, bool unknown_blocks = true) const override;
 
   const octomap::OcTree& tree() const { return *tree_; }
-  const std::shared_ptr<const DistanceGrid>& distance_grid() const { return grid_; }
+  const std::shared_ptr<const DistanceField>& distance_field() const { return field_; }
 
  private:
   std::shared_ptr<const octomap::OcTree> tree_;
-  std::shared_ptr<const DistanceGrid> grid_;
+  std::shared_ptr<const DistanceField> field_;
   Eigen::AlignedBox3d bounds_;
   std::optional<float> assumed_free_logodds_;
 };

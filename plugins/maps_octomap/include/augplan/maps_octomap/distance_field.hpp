@@ -1,0 +1,77 @@
+// augplan maps_octomap — an immutable, chunked copy of the occupancy states and the distance
+// transform of an OctoMap, shared chunk by chunk between snapshots.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <unordered_map>
+
+namespace augplan::maps_octomap {
+
+/// Integer voxel coordinates: voxel (i, j, k) has its centre at ((i, j, k) + 0.5) * resolution,
+/// i.e. OctoMap's key minus 32768 (tree depth 16).
+using VoxelIndex = Eigen::Vector3i;
+
+/// Occupancy of a voxel as the tree answers it (no node = Unknown).
+enum class Occupancy : std::uint8_t { Unknown = 0, Free = 1, Occupied = 2 };
+
+/// 8^3 voxels: their occupancy and, per voxel, the distance to the nearest obstacle voxel and
+/// where that obstacle is (relative, in voxels). Obstacles are the occupied voxels and, when the
+/// field treats unknown as occupied, the unknown ones.
+struct DistanceChunk {
+  static constexpr int kSide = 8;
+  static constexpr int kCells = kSide * kSide * kSide;
+  /// Distance value of a voxel with no obstacle within the clamp.
+  static constexpr float kFar = 1e9f;
+  static constexpr std::uint8_t kStateMask = 0x3, kAssumedFree = 0x4, kRaise = 0x8;
+
+  std::array<float, kCells> distance;                 // voxels (voxel centre to voxel centre)
+  std::array<std::array<std::int16_t, 3>, kCells> obstacle;  // nearest obstacle - this voxel
+  std::array<std::uint8_t, kCells> flags;             // Occupancy | kAssumedFree | kRaise
+
+  static int local_index(int x, int y, int z) { return (z * kSide + y) * kSide + x; }
+  Occupancy occupancy(int cell) const { return static_cast<Occupancy>(flags[cell] & kStateMask); }
+};
+
+struct ChunkIndexHash {
+  std::size_t operator()(const Eigen::Vector3i& c) const {
+    // Three large primes (Teschner et al. 2003, spatial hashing).
+    const auto u = [](int a) { return static_cast<std::uint32_t>(a); };  // wraps, no signed overflow
+    return static_cast<std::size_t>((u(c.x()) * 73856093u) ^ (u(c.y()) * 19349663u) ^ (u(c.z()) * 83492791u));
+  }
+};
+
+using ChunkMap = std::unordered_map<Eigen::Vector3i, std::shared_ptr<const DistanceChunk>, ChunkIndexHash>;
+
+inline Eigen::Vector3i chunk_of(const VoxelIndex& v) {
+  return {v.x() >> 3, v.y() >> 3, v.z() >> 3};  // arithmetic shift: floor division by 8
+}
+inline int cell_of(const VoxelIndex& v) { return DistanceChunk::local_index(v.x() & 7, v.y() & 7, v.z() & 7); }
+
+/// The field at one moment. Immutable after construction; thread-safe to read.
+/// Voxels of chunks that were never touched by an observation are Unknown and have no distance.
+struct DistanceField {
+  double resolution = 0.0;   // m
+  double max_distance = 0.0; // m, distances are clamped here
+  bool unknown_is_occupied = true;
+  /// When set, distances are answered only inside this box (map.octomap's edt_bounds).
+  std::optional<Eigen::AlignedBox3d> box;
+  ChunkMap chunks;
+
+  const DistanceChunk* chunk(const Eigen::Vector3i& c) const {
+    const auto it = chunks.find(c);
+    return it == chunks.end() ? nullptr : it->second.get();
+  }
+  VoxelIndex voxel_of(const Eigen::Vector3d& p_world) const;
+  Occupancy occupancy(const VoxelIndex& v) const;
+  /// Distance (m, clamped at max_distance) at the centre of voxel v; nullopt outside the
+  /// allocated chunks or the box.
+  std::optional<double> distance(const VoxelIndex& v) const;
+  std::size_t num_chunks() const { return chunks.size(); }
+  double memory_mb() const { return chunks.size() * sizeof(DistanceChunk) / (1024.0 * 1024.0); }
+};
+
+}  // namespace augplan::maps_octomap

@@ -1,0 +1,47 @@
+// augplan maps_octomap — an incremental Euclidean distance transform over sparse voxel chunks.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "augplan/maps_octomap/distance_field.hpp"
+
+namespace augplan::maps_octomap {
+
+/// The dynamic brushfire of Lau, Sprunk & Burgard ("Efficient grid-based spatial representations
+/// for robot navigation in dynamic environments", RAS 2013; the algorithm of DynamicEDT3D), on
+/// 8^3-voxel chunks allocated where observations arrive, 26-connected. Each voxel keeps its
+/// nearest obstacle; a new obstacle starts a lower wave, a removed one a raise wave that clears
+/// the voxels that pointed to it before the neighbouring obstacles lower into them again.
+///
+/// Obstacles: Occupied voxels and, with `unknown_is_occupied`, Unknown ones - including every
+/// voxel of a chunk not allocated yet, so allocating a chunk changes no distance. Distances are
+/// between voxel centres, in voxels internally, clamped at max_distance.
+///
+/// Chunks are shared copy-on-write with the DistanceField views handed out by field(): a view
+/// stays valid and unchanged while this object goes on updating. Not thread-safe itself.
+class IncrementalEdt {
+ public:
+  /// Throws std::invalid_argument when max_distance / resolution exceeds 30000 voxels (the
+  /// relative obstacle offsets are 16-bit).
+  IncrementalEdt(double resolution, double max_distance, bool unknown_is_occupied);
+  ~IncrementalEdt();
+
+  /// Records the current occupancy of voxel v (and whether it is only assumed free); the
+  /// distances follow at the next update().
+  void set(const VoxelIndex& v, Occupancy state, bool assumed_free = false);
+  /// Propagates every change since the last update. Returns the number of voxels processed.
+  std::size_t update();
+
+  /// An immutable view of the current state (call update() first for current distances),
+  /// answering distances only inside `box` when given.
+  std::shared_ptr<const DistanceField> field(const std::optional<Eigen::AlignedBox3d>& box = {}) const;
+  std::size_t num_chunks() const;
+  double memory_mb() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace augplan::maps_octomap

@@ -1,0 +1,243 @@
+#include "augplan/maps_octomap/incremental_edt.hpp"
+
+#include <cmath>
+#include <functional>
+#include <queue>
+#include <stdexcept>
+#include <string>
+
+namespace augplan::maps_octomap {
+
+namespace {
+
+constexpr float kFar = DistanceChunk::kFar;
+constexpr std::uint8_t kRaise = DistanceChunk::kRaise;
+
+bool is_obstacle_state(Occupancy s, bool unknown_is_occupied) {
+  return s == Occupancy::Occupied || (unknown_is_occupied && s == Occupancy::Unknown);
+}
+
+float length(const Eigen::Vector3i& d) { return std::sqrt(static_cast<float>(d.squaredNorm())); }
+
+struct Entry {
+  float key;
+  int x, y, z;
+  bool operator>(const Entry& o) const { return key > o.key; }
+};
+
+}  // namespace
+
+struct IncrementalEdt::Impl {
+  double resolution;
+  double max_distance;
+  bool unknown_is_occupied;
+  float max_voxels;
+  std::unordered_map<Eigen::Vector3i, std::shared_ptr<DistanceChunk>, ChunkIndexHash> chunks;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+
+  // Writable chunks looked up in this update: a chunk that a view shares is copied once, then
+  // its pointer stays valid until the next field() (which clears the cache).
+  struct Slot {
+    Eigen::Vector3i chunk{0, 0, 0};
+    DistanceChunk* ptr = nullptr;
+  };
+  std::array<Slot, 256> cache{};
+
+  void clear_cache() { cache.fill(Slot{}); }
+
+  DistanceChunk* writable(const Eigen::Vector3i& c) {
+    Slot& slot = cache[ChunkIndexHash{}(c) & 255];
+    if (slot.ptr && slot.chunk == c) return slot.ptr;
+    const auto it = chunks.find(c);
+    if (it == chunks.end()) return nullptr;
+    if (it->second.use_count() > 1) it->second = std::make_shared<DistanceChunk>(*it->second);
+    slot = {c, it->second.get()};
+    return slot.ptr;
+  }
+
+  DistanceChunk* allocate(const Eigen::Vector3i& c) {
+    auto chunk = std::make_shared<DistanceChunk>();
+    chunk->flags.fill(static_cast<std::uint8_t>(Occupancy::Unknown));
+    chunk->obstacle.fill({0, 0, 0});
+    // Unknown as obstacle: every voxel is its own nearest obstacle, as it was before allocation.
+    chunk->distance.fill(unknown_is_occupied ? 0.0f : kFar);
+    DistanceChunk* p = chunk.get();
+    chunks.emplace(c, std::move(chunk));
+    if (!unknown_is_occupied) wake_borders(c);
+    return p;
+  }
+
+  // Without unknown obstacles a new chunk starts with no distances: the voxels of the
+  // neighbouring chunks that touch it lower into it again.
+  void wake_borders(const Eigen::Vector3i& c) {
+    constexpr int S = DistanceChunk::kSide;
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          if (dx == 0 && dy == 0 && dz == 0) continue;
+          const Eigen::Vector3i nc = c + Eigen::Vector3i(dx, dy, dz);
+          DistanceChunk* n = writable(nc);
+          if (!n) continue;
+          // The layer of n facing c, per axis: all of it along an axis where they are level,
+          // else the one plane of n next to c.
+          const auto lo = [](int d) { return d > 0 ? 0 : (d < 0 ? S - 1 : 0); };
+          const auto hi = [](int d) { return d > 0 ? 0 : S - 1; };
+          for (int z = lo(dz); z <= hi(dz); ++z)
+            for (int y = lo(dy); y <= hi(dy); ++y)
+              for (int x = lo(dx); x <= hi(dx); ++x) {
+                const int i = DistanceChunk::local_index(x, y, z);
+                if (n->distance[i] < kFar) push(nc * S + Eigen::Vector3i(x, y, z), n->distance[i]);
+              }
+        }
+  }
+
+  void push(const VoxelIndex& v, float key) { open.push({key, v.x(), v.y(), v.z()}); }
+
+  bool is_obstacle(const VoxelIndex& v) {
+    const DistanceChunk* ch = writable(chunk_of(v));
+    if (!ch) return unknown_is_occupied;
+    return is_obstacle_state(ch->occupancy(cell_of(v)), unknown_is_occupied);
+  }
+
+  // Calls f(neighbour index, its chunk or nullptr, its cell) for the 26 neighbours of v, whose
+  // chunk is `ch`.
+  template <class F>
+  void for_neighbours(const VoxelIndex& v, DistanceChunk* ch, F&& f) {
+    constexpr int S = DistanceChunk::kSide;
+    const int lx = v.x() & 7, ly = v.y() & 7, lz = v.z() & 7;
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          if (dx == 0 && dy == 0 && dz == 0) continue;
+          const int nx = lx + dx, ny = ly + dy, nz = lz + dz;
+          const VoxelIndex n = v + Eigen::Vector3i(dx, dy, dz);
+          if (nx >= 0 && ny >= 0 && nz >= 0 && nx < S && ny < S && nz < S)
+            f(n, ch, DistanceChunk::local_index(nx, ny, nz));
+          else
+            f(n, writable(chunk_of(n)), cell_of(n));
+        }
+  }
+
+  void raise(const VoxelIndex& v, DistanceChunk* ch, int i) {
+    for_neighbours(v, ch, [&](const VoxelIndex& n, DistanceChunk* nch, int ni) {
+      if (!nch) {
+        // An unallocated neighbour is an obstacle when unknown is: it seeds v directly.
+        if (unknown_is_occupied) {
+          const float d = length(n - v);
+          if (d < ch->distance[i]) {
+            ch->distance[i] = d;
+            ch->obstacle[i] = {static_cast<std::int16_t>(n.x() - v.x()), static_cast<std::int16_t>(n.y() - v.y()),
+                               static_cast<std::int16_t>(n.z() - v.z())};
+          }
+        }
+        return;
+      }
+      if ((nch->flags[ni] & kRaise) || nch->distance[ni] >= kFar) return;
+      const auto& o = nch->obstacle[ni];
+      if (!is_obstacle(n + Eigen::Vector3i(o[0], o[1], o[2]))) {
+        const float old = nch->distance[ni];
+        nch->distance[ni] = kFar;
+        nch->flags[ni] |= kRaise;
+        push(n, old);
+      } else {
+        push(n, nch->distance[ni]);  // n lowers into the cleared region
+      }
+    });
+    ch->flags[i] &= static_cast<std::uint8_t>(~kRaise);
+    if (ch->distance[i] < kFar) push(v, ch->distance[i]);
+  }
+
+  void lower(const VoxelIndex& v, DistanceChunk* ch, int i) {
+    const auto& off = ch->obstacle[i];
+    const VoxelIndex o = v + Eigen::Vector3i(off[0], off[1], off[2]);
+    for_neighbours(v, ch, [&](const VoxelIndex& n, DistanceChunk* nch, int ni) {
+      if (!nch || (nch->flags[ni] & kRaise)) return;
+      const Eigen::Vector3i rel = o - n;
+      const float d = length(rel);
+      if (d > max_voxels || !(d < nch->distance[ni])) return;
+      nch->distance[ni] = d;
+      nch->obstacle[ni] = {static_cast<std::int16_t>(rel.x()), static_cast<std::int16_t>(rel.y()),
+                           static_cast<std::int16_t>(rel.z())};
+      push(n, d);
+    });
+  }
+};
+
+IncrementalEdt::IncrementalEdt(double resolution, double max_distance, bool unknown_is_occupied)
+    : impl_(std::make_unique<Impl>()) {
+  if (!(resolution > 0) || !(max_distance > 0))
+    throw std::invalid_argument("distance field needs a positive resolution and max_distance");
+  if (!(max_distance / resolution <= 30000.0))
+    throw std::invalid_argument("distance field: max_distance / resolution = " +
+                                std::to_string(max_distance / resolution) + " voxels exceeds 30000");
+  impl_->resolution = resolution;
+  impl_->max_distance = max_distance;
+  impl_->unknown_is_occupied = unknown_is_occupied;
+  impl_->max_voxels = static_cast<float>(max_distance / resolution);
+}
+
+IncrementalEdt::~IncrementalEdt() = default;
+
+void IncrementalEdt::set(const VoxelIndex& v, Occupancy state, bool assumed_free) {
+  auto& im = *impl_;
+  const Eigen::Vector3i c = chunk_of(v);
+  DistanceChunk* ch = im.writable(c);
+  if (!ch) ch = im.allocate(c);
+  const int i = cell_of(v);
+  const bool was = is_obstacle_state(ch->occupancy(i), im.unknown_is_occupied);
+  const bool now = is_obstacle_state(state, im.unknown_is_occupied);
+  ch->flags[i] = static_cast<std::uint8_t>((ch->flags[i] & kRaise) | static_cast<std::uint8_t>(state) |
+                                           (assumed_free ? DistanceChunk::kAssumedFree : 0));
+  if (was == now) return;
+  if (now) {
+    ch->distance[i] = 0.0f;
+    ch->obstacle[i] = {0, 0, 0};
+    im.push(v, 0.0f);
+  } else {
+    ch->distance[i] = kFar;
+    ch->flags[i] |= kRaise;
+    im.push(v, 0.0f);
+  }
+}
+
+std::size_t IncrementalEdt::update() {
+  auto& im = *impl_;
+  std::size_t processed = 0;
+  while (!im.open.empty()) {
+    const Entry e = im.open.top();
+    im.open.pop();
+    const VoxelIndex v(e.x, e.y, e.z);
+    DistanceChunk* ch = im.writable(chunk_of(v));
+    if (!ch) continue;
+    const int i = cell_of(v);
+    ++processed;
+    if (ch->flags[i] & kRaise) {
+      im.raise(v, ch, i);
+    } else if (ch->distance[i] < kFar && !(e.key > ch->distance[i])) {  // else stale: pushed again lower
+      const auto& o = ch->obstacle[i];
+      if (im.is_obstacle(v + Eigen::Vector3i(o[0], o[1], o[2]))) im.lower(v, ch, i);
+    }
+  }
+  return processed;
+}
+
+std::shared_ptr<const DistanceField> IncrementalEdt::field(const std::optional<Eigen::AlignedBox3d>& box) const {
+  auto& im = *impl_;
+  im.clear_cache();  // the chunks become shared: the next write copies them
+  auto f = std::make_shared<DistanceField>();
+  f->resolution = im.resolution;
+  f->max_distance = im.max_distance;
+  f->unknown_is_occupied = im.unknown_is_occupied;
+  f->box = box;
+  f->chunks.reserve(im.chunks.size());
+  for (const auto& [c, p] : im.chunks) f->chunks.emplace(c, p);
+  return f;
+}
+
+std::size_t IncrementalEdt::num_chunks() const { return impl_->chunks.size(); }
+
+double IncrementalEdt::memory_mb() const {
+  return impl_->chunks.size() * sizeof(DistanceChunk) / (1024.0 * 1024.0);
+}
+
+}  // namespace augplan::maps_octomap

@@ -1,0 +1,153 @@
+// IncrementalEdt against a brute-force Euclidean distance transform: from scratch, after
+// obstacles are added and removed, with unknown space as obstacles, and its copy-on-write views.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <vector>
+
+#include "augplan/maps_octomap/incremental_edt.hpp"
+
+using namespace augplan::maps_octomap;
+
+namespace {
+
+// A 40 x 36 x 12 voxel region starting at a negative corner (chunk indices below zero too).
+const VoxelIndex kLo(-17, -9, -3);
+const VoxelIndex kSize(40, 36, 12);
+constexpr double kRes = 0.1, kMax = 1.5;  // 15 voxels
+
+struct Region {
+  std::vector<Occupancy> state = std::vector<Occupancy>(kSize.prod(), Occupancy::Free);
+  Occupancy& at(const VoxelIndex& v) { return state[((v.z() * kSize.y()) + v.y()) * kSize.x() + v.x()]; }
+};
+
+template <class F>
+void for_each(F&& f) {
+  for (int z = 0; z < kSize.z(); ++z)
+    for (int y = 0; y < kSize.y(); ++y)
+      for (int x = 0; x < kSize.x(); ++x) f(VoxelIndex(x, y, z));
+}
+
+// Exact distance (m, clamped) from voxel v to the nearest obstacle of the region; outside the
+// region is an obstacle when `outside_is_obstacle`.
+double exact(Region& r, const VoxelIndex& v, bool outside_is_obstacle) {
+  double best = kMax / kRes;
+  if (outside_is_obstacle)
+    for (int a = 0; a < 3; ++a) best = std::min({best, double(v[a] + 1), double(kSize[a] - v[a])});
+  for_each([&](const VoxelIndex& o) {
+    if (r.at(o) == Occupancy::Occupied) best = std::min(best, (o - v).cast<double>().norm());
+  });
+  return std::min(best * kRes, kMax);
+}
+
+struct Errors {
+  long n = 0, exact = 0;
+  double max = 0.0;
+};
+
+Errors compare(const DistanceField& f, Region& r, bool outside_is_obstacle) {
+  Errors e;
+  for_each([&](const VoxelIndex& v) {
+    if (r.at(v) != Occupancy::Free) return;
+    const auto d = f.distance(kLo + v);
+    REQUIRE(d);
+    const double err = std::abs(*d - exact(r, v, outside_is_obstacle));
+    ++e.n;
+    e.exact += err < 1e-5;
+    e.max = std::max(e.max, err);
+  });
+  return e;
+}
+
+void load(IncrementalEdt& edt, Region& r) {
+  for_each([&](const VoxelIndex& v) { edt.set(kLo + v, r.at(v)); });
+}
+
+}  // namespace
+
+TEST_CASE("incremental EDT: from scratch and after changes, as the exact transform", "[maps_octomap]") {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Region r;
+  for (auto& s : r.state) s = u(rng) < 0.01 ? Occupancy::Occupied : Occupancy::Free;
+  // A wall with a door, so that distances bend around it.
+  for_each([&](const VoxelIndex& v) {
+    if (v.x() == 20 && !(v.y() > 14 && v.y() < 20 && v.z() < 9)) r.at(v) = Occupancy::Occupied;
+  });
+  IncrementalEdt edt(kRes, kMax, false);
+  load(edt, r);
+  edt.update();
+  const auto first = edt.field();
+  const Errors e0 = compare(*first, r, false);
+  std::printf("[incremental EDT, scratch] %ld free voxels, %.4f exact, max error %.4f m\n", e0.n,
+              double(e0.exact) / e0.n, e0.max);
+  CHECK(e0.n > 15000);
+  CHECK(e0.exact >= 0.98 * e0.n);   // the brushfire's nearest-obstacle propagation is almost exact
+  CHECK(e0.max < 0.5 * kRes);        // and never off by half a voxel
+
+  // Remove a third of the obstacles (the door widens), add new ones; only those voxels are set.
+  Region before = r;
+  for_each([&](const VoxelIndex& v) {
+    if (r.at(v) == Occupancy::Occupied && u(rng) < 0.33) r.at(v) = Occupancy::Free;
+    else if (r.at(v) == Occupancy::Free && u(rng) < 0.005) r.at(v) = Occupancy::Occupied;
+  });
+  long changed = 0;
+  for_each([&](const VoxelIndex& v) {
+    if (r.at(v) != before.at(v)) edt.set(kLo + v, r.at(v)), ++changed;
+  });
+  edt.update();
+  const Errors e1 = compare(*edt.field(), r, false);
+  std::printf("[incremental EDT, %ld changes] %.4f exact, max error %.4f m\n", changed, double(e1.exact) / e1.n, e1.max);
+  CHECK(changed > 200);
+  CHECK(e1.exact >= 0.98 * e1.n);
+  CHECK(e1.max < 0.5 * kRes);
+
+  // The view taken before the changes still answers the old field (copy-on-write).
+  const Errors e_old = compare(*first, before, false);
+  CHECK(e_old.exact == e0.exact);
+  CHECK(e_old.max == e0.max);
+}
+
+TEST_CASE("incremental EDT: unknown space, allocated or not, is an obstacle when asked", "[maps_octomap]") {
+  // Only the region's voxels are ever set: everything around it is unallocated, i.e. unknown.
+  Region r;
+  for_each([&](const VoxelIndex& v) {
+    if (v.y() == 10 && v.x() < 30) r.at(v) = Occupancy::Occupied;
+  });
+  IncrementalEdt edt(kRes, kMax, true);
+  load(edt, r);
+  edt.update();
+  const Errors e = compare(*edt.field(), r, true);
+  std::printf("[incremental EDT, unknown as obstacle] %.4f exact, max error %.4f m\n", double(e.exact) / e.n, e.max);
+  CHECK(e.exact >= 0.98 * e.n);
+  CHECK(e.max < 0.5 * kRes);
+  // A voxel on the region's face is one voxel from the unknown beyond it.
+  CHECK(*edt.field()->distance(kLo + VoxelIndex(5, 20, 0)) == Approx(kRes));
+  // Without the option the same voxel is as far as the wall.
+  IncrementalEdt open(kRes, kMax, false);
+  load(open, r);
+  open.update();
+  CHECK(*open.field()->distance(kLo + VoxelIndex(5, 20, 0)) == Approx(1.0));
+  // Unknown voxels inside allocated chunks count as obstacles too.
+  IncrementalEdt partial(kRes, kMax, true);
+  load(partial, r);
+  partial.set(kLo + VoxelIndex(20, 25, 6), Occupancy::Unknown);
+  partial.update();
+  CHECK(*partial.field()->distance(kLo + VoxelIndex(20, 27, 6)) == Approx(2 * kRes));
+  CHECK(partial.field()->occupancy(kLo + VoxelIndex(20, 25, 6)) == Occupancy::Unknown);
+  CHECK_FALSE(partial.field()->distance(VoxelIndex(500, 0, 0)));  // never observed: no distance
+}
+
+TEST_CASE("incremental EDT: a chunk allocated next to known obstacles gets their distances", "[maps_octomap]") {
+  IncrementalEdt edt(kRes, kMax, false);
+  for (int x = 0; x < 8; ++x)
+    for (int y = 0; y < 8; ++y)
+      for (int z = 0; z < 8; ++z) edt.set(VoxelIndex(x, y, z), x == 7 ? Occupancy::Occupied : Occupancy::Free);
+  edt.update();
+  edt.set(VoxelIndex(10, 3, 3), Occupancy::Free);  // the neighbouring chunk, first seen now
+  edt.update();
+  CHECK(*edt.field()->distance(VoxelIndex(10, 3, 3)) == Approx(0.3));
+  CHECK_THROWS_WITH(IncrementalEdt(0.001, 100.0, true), Catch::Contains("30000"));
+}
