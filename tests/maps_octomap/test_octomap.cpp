@@ -272,7 +272,7 @@ TEST_CASE("snapshots are immutable while the mapper goes on", "[maps_octomap]") 
   long changed = 0;
   for (std::size_t i = 0; i < probes.size(); ++i) changed += after[i] != before[i];
   CHECK(changed > 1000);  // the second half of the path saw much more
-  CHECK(&first->tree() != &mapper.tree());
+  CHECK(first->tree() != &mapper.tree());  // shares nothing mutable (null: the field mirrors the states)
 }
 
 TEST_CASE("mapper options: cloud input, lazy evaluation, fixed EDT box, no EDT", "[maps_octomap]") {
@@ -379,4 +379,56 @@ TEST_CASE("clear sphere: unknown space near the sensor is assumed free, not obse
   OctomapParams bad;
   bad.clear_sphere_radius = -1;
   CHECK_THROWS_WITH(OctomapMapper(bad), Catch::Contains("clear sphere"));
+}
+
+TEST_CASE("the distance field's mirror: the same tree as insertPointCloud, the same states as the tree", "[maps_octomap]") {
+  // With the field on, the mapper runs insertPointCloud's steps itself and skips misses on voxels
+  // at the lower clamp, and its snapshots answer states from the field. Against a mapper without
+  // field (OctoMap's own insertPointCloud, snapshots from a copy of the tree), with the clear sphere.
+  OctomapParams with_field, tree_only;
+  with_field.clear_sphere_radius = tree_only.clear_sphere_radius = 1.0;
+  tree_only.edt = false;
+  OctomapMapper a(with_field), b(tree_only);
+  const CameraInfo c = box_room::camera_info();
+  std::size_t skipped = 0;
+  for (int k = 0; k < 4 * kFrames; ++k) {  // four rounds of the path: free space saturates
+    const Eigen::Isometry3d T = box_room::camera_pose(k % kFrames, kFrames);
+    skipped += a.integrate_depth(frames()[k % kFrames], c, T).misses_skipped;
+    CHECK(b.integrate_depth(frames()[k % kFrames], c, T).misses_skipped == 0);
+    a.apply_clear_sphere(T.translation());
+    b.apply_clear_sphere(T.translation());
+  }
+  // Identical trees: every leaf of one is in the other with the same log-odds.
+  long leaves = 0, same = 0;
+  for (auto it = a.tree().begin_leafs(); it != a.tree().end_leafs(); ++it, ++leaves) {
+    const octomap::OcTreeNode* n = b.tree().search(it.getKey(), it.getDepth());
+    same += n && n->getLogOdds() == it->getLogOdds();
+  }
+  CHECK(leaves > 10000);
+  CHECK(same == leaves);
+  CHECK(a.tree().size() == b.tree().size());
+  CHECK(skipped > 10000);  // the path re-observes its free space
+  const auto sa = a.snapshot(), sb = b.snapshot();
+  CHECK(sa->tree() == nullptr);
+  REQUIRE(sb->tree() != nullptr);
+  long probes = 0, state_eq = 0, observed_eq = 0;
+  for_each_voxel(0.1, [&](const Eigen::Vector3d& q) {
+    ++probes;
+    state_eq += sa->state(q) == sb->state(q);
+    observed_eq += sa->observed_state(q) == sb->observed_state(q);
+  });
+  CHECK(state_eq == probes);
+  CHECK(observed_eq == probes);
+  // Rays: the field's voxel walk and OcTree::castRay hit the same voxel.
+  long rays = 0, ray_eq = 0;
+  for (int k = 0; k < 200; ++k) {
+    const Eigen::Vector3d o = box_room::camera_pose(k % kFrames, kFrames).translation();
+    const Eigen::Vector3d d(std::cos(0.7 * k), std::sin(0.7 * k), 0.3 * std::sin(1.3 * k));
+    for (const bool unknown_blocks : {true, false}) {
+      const auto ha = sa->raycast(o, d, 6.0, unknown_blocks), hb = sb->raycast(o, d, 6.0, unknown_blocks);
+      ++rays;
+      ray_eq += ha.has_value() == hb.has_value() && (!ha || (*ha - *hb).norm() < 1e-4);
+    }
+  }
+  CHECK(ray_eq >= rays - 2);  // a ray through a voxel edge may step either way
 }

@@ -5,9 +5,21 @@
 
 namespace augplan::maps_octomap {
 
-VoxelIndex DistanceField::voxel_of(const Eigen::Vector3d& p) const {
-  return {static_cast<int>(std::floor(p.x() / resolution)), static_cast<int>(std::floor(p.y() / resolution)),
-          static_cast<int>(std::floor(p.z() / resolution))};
+std::optional<VoxelIndex> DistanceField::voxel_of(const Eigen::Vector3d& p) const {
+  // Exactly OcTree::coordToKeyChecked(point3d): the coordinate as float, times 1 / resolution.
+  const double factor = 1.0 / resolution;
+  VoxelIndex v;
+  for (int a = 0; a < 3; ++a) {
+    const double f = std::floor(factor * static_cast<double>(static_cast<float>(p[a])));
+    if (!(f >= -32768.0 && f < 32768.0)) return std::nullopt;  // also NaN
+    v[a] = static_cast<int>(f);
+  }
+  return v;
+}
+
+bool DistanceField::assumed_free(const VoxelIndex& v) const {
+  const DistanceChunk* ch = chunk(chunk_of(v));
+  return ch && (ch->flags[cell_of(v)] & DistanceChunk::kAssumedFree);
 }
 
 Occupancy DistanceField::occupancy(const VoxelIndex& v) const {

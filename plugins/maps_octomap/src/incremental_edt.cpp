@@ -178,16 +178,25 @@ IncrementalEdt::IncrementalEdt(double resolution, double max_distance, bool unkn
 
 IncrementalEdt::~IncrementalEdt() = default;
 
-void IncrementalEdt::set(const VoxelIndex& v, Occupancy state, bool assumed_free) {
+std::uint8_t IncrementalEdt::flags(const VoxelIndex& v) const {
+  const auto it = impl_->chunks.find(chunk_of(v));
+  return it == impl_->chunks.end() ? 0 : it->second->flags[cell_of(v)];
+}
+
+void IncrementalEdt::set(const VoxelIndex& v, Occupancy state, bool assumed_free, bool saturated_free) {
   auto& im = *impl_;
   const Eigen::Vector3i c = chunk_of(v);
+  const int i = cell_of(v);
+  const auto flags = static_cast<std::uint8_t>(static_cast<std::uint8_t>(state) |
+                                               (assumed_free ? DistanceChunk::kAssumedFree : 0) |
+                                               (saturated_free ? DistanceChunk::kSaturatedFree : 0));
+  // Unchanged: no write, so that a chunk shared with a view is not copied for nothing.
+  if (const auto it = im.chunks.find(c); it != im.chunks.end() && (it->second->flags[i] & ~kRaise) == flags) return;
   DistanceChunk* ch = im.writable(c);
   if (!ch) ch = im.allocate(c);
-  const int i = cell_of(v);
   const bool was = is_obstacle_state(ch->occupancy(i), im.unknown_is_occupied);
   const bool now = is_obstacle_state(state, im.unknown_is_occupied);
-  ch->flags[i] = static_cast<std::uint8_t>((ch->flags[i] & kRaise) | static_cast<std::uint8_t>(state) |
-                                           (assumed_free ? DistanceChunk::kAssumedFree : 0));
+  ch->flags[i] = static_cast<std::uint8_t>((ch->flags[i] & kRaise) | flags);
   if (was == now) return;
   if (now) {
     ch->distance[i] = 0.0f;

@@ -59,6 +59,7 @@ struct OctomapMapper::Impl {
   Impl(double res, double max_distance, bool unknown_is_occupied) : tree(res), edt(res, max_distance, unknown_is_occupied) {}
   octomap::OcTree tree;
   octomap::Pointcloud cloud;  // reused between frames
+  octomap::KeySet free_cells, occupied_cells;
   IncrementalEdt edt;
   std::shared_ptr<const DistanceField> field;  // view of the current EDT state (null: changed)
 };
@@ -68,20 +69,22 @@ OctomapMapper::OctomapMapper(const OctomapParams& params) : params_(params) {
   impl_ = std::make_unique<Impl>(params_.resolution, params_.edt ? params_.max_distance : 1.0,
                                  params_.unknown_is_occupied);
   auto& t = impl_->tree;
-  // The distance field follows the tree through its change detection: new nodes and occupancy
-  // flips are the only changes that move a distance.
-  t.enableChangeDetection(params_.edt);
   t.setProbHit(params_.prob_hit);
   t.setProbMiss(params_.prob_miss);
   t.setClampingThresMin(params_.clamping_min);
   t.setClampingThresMax(params_.clamping_max);
   t.setOccupancyThres(params_.occupancy_threshold);
+  clamp_min_logodds_ = t.getClampingThresMinLog();
 }
 
 OctomapMapper::~OctomapMapper() = default;
 
-const octomap::OcTree& OctomapMapper::tree() const { return impl_->tree; }
+const octomap::OcTree& OctomapMapper::tree() const {
+  if (params_.lazy_eval) impl_->tree.updateInnerOccupancy();
+  return impl_->tree;
+}
 std::shared_ptr<octomap::OcTree> OctomapMapper::observed_tree() const {
+  if (params_.lazy_eval) impl_->tree.updateInnerOccupancy();  // inner nodes for the copy and the file
   const auto& tree = impl_->tree;
   if (!(params_.clear_sphere_radius > 0)) {
     auto copy = std::make_shared<octomap::OcTree>(tree);
@@ -142,7 +145,33 @@ IntegrationStats OctomapMapper::integrate_points(const std::vector<Eigen::Vector
     seen.extend(q);
   }
   const auto t0 = Clock::now();
-  impl_->tree.insertPointCloud(cloud, to_octo(origin), r > 0 ? r : -1.0, params_.lazy_eval, params_.discretize);
+  // insertPointCloud's own steps (OccupancyOcTreeBase::insertPointCloud: the key sets of one
+  // update, then the misses, then the hits), so that every voxel it changes reaches the distance
+  // field, and with a miss skipped where the field knows the voxel's log-odds sit at the lower
+  // clamp - where OcTree::updateNode would return unchanged after a descent of the tree.
+  auto& tree = impl_->tree;
+  auto& free_cells = impl_->free_cells;
+  auto& occupied_cells = impl_->occupied_cells;
+  free_cells.clear();
+  occupied_cells.clear();
+  const octomap::point3d o = to_octo(origin);
+  if (params_.discretize)
+    tree.computeDiscreteUpdate(cloud, o, free_cells, occupied_cells, r > 0 ? r : -1.0);
+  else
+    tree.computeUpdate(cloud, o, free_cells, occupied_cells, r > 0 ? r : -1.0);
+  const bool mirror = params_.edt;
+  for (const octomap::OcTreeKey& k : free_cells) {
+    if (mirror && (impl_->edt.flags(voxel_of(k)) & DistanceChunk::kSaturatedFree)) {
+      ++st.misses_skipped;
+      continue;
+    }
+    const octomap::OcTreeNode* node = tree.updateNode(k, false, params_.lazy_eval);
+    if (mirror) note(k, node);
+  }
+  for (const octomap::OcTreeKey& k : occupied_cells) {
+    const octomap::OcTreeNode* node = tree.updateNode(k, true, params_.lazy_eval);
+    if (mirror) note(k, node);
+  }
   st.insert_ms = ms_since(t0);
   // Widen to whole voxels.
   const double res = params_.resolution;
@@ -191,7 +220,8 @@ std::size_t OctomapMapper::apply_clear_sphere(const Eigen::Vector3d& c) {
         const double ex = q.x() - c.x(), ey = q.y() - c.y(), ez = q.z() - c.z();
         if (ex * ex + ey * ey + ez * ez > r2) continue;
         if (tree.search(key) != nullptr) continue;  // observed (or already assumed)
-        tree.setNodeValue(key, tag, params_.lazy_eval);
+        const octomap::OcTreeNode* node = tree.setNodeValue(key, tag, params_.lazy_eval);
+        if (params_.edt) note(key, node);
         ++marked;
       }
   if (marked > 0) {
@@ -203,21 +233,16 @@ std::size_t OctomapMapper::apply_clear_sphere(const Eigen::Vector3d& c) {
   return marked;
 }
 
-/// Feeds the tree's changes since the last call to the distance field.
-static void apply_changes(octomap::OcTree& tree, IncrementalEdt& edt, std::optional<float> assumed_tag) {
-  for (auto it = tree.changedKeysBegin(); it != tree.changedKeysEnd(); ++it) {
-    const octomap::OcTreeNode* node = tree.search(it->first);
-    edt.set(voxel_of(it->first), occupancy_of(tree, node), node && assumed_tag && node->getLogOdds() == *assumed_tag);
-  }
-  tree.resetChangeDetection();
+void OctomapMapper::note(const octomap::OcTreeKey& key, const octomap::OcTreeNode* node) {
+  const float v = node->getLogOdds();
+  const std::optional<float> tag = assumed_tag();
+  impl_->edt.set(voxel_of(key), occupancy_of(impl_->tree, node), tag && v == *tag, v <= clamp_min_logodds_);
 }
 
 double OctomapMapper::update_edt() {
   if (!params_.edt) return 0.0;
   const auto t0 = Clock::now();
   auto& im = *impl_;
-  if (params_.lazy_eval) im.tree.updateInnerOccupancy();
-  apply_changes(im.tree, im.edt, assumed_tag());
   im.edt.update();
   im.field.reset();
   edt_stale_ = false;
@@ -231,12 +256,14 @@ std::optional<float> OctomapMapper::assumed_tag() const {
 std::shared_ptr<const OctomapSnapshot> OctomapMapper::snapshot() {
   auto& im = *impl_;
   if (edt_stale_) update_edt();
+  if (params_.edt) {
+    // The field mirrors every voxel's state: the snapshot needs no copy of the tree.
+    if (!im.field) im.field = im.edt.field(params_.edt_box);
+    return std::make_shared<const OctomapSnapshot>(nullptr, im.field, observed_, assumed_tag());
+  }
   if (params_.lazy_eval) im.tree.updateInnerOccupancy();
   auto copy = std::make_shared<octomap::OcTree>(im.tree);  // deep copy (OcTreeBaseImpl copy ctor)
-  copy->enableChangeDetection(false);
-  copy->resetChangeDetection();
-  if (params_.edt && !im.field) im.field = im.edt.field(params_.edt_box);
-  return std::make_shared<const OctomapSnapshot>(std::move(copy), im.field, observed_, assumed_tag());
+  return std::make_shared<const OctomapSnapshot>(std::move(copy), nullptr, observed_, assumed_tag());
 }
 
 std::shared_ptr<const DistanceField> compute_distance_field(const octomap::OcTree& tree, double max_distance,

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <stdexcept>
 
 namespace augplan::maps_octomap {
 
@@ -27,14 +29,25 @@ OctomapSnapshot::OctomapSnapshot(std::shared_ptr<const octomap::OcTree> tree,
                                  std::shared_ptr<const DistanceField> field, Eigen::AlignedBox3d observed_bounds,
                                  std::optional<float> assumed_free_logodds)
     : tree_(std::move(tree)), field_(std::move(field)), assumed_free_logodds_(assumed_free_logodds) {
-  bounds_ = observed_bounds.isEmpty() ? tree_bounds(*tree_) : observed_bounds;
+  if (!tree_ && !field_) throw std::invalid_argument("OctomapSnapshot needs a tree or a distance field");
+  bounds_ = observed_bounds.isEmpty() && tree_ ? tree_bounds(*tree_) : observed_bounds;
 }
 
 OctomapSnapshot::~OctomapSnapshot() = default;
 
-double OctomapSnapshot::resolution() const { return tree_->getResolution(); }
+double OctomapSnapshot::resolution() const { return field_ ? field_->resolution : tree_->getResolution(); }
+
+namespace {
+VoxelState to_state(Occupancy o) {
+  return o == Occupancy::Occupied ? VoxelState::Occupied : o == Occupancy::Free ? VoxelState::Free : VoxelState::Unknown;
+}
+}  // namespace
 
 VoxelState OctomapSnapshot::state(const Eigen::Vector3d& p) const {
+  if (field_) {
+    const auto v = field_->voxel_of(p);
+    return v ? to_state(field_->occupancy(*v)) : VoxelState::Unknown;
+  }
   octomap::OcTreeKey key;
   if (!tree_->coordToKeyChecked(to_octo(p), key)) return VoxelState::Unknown;
   const octomap::OcTreeNode* node = tree_->search(key);
@@ -43,6 +56,11 @@ VoxelState OctomapSnapshot::state(const Eigen::Vector3d& p) const {
 }
 
 VoxelState OctomapSnapshot::observed_state(const Eigen::Vector3d& p) const {
+  if (field_) {
+    const auto v = field_->voxel_of(p);
+    if (!v || field_->assumed_free(*v)) return VoxelState::Unknown;
+    return to_state(field_->occupancy(*v));
+  }
   octomap::OcTreeKey key;
   if (!tree_->coordToKeyChecked(to_octo(p), key)) return VoxelState::Unknown;
   const octomap::OcTreeNode* node = tree_->search(key);
@@ -55,7 +73,9 @@ std::optional<DistanceSample> OctomapSnapshot::distance(const Eigen::Vector3d& p
   if (state(p) == VoxelState::Unknown) return std::nullopt;
   const DistanceField& g = *field_;
   const double res = g.resolution;
-  const VoxelIndex c = g.voxel_of(p);
+  const std::optional<VoxelIndex> cv = g.voxel_of(p);
+  if (!cv) return std::nullopt;
+  const VoxelIndex c = *cv;
   const std::optional<double> centre = g.distance(c);
   if (!centre) return std::nullopt;
 
@@ -98,6 +118,7 @@ std::optional<Eigen::Vector3d> OctomapSnapshot::raycast(const Eigen::Vector3d& o
   const VoxelState s0 = state(origin);
   if (s0 == VoxelState::Occupied || (s0 == VoxelState::Unknown && unknown_blocks)) return origin;
 
+  if (field_) return raycast_field(origin, dir, max_range, unknown_blocks);
   octomap::point3d end;
   const bool hit_occupied = tree_->castRay(to_octo(origin), to_octo(dir), end, !unknown_blocks, max_range);
   const Eigen::Vector3d c(end.x(), end.y(), end.z());
@@ -116,6 +137,38 @@ std::optional<Eigen::Vector3d> OctomapSnapshot::raycast(const Eigen::Vector3d& o
   }
   if (t_entry > max_range) return std::nullopt;
   return Eigen::Vector3d(origin + t_entry * dir);
+}
+
+std::optional<Eigen::Vector3d> OctomapSnapshot::raycast_field(const Eigen::Vector3d& origin,
+                                                              const Eigen::Vector3d& dir, double max_range,
+                                                              bool unknown_blocks) const {
+  // Voxel traversal (Amanatides & Woo, Eurographics 1987), as OcTree::castRay steps, from the
+  // origin's voxel (known not to block) until a blocking voxel or max_range.
+  const DistanceField& g = *field_;
+  const double res = g.resolution;
+  std::optional<VoxelIndex> cur = g.voxel_of(origin);
+  if (!cur) return std::nullopt;
+  VoxelIndex v = *cur, step;
+  Eigen::Vector3d t_max, t_delta;
+  for (int a = 0; a < 3; ++a) {
+    step[a] = dir[a] > 0 ? 1 : (dir[a] < 0 ? -1 : 0);
+    const double boundary = (v[a] + (step[a] > 0 ? 1 : 0)) * res;
+    t_max[a] = step[a] != 0 ? (boundary - origin[a]) / dir[a] : std::numeric_limits<double>::infinity();
+    t_delta[a] = step[a] != 0 ? res / std::abs(dir[a]) : std::numeric_limits<double>::infinity();
+  }
+  for (;;) {
+    int a = 0;
+    if (t_max[1] < t_max[a]) a = 1;
+    if (t_max[2] < t_max[a]) a = 2;
+    const double t_entry = t_max[a];
+    if (t_entry > max_range) return std::nullopt;
+    v[a] += step[a];
+    t_max[a] += t_delta[a];
+    if (std::abs(v[a]) >= 32768) return std::nullopt;  // left OctoMap's key range
+    const Occupancy o = g.occupancy(v);
+    if (o == Occupancy::Occupied || (o == Occupancy::Unknown && unknown_blocks))
+      return Eigen::Vector3d(origin + std::max(t_entry, 0.0) * dir);
+  }
 }
 
 }  // namespace augplan::maps_octomap

@@ -134,6 +134,6 @@ int main(int argc, char** argv) {
       if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) std::fprintf(stderr, "configuration failed\n");
     }
   std::printf("medians over frames; 'edt ms' excludes the first frame (initialisation, 'edt 1st'); 'snap ms' = "
-              "tree copy + copy-on-write view of the distance field; map MB = OcTree::memoryUsage + EDT chunks.\n");
+              "copy-on-write view of the distance field (no tree copy); map MB = OcTree::memoryUsage + EDT chunks.\n");
   return 0;
 }

@@ -26,11 +26,14 @@ struct DistanceChunk {
   static constexpr int kCells = kSide * kSide * kSide;
   /// Distance value of a voxel with no obstacle within the clamp.
   static constexpr float kFar = 1e9f;
-  static constexpr std::uint8_t kStateMask = 0x3, kAssumedFree = 0x4, kRaise = 0x8;
+  /// Flag bits: the occupancy, assumed free (the mapper's clear sphere), raise (during an
+  /// update only), and saturated free (the tree's log-odds at the lower clamp: a miss changes
+  /// nothing, so the mapper skips it).
+  static constexpr std::uint8_t kStateMask = 0x3, kAssumedFree = 0x4, kRaise = 0x8, kSaturatedFree = 0x10;
 
   std::array<float, kCells> distance;                 // voxels (voxel centre to voxel centre)
   std::array<std::array<std::int16_t, 3>, kCells> obstacle;  // nearest obstacle - this voxel
-  std::array<std::uint8_t, kCells> flags;             // Occupancy | kAssumedFree | kRaise
+  std::array<std::uint8_t, kCells> flags;             // Occupancy | kAssumedFree | kRaise | kSaturatedFree
 
   static int local_index(int x, int y, int z) { return (z * kSide + y) * kSide + x; }
   Occupancy occupancy(int cell) const { return static_cast<Occupancy>(flags[cell] & kStateMask); }
@@ -65,8 +68,12 @@ struct DistanceField {
     const auto it = chunks.find(c);
     return it == chunks.end() ? nullptr : it->second.get();
   }
-  VoxelIndex voxel_of(const Eigen::Vector3d& p_world) const;
+  /// The voxel containing p; nullopt for a non-finite p or one outside OctoMap's key range
+  /// (2^15 voxels from the origin per axis).
+  std::optional<VoxelIndex> voxel_of(const Eigen::Vector3d& p_world) const;
   Occupancy occupancy(const VoxelIndex& v) const;
+  /// Whether voxel v is free only by the mapper's assumption (clear sphere).
+  bool assumed_free(const VoxelIndex& v) const;
   /// Distance (m, clamped at max_distance) at the centre of voxel v; nullopt outside the
   /// allocated chunks or the box.
   std::optional<double> distance(const VoxelIndex& v) const;

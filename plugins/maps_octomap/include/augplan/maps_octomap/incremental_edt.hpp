@@ -27,9 +27,11 @@ class IncrementalEdt {
   IncrementalEdt(double resolution, double max_distance, bool unknown_is_occupied);
   ~IncrementalEdt();
 
-  /// Records the current occupancy of voxel v (and whether it is only assumed free); the
-  /// distances follow at the next update().
-  void set(const VoxelIndex& v, Occupancy state, bool assumed_free = false);
+  /// Records the current occupancy of voxel v (and whether it is only assumed free, whether its
+  /// log-odds sit at the lower clamp); the distances follow at the next update().
+  void set(const VoxelIndex& v, Occupancy state, bool assumed_free = false, bool saturated_free = false);
+  /// The flags of voxel v (DistanceChunk::flags; 0 = Unknown when its chunk is not allocated).
+  std::uint8_t flags(const VoxelIndex& v) const;
   /// Propagates every change since the last update. Returns the number of voxels processed.
   std::size_t update();
 

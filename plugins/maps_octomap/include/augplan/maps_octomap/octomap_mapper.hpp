@@ -10,6 +10,11 @@
 #include "augplan/maps_octomap/octomap_snapshot.hpp"
 #include "augplan/messages.hpp"
 
+namespace octomap {
+class OcTreeKey;
+class OcTreeNode;
+}  // namespace octomap
+
 namespace augplan::maps_octomap {
 
 struct OctomapParams {
@@ -45,6 +50,7 @@ struct OctomapParams {
 struct IntegrationStats {
   double insert_ms = 0.0;
   std::size_t points = 0;
+  std::size_t misses_skipped = 0;  // misses on voxels at the lower clamp (no change, not applied)
 };
 
 /// Owns the mutable working tree and its incremental EDT. Not thread-safe; hand out
@@ -77,8 +83,9 @@ class OctomapMapper {
   double update_edt();
   bool edt_stale() const { return edt_stale_; }
 
-  /// An immutable copy of the current map (tree copy + a view of the distance field, whose
-  /// chunks are shared copy-on-write); updates the EDT first when it is stale.
+  /// An immutable copy of the current map; updates the EDT first when it is stale. With the
+  /// distance field on, a view of it (chunks shared copy-on-write; it mirrors every voxel's
+  /// state), else a copy of the tree.
   std::shared_ptr<const OctomapSnapshot> snapshot();
 
   /// The working tree (for inspection; do not modify). Holds the assumed-free voxels too.
@@ -101,8 +108,12 @@ class OctomapMapper {
   bool edt_stale_ = false;
   std::optional<Eigen::Vector3d> last_sphere_centre_;
 
+  float clamp_min_logodds_ = 0.0f;
+
   /// The log-odds assumed-free voxels carry, when the clear sphere is on.
   std::optional<float> assumed_tag() const;
+  /// Hands the state of a voxel the mapper just changed to the distance field.
+  void note(const octomap::OcTreeKey& key, const octomap::OcTreeNode* node);
 };
 
 }  // namespace augplan::maps_octomap
