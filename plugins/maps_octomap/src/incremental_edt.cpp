@@ -2,7 +2,7 @@
 
 #include <cmath>
 #include <functional>
-#include <queue>
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -22,7 +22,32 @@ float length(const Eigen::Vector3i& d) { return std::sqrt(static_cast<float>(d.s
 struct Entry {
   float key;
   int x, y, z;
-  bool operator>(const Entry& o) const { return key > o.key; }
+};
+
+/// Entries bucketed by their squared distance in voxels (distances are square roots of integers,
+/// so the order is exact), popped smallest first, as DynamicEDT3D's bucket queue; a push below
+/// the current bucket moves it back.
+class BucketQueue {
+ public:
+  void reset(float max_key) { buckets_.resize(static_cast<std::size_t>(std::ceil(max_key * max_key)) + 2); }
+  bool empty() const { return size_ == 0; }
+  void push(float key, const VoxelIndex& v) {
+    const std::size_t b = std::min(static_cast<std::size_t>(std::lround(key * key)), buckets_.size() - 1);
+    buckets_[b].push_back({key, v.x(), v.y(), v.z()});
+    ++size_;
+    if (b < next_) next_ = b;
+  }
+  Entry pop() {
+    while (buckets_[next_].empty()) ++next_;
+    const Entry e = buckets_[next_].back();
+    buckets_[next_].pop_back();
+    --size_;
+    return e;
+  }
+
+ private:
+  std::vector<std::vector<Entry>> buckets_;
+  std::size_t next_ = 0, size_ = 0;
 };
 
 }  // namespace
@@ -33,7 +58,7 @@ struct IncrementalEdt::Impl {
   bool unknown_is_occupied;
   float max_voxels;
   std::unordered_map<Eigen::Vector3i, std::shared_ptr<DistanceChunk>, ChunkIndexHash> chunks;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  BucketQueue open;
 
   // Writable chunks looked up in this update: a chunk that a view shares is copied once, then
   // its pointer stays valid until the next field() (which clears the cache).
@@ -91,7 +116,7 @@ struct IncrementalEdt::Impl {
         }
   }
 
-  void push(const VoxelIndex& v, float key) { open.push({key, v.x(), v.y(), v.z()}); }
+  void push(const VoxelIndex& v, float key) { open.push(key, v); }
 
   bool is_obstacle(const VoxelIndex& v) {
     const DistanceChunk* ch = writable(chunk_of(v));
@@ -174,6 +199,7 @@ IncrementalEdt::IncrementalEdt(double resolution, double max_distance, bool unkn
   impl_->max_distance = max_distance;
   impl_->unknown_is_occupied = unknown_is_occupied;
   impl_->max_voxels = static_cast<float>(max_distance / resolution);
+  impl_->open.reset(impl_->max_voxels + 2.0f);
 }
 
 IncrementalEdt::~IncrementalEdt() = default;
@@ -213,8 +239,7 @@ std::size_t IncrementalEdt::update() {
   auto& im = *impl_;
   std::size_t processed = 0;
   while (!im.open.empty()) {
-    const Entry e = im.open.top();
-    im.open.pop();
+    const Entry e = im.open.pop();
     const VoxelIndex v(e.x, e.y, e.z);
     DistanceChunk* ch = im.writable(chunk_of(v));
     if (!ch) continue;
