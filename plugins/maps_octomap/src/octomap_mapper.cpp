@@ -24,6 +24,9 @@ octomap::point3d to_octo(const Eigen::Vector3d& p) {
   return {static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())};
 }
 
+/// Voxels compute_distance_field allocates at most (11 bytes each: about 0.5 GB).
+constexpr double kMaxFieldVoxels = 5.0e7;
+
 VoxelIndex voxel_of(const octomap::OcTreeKey& k) {
   return {static_cast<int>(k[0]) - 32768, static_cast<int>(k[1]) - 32768, static_cast<int>(k[2]) - 32768};
 }
@@ -271,6 +274,18 @@ std::shared_ptr<const DistanceField> compute_distance_field(const octomap::OcTre
                                                             const std::optional<Eigen::AlignedBox3d>& box) {
   IncrementalEdt edt(tree.getResolution(), max_distance, unknown_is_occupied);
   const unsigned depth_max = tree.getTreeDepth();
+  // Pruned leaves stand for n^3 voxels each: count them before allocating anything (a leaf near
+  // the root of a malformed file stands for trillions).
+  double voxels = 0.0;
+  for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it)
+    voxels += std::pow(8.0, static_cast<double>(depth_max - it.getDepth()));
+  if (!(voxels <= kMaxFieldVoxels)) {
+    char count[32];
+    std::snprintf(count, sizeof count, "%.3g", voxels);
+    throw std::invalid_argument(std::string("distance field of ") + count + " voxels is too large (limit " +
+                                std::to_string(static_cast<long>(kMaxFieldVoxels)) +
+                                "); the tree's leaves cover too much space at its resolution");
+  }
   for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
     const Occupancy state = occupancy_of(tree, &*it);
     const VoxelIndex lo = voxel_of(it.getIndexKey());  // the lowest voxel of a pruned leaf
