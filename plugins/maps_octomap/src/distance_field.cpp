@@ -31,7 +31,8 @@ std::optional<double> DistanceField::distance(const VoxelIndex& v) const {
   const DistanceChunk* ch = chunk(chunk_of(v));
   if (!ch) return std::nullopt;
   if (box && !box->contains(((v.cast<double>().array() + 0.5) * resolution).matrix())) return std::nullopt;
-  return std::min(static_cast<double>(ch->distance[cell_of(v)]) * resolution, max_distance);
+  const std::int32_t sq = ch->sqdist[cell_of(v)];
+  return sq == DistanceChunk::kFar ? max_distance : std::min(std::sqrt(static_cast<double>(sq)) * resolution, max_distance);
 }
 
 }  // namespace augplan::maps_octomap

@@ -10,29 +10,27 @@ namespace augplan::maps_octomap {
 
 namespace {
 
-constexpr float kFar = DistanceChunk::kFar;
+constexpr std::int32_t kFar = DistanceChunk::kFar;
 constexpr std::uint8_t kRaise = DistanceChunk::kRaise;
 
 bool is_obstacle_state(Occupancy s, bool unknown_is_occupied) {
   return s == Occupancy::Occupied || (unknown_is_occupied && s == Occupancy::Unknown);
 }
 
-float length(const Eigen::Vector3i& d) { return std::sqrt(static_cast<float>(d.squaredNorm())); }
 
 struct Entry {
-  float key;
+  std::int32_t key;  // squared distance in voxels
   int x, y, z;
 };
 
-/// Entries bucketed by their squared distance in voxels (distances are square roots of integers,
-/// so the order is exact), popped smallest first, as DynamicEDT3D's bucket queue; a push below
-/// the current bucket moves it back.
+/// Entries bucketed by their squared distance in voxels, popped smallest first, as DynamicEDT3D's
+/// bucket queue; a push below the current bucket moves it back.
 class BucketQueue {
  public:
-  void reset(float max_key) { buckets_.resize(static_cast<std::size_t>(std::ceil(max_key * max_key)) + 2); }
+  void reset(std::int32_t max_key) { buckets_.resize(static_cast<std::size_t>(max_key) + 2); }
   bool empty() const { return size_ == 0; }
-  void push(float key, const VoxelIndex& v) {
-    const std::size_t b = std::min(static_cast<std::size_t>(std::lround(key * key)), buckets_.size() - 1);
+  void push(std::int32_t key, const VoxelIndex& v) {
+    const std::size_t b = std::min(static_cast<std::size_t>(key), buckets_.size() - 1);
     buckets_[b].push_back({key, v.x(), v.y(), v.z()});
     ++size_;
     if (b < next_) next_ = b;
@@ -56,7 +54,7 @@ struct IncrementalEdt::Impl {
   double resolution;
   double max_distance;
   bool unknown_is_occupied;
-  float max_voxels;
+  std::int32_t max_sq;  // squared clamp in voxels: farther obstacles are not recorded
   std::unordered_map<Eigen::Vector3i, std::shared_ptr<DistanceChunk>, ChunkIndexHash> chunks;
   BucketQueue open;
 
@@ -85,7 +83,7 @@ struct IncrementalEdt::Impl {
     chunk->flags.fill(static_cast<std::uint8_t>(Occupancy::Unknown));
     chunk->obstacle.fill({0, 0, 0});
     // Unknown as obstacle: every voxel is its own nearest obstacle, as it was before allocation.
-    chunk->distance.fill(unknown_is_occupied ? 0.0f : kFar);
+    chunk->sqdist.fill(unknown_is_occupied ? 0 : kFar);
     DistanceChunk* p = chunk.get();
     chunks.emplace(c, std::move(chunk));
     if (!unknown_is_occupied) wake_borders(c);
@@ -111,12 +109,12 @@ struct IncrementalEdt::Impl {
             for (int y = lo(dy); y <= hi(dy); ++y)
               for (int x = lo(dx); x <= hi(dx); ++x) {
                 const int i = DistanceChunk::local_index(x, y, z);
-                if (n->distance[i] < kFar) push(nc * S + Eigen::Vector3i(x, y, z), n->distance[i]);
+                if (n->sqdist[i] < kFar) push(nc * S + Eigen::Vector3i(x, y, z), n->sqdist[i]);
               }
         }
   }
 
-  void push(const VoxelIndex& v, float key) { open.push(key, v); }
+  void push(const VoxelIndex& v, std::int32_t key) { open.push(key, v); }
 
   bool is_obstacle(const VoxelIndex& v) {
     const DistanceChunk* ch = writable(chunk_of(v));
@@ -125,51 +123,66 @@ struct IncrementalEdt::Impl {
   }
 
   // Calls f(neighbour index, its chunk or nullptr, its cell) for the 26 neighbours of v, whose
-  // chunk is `ch`.
+  // chunk is `ch`. The chunks around are looked up once per call, and only on the sides where v
+  // touches its chunk's border.
   template <class F>
   void for_neighbours(const VoxelIndex& v, DistanceChunk* ch, F&& f) {
     constexpr int S = DistanceChunk::kSide;
-    const int lx = v.x() & 7, ly = v.y() & 7, lz = v.z() & 7;
-    for (int dz = -1; dz <= 1; ++dz)
-      for (int dy = -1; dy <= 1; ++dy)
+    const int l[3] = {v.x() & 7, v.y() & 7, v.z() & 7};
+    int lo[3], hi[3];  // chunk offsets the neighbours reach, per axis
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = l[a] == 0 ? -1 : 0;
+      hi[a] = l[a] == S - 1 ? 1 : 0;
+    }
+    DistanceChunk* around[3][3][3];
+    const Eigen::Vector3i c = chunk_of(v);
+    for (int bz = lo[2]; bz <= hi[2]; ++bz)
+      for (int by = lo[1]; by <= hi[1]; ++by)
+        for (int bx = lo[0]; bx <= hi[0]; ++bx)
+          around[bz + 1][by + 1][bx + 1] =
+              (bx | by | bz) == 0 ? ch : writable(c + Eigen::Vector3i(bx, by, bz));
+    for (int dz = -1; dz <= 1; ++dz) {
+      const int nz = l[2] + dz, bz = nz < 0 ? -1 : (nz >= S ? 1 : 0);
+      for (int dy = -1; dy <= 1; ++dy) {
+        const int ny = l[1] + dy, by = ny < 0 ? -1 : (ny >= S ? 1 : 0);
         for (int dx = -1; dx <= 1; ++dx) {
-          if (dx == 0 && dy == 0 && dz == 0) continue;
-          const int nx = lx + dx, ny = ly + dy, nz = lz + dz;
-          const VoxelIndex n = v + Eigen::Vector3i(dx, dy, dz);
-          if (nx >= 0 && ny >= 0 && nz >= 0 && nx < S && ny < S && nz < S)
-            f(n, ch, DistanceChunk::local_index(nx, ny, nz));
-          else
-            f(n, writable(chunk_of(n)), cell_of(n));
+          if ((dx | dy | dz) == 0) continue;
+          const int nx = l[0] + dx, bx = nx < 0 ? -1 : (nx >= S ? 1 : 0);
+          f(VoxelIndex(v.x() + dx, v.y() + dy, v.z() + dz), around[bz + 1][by + 1][bx + 1],
+            DistanceChunk::local_index(nx - bx * S, ny - by * S, nz - bz * S));
         }
+      }
+    }
   }
+
 
   void raise(const VoxelIndex& v, DistanceChunk* ch, int i) {
     for_neighbours(v, ch, [&](const VoxelIndex& n, DistanceChunk* nch, int ni) {
       if (!nch) {
         // An unallocated neighbour is an obstacle when unknown is: it seeds v directly.
         if (unknown_is_occupied) {
-          const float d = length(n - v);
-          if (d < ch->distance[i]) {
-            ch->distance[i] = d;
+          const std::int32_t d = (n - v).squaredNorm();
+          if (d < ch->sqdist[i]) {
+            ch->sqdist[i] = d;
             ch->obstacle[i] = {static_cast<std::int16_t>(n.x() - v.x()), static_cast<std::int16_t>(n.y() - v.y()),
                                static_cast<std::int16_t>(n.z() - v.z())};
           }
         }
         return;
       }
-      if ((nch->flags[ni] & kRaise) || nch->distance[ni] >= kFar) return;
+      if ((nch->flags[ni] & kRaise) || nch->sqdist[ni] >= kFar) return;
       const auto& o = nch->obstacle[ni];
       if (!is_obstacle(n + Eigen::Vector3i(o[0], o[1], o[2]))) {
-        const float old = nch->distance[ni];
-        nch->distance[ni] = kFar;
+        const std::int32_t old = nch->sqdist[ni];
+        nch->sqdist[ni] = kFar;
         nch->flags[ni] |= kRaise;
         push(n, old);
       } else {
-        push(n, nch->distance[ni]);  // n lowers into the cleared region
+        push(n, nch->sqdist[ni]);  // n lowers into the cleared region
       }
     });
     ch->flags[i] &= static_cast<std::uint8_t>(~kRaise);
-    if (ch->distance[i] < kFar) push(v, ch->distance[i]);
+    if (ch->sqdist[i] < kFar) push(v, ch->sqdist[i]);
   }
 
   void lower(const VoxelIndex& v, DistanceChunk* ch, int i) {
@@ -178,9 +191,9 @@ struct IncrementalEdt::Impl {
     for_neighbours(v, ch, [&](const VoxelIndex& n, DistanceChunk* nch, int ni) {
       if (!nch || (nch->flags[ni] & kRaise)) return;
       const Eigen::Vector3i rel = o - n;
-      const float d = length(rel);
-      if (d > max_voxels || !(d < nch->distance[ni])) return;
-      nch->distance[ni] = d;
+      const std::int32_t d = rel.squaredNorm();
+      if (d > max_sq || d >= nch->sqdist[ni]) return;
+      nch->sqdist[ni] = d;
       nch->obstacle[ni] = {static_cast<std::int16_t>(rel.x()), static_cast<std::int16_t>(rel.y()),
                            static_cast<std::int16_t>(rel.z())};
       push(n, d);
@@ -198,8 +211,9 @@ IncrementalEdt::IncrementalEdt(double resolution, double max_distance, bool unkn
   impl_->resolution = resolution;
   impl_->max_distance = max_distance;
   impl_->unknown_is_occupied = unknown_is_occupied;
-  impl_->max_voxels = static_cast<float>(max_distance / resolution);
-  impl_->open.reset(impl_->max_voxels + 2.0f);
+  const double max_voxels = max_distance / resolution;
+  impl_->max_sq = static_cast<std::int32_t>(std::floor(max_voxels * max_voxels));
+  impl_->open.reset(impl_->max_sq + 8);
 }
 
 IncrementalEdt::~IncrementalEdt() = default;
@@ -225,11 +239,11 @@ void IncrementalEdt::set(const VoxelIndex& v, Occupancy state, bool assumed_free
   ch->flags[i] = static_cast<std::uint8_t>((ch->flags[i] & kRaise) | flags);
   if (was == now) return;
   if (now) {
-    ch->distance[i] = 0.0f;
+    ch->sqdist[i] = 0;
     ch->obstacle[i] = {0, 0, 0};
     im.push(v, 0.0f);
   } else {
-    ch->distance[i] = kFar;
+    ch->sqdist[i] = kFar;
     ch->flags[i] |= kRaise;
     im.push(v, 0.0f);
   }
@@ -247,7 +261,7 @@ std::size_t IncrementalEdt::update() {
     ++processed;
     if (ch->flags[i] & kRaise) {
       im.raise(v, ch, i);
-    } else if (ch->distance[i] < kFar && !(e.key > ch->distance[i])) {  // else stale: pushed again lower
+    } else if (ch->sqdist[i] < kFar && e.key <= ch->sqdist[i]) {  // else stale: pushed again lower
       const auto& o = ch->obstacle[i];
       if (im.is_obstacle(v + Eigen::Vector3i(o[0], o[1], o[2]))) im.lower(v, ch, i);
     }

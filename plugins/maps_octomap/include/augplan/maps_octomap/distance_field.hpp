@@ -24,14 +24,14 @@ enum class Occupancy : std::uint8_t { Unknown = 0, Free = 1, Occupied = 2 };
 struct DistanceChunk {
   static constexpr int kSide = 8;
   static constexpr int kCells = kSide * kSide * kSide;
-  /// Distance value of a voxel with no obstacle within the clamp.
-  static constexpr float kFar = 1e9f;
+  /// Squared distance of a voxel with no obstacle within the clamp.
+  static constexpr std::int32_t kFar = 0x7fffffff;
   /// Flag bits: the occupancy, assumed free (the mapper's clear sphere), raise (during an
   /// update only), and saturated free (the tree's log-odds at the lower clamp: a miss changes
   /// nothing, so the mapper skips it).
   static constexpr std::uint8_t kStateMask = 0x3, kAssumedFree = 0x4, kRaise = 0x8, kSaturatedFree = 0x10;
 
-  std::array<float, kCells> distance;                 // voxels (voxel centre to voxel centre)
+  std::array<std::int32_t, kCells> sqdist;            // squared voxels (voxel centre to voxel centre)
   std::array<std::array<std::int16_t, 3>, kCells> obstacle;  // nearest obstacle - this voxel
   std::array<std::uint8_t, kCells> flags;             // Occupancy | kAssumedFree | kRaise | kSaturatedFree
 
