@@ -151,3 +151,32 @@ TEST_CASE("incremental EDT: a chunk allocated next to known obstacles gets their
   CHECK(*edt.field()->distance(VoxelIndex(10, 3, 3)) == Approx(0.3));
   CHECK_THROWS_WITH(IncrementalEdt(0.001, 100.0, true), Catch::Contains("30000"));
 }
+
+TEST_CASE("incremental EDT: the occupied sphere makes unknown voxels obstacles until observed", "[maps_octomap]") {
+  IncrementalEdt edt(kRes, kMax, false);
+  // A known free slab z = 0..7 of x, y = 0..15; everything else unknown (and, without the
+  // sphere, no obstacle).
+  for (int z = 0; z < 8; ++z)
+    for (int y = 0; y < 16; ++y)
+      for (int x = 0; x < 16; ++x) edt.set(VoxelIndex(x, y, z), Occupancy::Free);
+  edt.update();
+  CHECK(*edt.field()->distance(VoxelIndex(8, 8, 7)) == Approx(kMax));  // nothing within the clamp
+  // Sphere of 0.55 m around the centre of voxel (8, 8, 7): the unknown voxels above the slab.
+  const Eigen::Vector3d c = (Eigen::Vector3d(8, 8, 7) + Eigen::Vector3d::Constant(0.5)) * kRes;
+  const std::size_t marked = edt.hallucinate(c, 0.55);
+  edt.update();
+  CHECK(marked > 100);
+  CHECK(edt.hallucinate(c, 0.55) == 0);  // sticky: nothing left to mark
+  const auto f = edt.field();
+  CHECK(f->hallucinated(VoxelIndex(8, 8, 8)));
+  CHECK_FALSE(f->hallucinated(VoxelIndex(8, 8, 7)));  // known voxels are left alone
+  CHECK(f->occupancy(VoxelIndex(8, 8, 8)) == Occupancy::Unknown);
+  CHECK(*f->distance(VoxelIndex(8, 8, 7)) == Approx(kRes));     // the obstacle right above
+  CHECK(*f->distance(VoxelIndex(8, 8, 3)) == Approx(5 * kRes));  // straight up to z = 8
+  // Observed free: the voxel stops being an obstacle, its neighbours' distances follow.
+  for (int x = 0; x < 16; ++x)
+    for (int y = 0; y < 16; ++y) edt.set(VoxelIndex(x, y, 8), Occupancy::Free);
+  edt.update();
+  CHECK_FALSE(edt.field()->hallucinated(VoxelIndex(8, 8, 8)));
+  CHECK(*edt.field()->distance(VoxelIndex(8, 8, 7)) == Approx(2 * kRes));
+}

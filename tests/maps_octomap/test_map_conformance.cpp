@@ -41,7 +41,7 @@ struct Backend {
 };
 
 struct SphereRadii {
-  double clear = 0.0, occupied = 0.0;  // m; occupied: unknown as obstacle within (TSDF) / everywhere (OctoMap)
+  double clear = 0.0, occupied = 0.0;  // m; unknown within: free / an obstacle (both backends)
 };
 
 Backend make_tsdf(SphereRadii r) {
@@ -79,7 +79,8 @@ Backend make_octomap(SphereRadii r) {
   maps_octomap::OctomapParams p;
   p.resolution = kRes;
   p.max_range = kRange;
-  p.unknown_is_occupied = r.occupied > 0;
+  p.unknown_is_occupied = false;
+  p.occupied_sphere_radius = r.occupied;
   p.clear_sphere_radius = r.clear;
   auto m = std::make_shared<maps_octomap::OctomapMapper>(p);
   Backend b;
@@ -87,7 +88,10 @@ Backend make_octomap(SphereRadii r) {
   b.integrate = [m](int k) {
     m->integrate_depth(frames()[k], box_room::camera_info(), box_room::camera_pose(k, kFrames));
   };
-  b.spheres = [m](const Eigen::Vector3d& robot) { m->apply_clear_sphere(robot); };
+  b.spheres = [m](const Eigen::Vector3d& robot) {
+    m->apply_clear_sphere(robot);
+    m->apply_occupied_sphere(robot);
+  };
   b.snapshot = [m]() -> std::shared_ptr<const MapQuery> { return m->snapshot(); };
   return b;
 }
@@ -352,6 +356,18 @@ TEST_CASE("conformance: the planning spheres are assumptions, not observations",
     CHECK(d_occ->distance < 0.3);
     CHECK(d_plain->distance > 0.6);
     CHECK(so->observed_state(behind_near) == VoxelState::Unknown);
+    // The occupied sphere: unseen space within 3 m is an obstacle to plan around, not an
+    // observation; beyond it, unknown.
+    const Eigen::Isometry3d Tk = box_room::camera_pose(k, kFrames);
+    const Eigen::Vector3d unseen_near = Tk.translation() - 1.4 * Tk.linear().col(2);
+    const Eigen::Vector3d unseen_far = Tk.translation() - 3.6 * Tk.linear().col(2);
+    REQUIRE(sp->state(unseen_near) == VoxelState::Unknown);
+    CHECK(so->state(unseen_near) == VoxelState::Occupied);
+    CHECK(so->observed_state(unseen_near) == VoxelState::Unknown);
+    CHECK(so->state(unseen_far) == VoxelState::Unknown);
+    // Sticky until observed: the clear sphere arriving later does not free it.
+    o.spheres(unseen_near + Eigen::Vector3d(0.3, 0.0, 0.0));
+    CHECK(o.snapshot()->state(unseen_near) == VoxelState::Occupied);
   }
 }
 

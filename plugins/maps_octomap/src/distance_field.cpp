@@ -17,6 +17,11 @@ std::optional<VoxelIndex> DistanceField::voxel_of(const Eigen::Vector3d& p) cons
   return v;
 }
 
+bool DistanceField::hallucinated(const VoxelIndex& v) const {
+  const DistanceChunk* ch = chunk(chunk_of(v));
+  return ch && ch->hallucinated(cell_of(v));
+}
+
 bool DistanceField::assumed_free(const VoxelIndex& v) const {
   const DistanceChunk* ch = chunk(chunk_of(v));
   return ch && (ch->flags[cell_of(v)] & DistanceChunk::kAssumedFree);

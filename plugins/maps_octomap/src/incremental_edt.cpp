@@ -13,8 +13,17 @@ namespace {
 constexpr std::int32_t kFar = DistanceChunk::kFar;
 constexpr std::uint8_t kRaise = DistanceChunk::kRaise;
 
-bool is_obstacle_state(Occupancy s, bool unknown_is_occupied) {
-  return s == Occupancy::Occupied || (unknown_is_occupied && s == Occupancy::Unknown);
+/// Whether a voxel with these flags is an obstacle: occupied, or unknown when unknown space is
+/// an obstacle or the voxel is hallucinated.
+bool is_obstacle_flags(std::uint8_t f, bool unknown_is_occupied) {
+  const auto s = static_cast<Occupancy>(f & DistanceChunk::kStateMask);
+  return s == Occupancy::Occupied ||
+         (s == Occupancy::Unknown && (unknown_is_occupied || (f & DistanceChunk::kHallucinated)));
+}
+
+bool unmarked_flags(std::uint8_t f) {
+  return static_cast<Occupancy>(f & DistanceChunk::kStateMask) == Occupancy::Unknown &&
+         !(f & DistanceChunk::kHallucinated);
 }
 
 
@@ -119,7 +128,7 @@ struct IncrementalEdt::Impl {
   bool is_obstacle(const VoxelIndex& v) {
     const DistanceChunk* ch = writable(chunk_of(v));
     if (!ch) return unknown_is_occupied;
-    return is_obstacle_state(ch->occupancy(cell_of(v)), unknown_is_occupied);
+    return is_obstacle_flags(ch->flags[cell_of(v)], unknown_is_occupied);
   }
 
   // Calls f(neighbour index, its chunk or nullptr, its cell) for the 26 neighbours of v, whose
@@ -227,15 +236,20 @@ void IncrementalEdt::set(const VoxelIndex& v, Occupancy state, bool assumed_free
   auto& im = *impl_;
   const Eigen::Vector3i c = chunk_of(v);
   const int i = cell_of(v);
-  const auto flags = static_cast<std::uint8_t>(static_cast<std::uint8_t>(state) |
-                                               (assumed_free ? DistanceChunk::kAssumedFree : 0) |
-                                               (saturated_free ? DistanceChunk::kSaturatedFree : 0));
+  auto flags = static_cast<std::uint8_t>(static_cast<std::uint8_t>(state) |
+                                         (assumed_free ? DistanceChunk::kAssumedFree : 0) |
+                                         (saturated_free ? DistanceChunk::kSaturatedFree : 0));
+  const auto it = im.chunks.find(c);
+  // A voxel still unknown keeps its hallucination; an observed one loses it.
+  if (it != im.chunks.end() && state == Occupancy::Unknown)
+    flags |= static_cast<std::uint8_t>(it->second->flags[i] & DistanceChunk::kHallucinated);
   // Unchanged: no write, so that a chunk shared with a view is not copied for nothing.
-  if (const auto it = im.chunks.find(c); it != im.chunks.end() && (it->second->flags[i] & ~kRaise) == flags) return;
+  if (it != im.chunks.end() && (it->second->flags[i] & ~kRaise) == flags) return;
   DistanceChunk* ch = im.writable(c);
   if (!ch) ch = im.allocate(c);
-  const bool was = is_obstacle_state(ch->occupancy(i), im.unknown_is_occupied);
-  const bool now = is_obstacle_state(state, im.unknown_is_occupied);
+  const bool was = is_obstacle_flags(ch->flags[i], im.unknown_is_occupied);
+  const bool now = is_obstacle_flags(flags, im.unknown_is_occupied);
+  ch->unmarked += int(unmarked_flags(flags)) - int(unmarked_flags(ch->flags[i]));
   ch->flags[i] = static_cast<std::uint8_t>((ch->flags[i] & kRaise) | flags);
   if (was == now) return;
   if (now) {
@@ -247,6 +261,45 @@ void IncrementalEdt::set(const VoxelIndex& v, Occupancy state, bool assumed_free
     ch->flags[i] |= kRaise;
     im.push(v, 0.0f);
   }
+}
+
+std::size_t IncrementalEdt::hallucinate(const Eigen::Vector3d& centre, double radius) {
+  auto& im = *impl_;
+  if (!(radius > 0) || !centre.allFinite()) return 0;
+  constexpr int S = DistanceChunk::kSide;
+  const double res = im.resolution, side = res * S, r2 = radius * radius;
+  const auto floor_div = [](double x, double d) { return static_cast<int>(std::floor(x / d)); };
+  std::size_t marked = 0;
+  for (int cz = floor_div(centre.z() - radius, side); cz <= floor_div(centre.z() + radius, side); ++cz)
+    for (int cy = floor_div(centre.y() - radius, side); cy <= floor_div(centre.y() + radius, side); ++cy)
+      for (int cx = floor_div(centre.x() - radius, side); cx <= floor_div(centre.x() + radius, side); ++cx) {
+        const Eigen::Vector3i c(cx, cy, cz);
+        const Eigen::Vector3d lo = c.cast<double>() * side;
+        const Eigen::Vector3d q = centre.cwiseMax(lo).cwiseMin(lo + Eigen::Vector3d::Constant(side));
+        if ((q - centre).squaredNorm() > r2) continue;  // the chunk lies outside the sphere
+        const auto it = im.chunks.find(c);
+        if (it != im.chunks.end() && it->second->unmarked == 0) continue;
+        DistanceChunk* ch = im.writable(c);
+        if (!ch) ch = im.allocate(c);
+        for (int z = 0; z < S; ++z)
+          for (int y = 0; y < S; ++y)
+            for (int x = 0; x < S; ++x) {
+              const int i = DistanceChunk::local_index(x, y, z);
+              if (!unmarked_flags(ch->flags[i])) continue;
+              const Eigen::Vector3d p = lo + (Eigen::Vector3d(x, y, z) + Eigen::Vector3d::Constant(0.5)) * res;
+              if ((p - centre).squaredNorm() > r2) continue;
+              const bool was = is_obstacle_flags(ch->flags[i], im.unknown_is_occupied);
+              ch->flags[i] |= DistanceChunk::kHallucinated;
+              --ch->unmarked;
+              ++marked;
+              if (!was) {
+                ch->sqdist[i] = 0;
+                ch->obstacle[i] = {0, 0, 0};
+                im.push(c * S + Eigen::Vector3i(x, y, z), 0);
+              }
+            }
+      }
+  return marked;
 }
 
 std::size_t IncrementalEdt::update() {

@@ -43,6 +43,7 @@ struct OctomapStageParams {
   bool unknown_is_occupied = true;
   std::optional<std::vector<double>> edt_bounds;  // [xmin, ymin, zmin, xmax, ymax, zmax]
   double clear_sphere_radius = 0.0;
+  double occupied_sphere_radius = 0.0;
   std::int64_t edt_every = 1;
   std::int64_t snapshot_every = 1;
   std::optional<std::string> save_bt;
@@ -67,6 +68,7 @@ struct OctomapStageParams {
                                       Eigen::Vector3d((*v)[3], (*v)[4], (*v)[5]));
     }
     o.clear_sphere_radius = clear_sphere_radius;
+    o.occupied_sphere_radius = occupied_sphere_radius;
     return o;
   }
 
@@ -79,6 +81,8 @@ struct OctomapStageParams {
       throw ParamError("clamping_min", "must be below occupancy_threshold (" + std::to_string(occupancy_threshold) + ")");
     if (!(clamping_max > occupancy_threshold))
       throw ParamError("clamping_max", "must be above occupancy_threshold (" + std::to_string(occupancy_threshold) + ")");
+    if (occupied_sphere_radius > 0 && !edt)
+      throw ParamError("occupied_sphere_radius", "needs edt: true (the occupied sphere lives in the distance field)");
     try {
       mapper().validate();
     } catch (const std::invalid_argument& e) {
@@ -115,6 +119,10 @@ const ParamSet<OctomapStageParams>& octomap_stage_params() {
       .bind("clear_sphere_radius", &P::clear_sphere_radius).range(0.0, 100.0).in("m")
       .describe("unknown voxels this close to the sensor are assumed free, sticky until observed (voxblox's clear sphere, "
                 "as map.tsdf's parameter); state() reports them Free, observed_state() Unknown; not saved (0: off)")
+      .bind("occupied_sphere_radius", &P::occupied_sphere_radius).range(0.0, 100.0).in("m")
+      .describe("unknown voxels this close to the sensor are obstacles for state() and the distance field, sticky until "
+                "observed (map.tsdf's parameter, voxblox's planning map); observed_state() reports them Unknown; needs "
+                "edt (0: off)")
       .bind("edt_every", &P::edt_every).at_least(1)
       .describe("update the distance field every n-th frame (snapshots always bring it up to date)")
       .bind("snapshot_every", &P::snapshot_every).at_least(1).describe("emit a map snapshot (tree copy) every n-th frame")
@@ -150,13 +158,17 @@ class OctomapStage final : public Stage {
         const auto pts = depth_to_world_points(depth->depth, *info, pose->T_parent_child, params_.pixel_stride);
         st = mapper_.integrate_points(pts, pose->T_parent_child.translation());
         mapper_.apply_clear_sphere(pose->T_parent_child.translation());
+        mapper_.apply_occupied_sphere(pose->T_parent_child.translation());
       }
     }
     if (cloud) {
       const IntegrationStats c = mapper_.integrate_cloud(*cloud);
       st.insert_ms += c.insert_ms;
       st.points += c.points;
-      if (!depth) mapper_.apply_clear_sphere(cloud->T_world_sensor.translation());
+      if (!depth) {
+        mapper_.apply_clear_sphere(cloud->T_world_sensor.translation());
+        mapper_.apply_occupied_sphere(cloud->T_world_sensor.translation());
+      }
     }
     ++frames_;
     double edt_ms = 0.0, snap_ms = 0.0;

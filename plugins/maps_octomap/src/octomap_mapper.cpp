@@ -51,6 +51,8 @@ void OctomapParams::validate() const {
   if (edt_box && edt_box->isEmpty()) bad("edt box is empty (min must be below max)");
   if (edt && !(max_distance / resolution <= 30000.0)) bad("max_distance must be at most 30000 voxels");
   if (!(clear_sphere_radius >= 0)) bad("clear sphere radius must not be negative");
+  if (!(occupied_sphere_radius >= 0)) bad("occupied sphere radius must not be negative");
+  if (occupied_sphere_radius > 0 && !edt) bad("the occupied sphere needs the distance field (edt)");
 }
 
 float OctomapParams::assumed_free_logodds() const {
@@ -223,6 +225,8 @@ std::size_t OctomapMapper::apply_clear_sphere(const Eigen::Vector3d& c) {
         const double ex = q.x() - c.x(), ey = q.y() - c.y(), ez = q.z() - c.z();
         if (ex * ex + ey * ey + ez * ez > r2) continue;
         if (tree.search(key) != nullptr) continue;  // observed (or already assumed)
+        // A hallucinated obstacle stays one until observed (as map.tsdf's).
+        if (params_.edt && (impl_->edt.flags(voxel_of(key)) & DistanceChunk::kHallucinated)) continue;
         const octomap::OcTreeNode* node = tree.setNodeValue(key, tag, params_.lazy_eval);
         if (params_.edt) note(key, node);
         ++marked;
@@ -240,6 +244,21 @@ void OctomapMapper::note(const octomap::OcTreeKey& key, const octomap::OcTreeNod
   const float v = node->getLogOdds();
   const std::optional<float> tag = assumed_tag();
   impl_->edt.set(voxel_of(key), occupancy_of(impl_->tree, node), tag && v == *tag, v <= clamp_min_logodds_);
+}
+
+std::size_t OctomapMapper::apply_occupied_sphere(const Eigen::Vector3d& c) {
+  const double r = params_.occupied_sphere_radius, res = params_.resolution;
+  if (!(r > 0) || !c.allFinite()) return 0;
+  if (last_occupied_centre_ && (c - *last_occupied_centre_).norm() < 0.5 * res) return 0;
+  last_occupied_centre_ = c;
+  const std::size_t marked = impl_->edt.hallucinate(c, r);
+  if (marked > 0) {
+    const Eigen::Vector3d lo = ((c.array() - r) / res).floor() * res, hi = (((c.array() + r) / res).floor() + 1.0) * res;
+    observed_.extend(Eigen::AlignedBox3d(lo, hi));
+    edt_stale_ = true;
+    impl_->field.reset();
+  }
+  return marked;
 }
 
 double OctomapMapper::update_edt() {

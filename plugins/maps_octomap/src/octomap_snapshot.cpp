@@ -46,7 +46,11 @@ VoxelState to_state(Occupancy o) {
 VoxelState OctomapSnapshot::state(const Eigen::Vector3d& p) const {
   if (field_) {
     const auto v = field_->voxel_of(p);
-    return v ? to_state(field_->occupancy(*v)) : VoxelState::Unknown;
+    if (!v) return VoxelState::Unknown;
+    const Occupancy o = field_->occupancy(*v);
+    // The occupied sphere's obstacles (map.tsdf's hallucinated voxels).
+    if (o == Occupancy::Unknown && field_->hallucinated(*v)) return VoxelState::Occupied;
+    return to_state(o);
   }
   octomap::OcTreeKey key;
   if (!tree_->coordToKeyChecked(to_octo(p), key)) return VoxelState::Unknown;
@@ -58,7 +62,7 @@ VoxelState OctomapSnapshot::state(const Eigen::Vector3d& p) const {
 VoxelState OctomapSnapshot::observed_state(const Eigen::Vector3d& p) const {
   if (field_) {
     const auto v = field_->voxel_of(p);
-    if (!v || field_->assumed_free(*v)) return VoxelState::Unknown;
+    if (!v || field_->assumed_free(*v) || field_->hallucinated(*v)) return VoxelState::Unknown;
     return to_state(field_->occupancy(*v));
   }
   octomap::OcTreeKey key;

@@ -27,16 +27,20 @@ struct DistanceChunk {
   /// Squared distance of a voxel with no obstacle within the clamp.
   static constexpr std::int32_t kFar = 0x7fffffff;
   /// Flag bits: the occupancy, assumed free (the mapper's clear sphere), raise (during an
-  /// update only), and saturated free (the tree's log-odds at the lower clamp: a miss changes
-  /// nothing, so the mapper skips it).
-  static constexpr std::uint8_t kStateMask = 0x3, kAssumedFree = 0x4, kRaise = 0x8, kSaturatedFree = 0x10;
+  /// update only), saturated free (the tree's log-odds at the lower clamp: a miss changes
+  /// nothing, so the mapper skips it) and hallucinated (an unknown voxel the mapper's occupied
+  /// sphere made an obstacle, until observed).
+  static constexpr std::uint8_t kStateMask = 0x3, kAssumedFree = 0x4, kRaise = 0x8, kSaturatedFree = 0x10,
+                                kHallucinated = 0x20;
 
   std::array<std::int32_t, kCells> sqdist;            // squared voxels (voxel centre to voxel centre)
   std::array<std::array<std::int16_t, 3>, kCells> obstacle;  // nearest obstacle - this voxel
-  std::array<std::uint8_t, kCells> flags;             // Occupancy | kAssumedFree | kRaise | kSaturatedFree
+  std::array<std::uint8_t, kCells> flags;             // Occupancy | kAssumedFree | kRaise | ...
+  int unmarked = kCells;                               // Unknown voxels not hallucinated
 
   static int local_index(int x, int y, int z) { return (z * kSide + y) * kSide + x; }
   Occupancy occupancy(int cell) const { return static_cast<Occupancy>(flags[cell] & kStateMask); }
+  bool hallucinated(int cell) const { return flags[cell] & kHallucinated; }
 };
 
 struct ChunkIndexHash {
@@ -74,6 +78,8 @@ struct DistanceField {
   Occupancy occupancy(const VoxelIndex& v) const;
   /// Whether voxel v is free only by the mapper's assumption (clear sphere).
   bool assumed_free(const VoxelIndex& v) const;
+  /// Whether voxel v is Unknown but an obstacle by the mapper's occupied sphere.
+  bool hallucinated(const VoxelIndex& v) const;
   /// Distance (m, clamped at max_distance) at the centre of voxel v; nullopt outside the
   /// allocated chunks or the box.
   std::optional<double> distance(const VoxelIndex& v) const;

@@ -32,6 +32,12 @@ class IncrementalEdt {
   void set(const VoxelIndex& v, Occupancy state, bool assumed_free = false, bool saturated_free = false);
   /// The flags of voxel v (DistanceChunk::flags; 0 = Unknown when its chunk is not allocated).
   std::uint8_t flags(const VoxelIndex& v) const;
+  /// The occupied sphere (map.tsdf's occupied_sphere_radius, voxblox's planning map): every
+  /// Unknown voxel whose centre lies within `radius` m of `centre` becomes an obstacle
+  /// (hallucinated), sticky until the voxel is observed (set() with a known state). Known
+  /// voxels, the clear sphere's assumed-free ones included, are left alone. Returns the number
+  /// of voxels marked.
+  std::size_t hallucinate(const Eigen::Vector3d& centre, double radius);
   /// Propagates every change since the last update. Returns the number of voxels processed.
   std::size_t update();
 

@@ -37,6 +37,10 @@ struct OctomapParams {
   /// to fly otherwise. Sticky until observed; observed_state() keeps reporting them Unknown.
   /// 0 = off.
   double clear_sphere_radius = 0.0;
+  /// m; unknown voxels this close to the robot are obstacles for the distance field and
+  /// state() (map.tsdf's occupied_sphere_radius: voxblox's planning map), sticky until observed;
+  /// observed_state() keeps reporting them Unknown. Needs `edt`. 0 = off.
+  double occupied_sphere_radius = 0.0;
 
   /// Throws std::invalid_argument naming the inconsistent value.
   void validate() const;
@@ -77,6 +81,10 @@ class OctomapMapper {
   /// (no-op when the radius is 0 or the centre moved less than half a voxel since the last call).
   /// Returns the number of voxels marked.
   std::size_t apply_clear_sphere(const Eigen::Vector3d& centre_world);
+  /// Makes the unknown voxels within occupied_sphere_radius of `centre_world` obstacles (after
+  /// the clear sphere, whose voxels are free by then; no-op when the radius is 0 or the centre
+  /// moved less than half a voxel). Returns the number of voxels marked.
+  std::size_t apply_occupied_sphere(const Eigen::Vector3d& centre_world);
 
   /// Brings the distance field up to date (incremental: the voxels the tree's change detection
   /// reports since the last call). Returns the time taken (ms); 0 when the EDT is disabled.
@@ -106,7 +114,7 @@ class OctomapMapper {
   std::unique_ptr<Impl> impl_;
   Eigen::AlignedBox3d observed_;
   bool edt_stale_ = false;
-  std::optional<Eigen::Vector3d> last_sphere_centre_;
+  std::optional<Eigen::Vector3d> last_sphere_centre_, last_occupied_centre_;
 
   float clamp_min_logodds_ = 0.0f;
 

@@ -34,8 +34,10 @@ namespace augplan::maps_octomap {
 ///    at the field's border), normalised; zero where flat (e.g. beyond max_distance).
 ///  * raycast(): the ray's entry point into the first blocking voxel (occupied; unknown when
 ///    unknown_blocks), stepping voxel by voxel as OcTree::castRay does.
+///    Unknown voxels the mapper's occupied sphere made obstacles are Occupied.
 ///  * observed_state(): as state(), except that voxels the mapper assumed free (its clear sphere,
-///    stored with the log-odds `assumed_free_logodds`) are Unknown.
+///    stored with the log-odds `assumed_free_logodds`) or occupied (its occupied sphere) are
+///    Unknown.
 class OctomapSnapshot final : public MapQuery {
  public:
   /// `observed_bounds`: bounds() of this map (e.g. accumulated by the mapper); when empty, the
