@@ -104,6 +104,12 @@ TEST_CASE("incremental EDT: from scratch and after changes, as the exact transfo
   CHECK(e1.exact >= 0.98 * e1.n);
   CHECK(e1.max < 0.5 * kRes);
 
+  // No bit of the update in progress is left in the voxels.
+  long transient = 0;
+  for (const auto& [c, chunk] : edt.field()->chunks)
+    for (const std::uint8_t f : chunk->flags) transient += (f & (DistanceChunk::kRaise | DistanceChunk::kQueued)) != 0;
+  CHECK(transient == 0);
+
   // The view taken before the changes still answers the old field (copy-on-write).
   const Errors e_old = compare(*first, before, false);
   CHECK(e_old.exact == e0.exact);

@@ -11,7 +11,8 @@ namespace augplan::maps_octomap {
 namespace {
 
 constexpr std::int32_t kFar = DistanceChunk::kFar;
-constexpr std::uint8_t kRaise = DistanceChunk::kRaise;
+constexpr std::uint8_t kRaise = DistanceChunk::kRaise, kQueued = DistanceChunk::kQueued;
+constexpr std::uint8_t kTransient = kRaise | kQueued;  // bits of an update in progress
 
 /// Whether a voxel with these flags is an obstacle: occupied, or unknown when unknown space is
 /// an obstacle or the voxel is hallucinated.
@@ -118,12 +119,24 @@ struct IncrementalEdt::Impl {
             for (int y = lo(dy); y <= hi(dy); ++y)
               for (int x = lo(dx); x <= hi(dx); ++x) {
                 const int i = DistanceChunk::local_index(x, y, z);
-                if (n->sqdist[i] < kFar) push(nc * S + Eigen::Vector3i(x, y, z), n->sqdist[i]);
+                if (n->sqdist[i] < kFar) push_again(nc * S + Eigen::Vector3i(x, y, z), n, i);
               }
         }
   }
 
-  void push(const VoxelIndex& v, std::int32_t key) { open.push(key, v); }
+  // Queue entries: a raise (its key is the old distance, the kRaise flag decides), a changed
+  // distance (always queued, marked kQueued), or a voxel to lower from again with its distance
+  // unchanged (queued only if no entry with that distance is waiting: a raise wave reaches the
+  // same valid voxel from up to 26 cleared neighbours).
+  void push_raise(const VoxelIndex& v, std::int32_t key) { open.push(key, v); }
+  void push_changed(const VoxelIndex& v, DistanceChunk* ch, int i) {
+    ch->flags[i] |= kQueued;
+    open.push(ch->sqdist[i], v);
+  }
+  void push_again(const VoxelIndex& v, DistanceChunk* ch, int i) {
+    if (ch->flags[i] & kQueued) return;
+    push_changed(v, ch, i);
+  }
 
   bool is_obstacle(const VoxelIndex& v) {
     const DistanceChunk* ch = writable(chunk_of(v));
@@ -184,14 +197,14 @@ struct IncrementalEdt::Impl {
       if (!is_obstacle(n + Eigen::Vector3i(o[0], o[1], o[2]))) {
         const std::int32_t old = nch->sqdist[ni];
         nch->sqdist[ni] = kFar;
-        nch->flags[ni] |= kRaise;
-        push(n, old);
+        nch->flags[ni] = static_cast<std::uint8_t>((nch->flags[ni] & ~kQueued) | kRaise);
+        push_raise(n, old);
       } else {
-        push(n, nch->sqdist[ni]);  // n lowers into the cleared region
+        push_again(n, nch, ni);  // n lowers into the cleared region
       }
     });
     ch->flags[i] &= static_cast<std::uint8_t>(~kRaise);
-    if (ch->sqdist[i] < kFar) push(v, ch->sqdist[i]);
+    if (ch->sqdist[i] < kFar) push_changed(v, ch, i);
   }
 
   void lower(const VoxelIndex& v, DistanceChunk* ch, int i) {
@@ -205,7 +218,7 @@ struct IncrementalEdt::Impl {
       nch->sqdist[ni] = d;
       nch->obstacle[ni] = {static_cast<std::int16_t>(rel.x()), static_cast<std::int16_t>(rel.y()),
                            static_cast<std::int16_t>(rel.z())};
-      push(n, d);
+      push_changed(n, nch, ni);
     });
   }
 };
@@ -244,22 +257,22 @@ void IncrementalEdt::set(const VoxelIndex& v, Occupancy state, bool assumed_free
   if (it != im.chunks.end() && state == Occupancy::Unknown)
     flags |= static_cast<std::uint8_t>(it->second->flags[i] & DistanceChunk::kHallucinated);
   // Unchanged: no write, so that a chunk shared with a view is not copied for nothing.
-  if (it != im.chunks.end() && (it->second->flags[i] & ~kRaise) == flags) return;
+  if (it != im.chunks.end() && (it->second->flags[i] & ~kTransient) == flags) return;
   DistanceChunk* ch = im.writable(c);
   if (!ch) ch = im.allocate(c);
   const bool was = is_obstacle_flags(ch->flags[i], im.unknown_is_occupied);
   const bool now = is_obstacle_flags(flags, im.unknown_is_occupied);
   ch->unmarked += int(unmarked_flags(flags)) - int(unmarked_flags(ch->flags[i]));
-  ch->flags[i] = static_cast<std::uint8_t>((ch->flags[i] & kRaise) | flags);
+  ch->flags[i] = static_cast<std::uint8_t>((ch->flags[i] & kTransient) | flags);
   if (was == now) return;
   if (now) {
     ch->sqdist[i] = 0;
     ch->obstacle[i] = {0, 0, 0};
-    im.push(v, 0.0f);
+    im.push_changed(v, ch, i);
   } else {
     ch->sqdist[i] = kFar;
-    ch->flags[i] |= kRaise;
-    im.push(v, 0.0f);
+    ch->flags[i] = static_cast<std::uint8_t>((ch->flags[i] & ~kQueued) | kRaise);
+    im.push_raise(v, 0);
   }
 }
 
@@ -295,7 +308,7 @@ std::size_t IncrementalEdt::hallucinate(const Eigen::Vector3d& centre, double ra
               if (!was) {
                 ch->sqdist[i] = 0;
                 ch->obstacle[i] = {0, 0, 0};
-                im.push(c * S + Eigen::Vector3i(x, y, z), 0);
+                im.push_changed(c * S + Eigen::Vector3i(x, y, z), ch, i);
               }
             }
       }
@@ -314,7 +327,9 @@ std::size_t IncrementalEdt::update() {
     ++processed;
     if (ch->flags[i] & kRaise) {
       im.raise(v, ch, i);
-    } else if (ch->sqdist[i] < kFar && e.key <= ch->sqdist[i]) {  // else stale: pushed again lower
+    } else if (ch->sqdist[i] < kFar && e.key == ch->sqdist[i] && (ch->flags[i] & kQueued)) {
+      // (else stale: queued again with a smaller distance, raised since, or a duplicate)
+      ch->flags[i] &= static_cast<std::uint8_t>(~kQueued);
       const auto& o = ch->obstacle[i];
       if (im.is_obstacle(v + Eigen::Vector3i(o[0], o[1], o[2]))) im.lower(v, ch, i);
     }
