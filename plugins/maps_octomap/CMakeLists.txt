@@ -13,6 +13,7 @@ add_library(augplan_maps_octomap_lib STATIC
   src/octomap_snapshot.cpp
   src/distance_field.cpp
   src/incremental_edt.cpp
+  src/ray_update.cpp
   src/octomap_mapper.cpp)
 target_include_directories(augplan_maps_octomap_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(augplan_maps_octomap_lib SYSTEM PRIVATE

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <thread>
 
+#include "augplan/maps_octomap/depth_cloud.hpp"
 #include "augplan/maps_octomap/octomap_mapper.hpp"
 #include "box_room.hpp"
 
@@ -399,14 +400,32 @@ TEST_CASE("the distance field's mirror: the same tree as insertPointCloud, the s
     b.apply_clear_sphere(T.translation());
   }
   // Identical trees: every leaf of one is in the other with the same log-odds.
-  long leaves = 0, same = 0;
-  for (auto it = a.tree().begin_leafs(); it != a.tree().end_leafs(); ++it, ++leaves) {
-    const octomap::OcTreeNode* n = b.tree().search(it.getKey(), it.getDepth());
-    same += n && n->getLogOdds() == it->getLogOdds();
+  const auto same_tree = [](const octomap::OcTree& x, const octomap::OcTree& y) {
+    long leaves = 0, same = 0;
+    for (auto it = x.begin_leafs(); it != x.end_leafs(); ++it, ++leaves) {
+      const octomap::OcTreeNode* n = y.search(it.getKey(), it.getDepth());
+      same += n && n->getLogOdds() == it->getLogOdds();
+    }
+    CHECK(leaves > 10000);
+    CHECK(same == leaves);
+    CHECK(x.size() == y.size());
+  };
+  same_tree(a.tree(), b.tree());
+  // ... and OctoMap's own insertPointCloud, without the clear sphere.
+  OctomapParams plain_params;
+  OctomapMapper plain(plain_params);
+  octomap::OcTree reference(plain_params.resolution);
+  for (int k = 0; k < 4 * kFrames; ++k) {
+    const Eigen::Isometry3d T = box_room::camera_pose(k % kFrames, kFrames);
+    plain.integrate_depth(frames()[k % kFrames], c, T);
+    octomap::Pointcloud cloud;
+    for (const Eigen::Vector3f& p : depth_to_world_points(frames()[k % kFrames], c, T)) cloud.push_back(p.x(), p.y(), p.z());
+    const Eigen::Vector3d o = T.translation();
+    reference.insertPointCloud(cloud, octomap::point3d(float(o.x()), float(o.y()), float(o.z())), plain_params.max_range,
+                               false, true);
   }
-  CHECK(leaves > 10000);
-  CHECK(same == leaves);
-  CHECK(a.tree().size() == b.tree().size());
+  same_tree(plain.tree(), reference);
+  same_tree(reference, plain.tree());
   CHECK(skipped > 10000);  // the path re-observes its free space
   const auto sa = a.snapshot(), sb = b.snapshot();
   CHECK(sa->tree() == nullptr);

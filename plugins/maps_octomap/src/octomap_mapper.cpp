@@ -10,6 +10,7 @@
 
 #include "augplan/maps_octomap/depth_cloud.hpp"
 #include "augplan/maps_octomap/incremental_edt.hpp"
+#include "ray_update.hpp"
 
 namespace augplan::maps_octomap {
 
@@ -64,7 +65,7 @@ struct OctomapMapper::Impl {
   Impl(double res, double max_distance, bool unknown_is_occupied) : tree(res), edt(res, max_distance, unknown_is_occupied) {}
   octomap::OcTree tree;
   octomap::Pointcloud cloud;  // reused between frames
-  octomap::KeySet free_cells, occupied_cells;
+  ScanUpdate scan;
   IncrementalEdt edt;
   std::shared_ptr<const DistanceField> field;  // view of the current EDT state (null: changed)
 };
@@ -152,20 +153,17 @@ IntegrationStats OctomapMapper::integrate_points(const std::vector<Eigen::Vector
   const auto t0 = Clock::now();
   // insertPointCloud's own steps (OccupancyOcTreeBase::insertPointCloud: the key sets of one
   // update, then the misses, then the hits), so that every voxel it changes reaches the distance
-  // field, and with a miss skipped where the field knows the voxel's log-odds sit at the lower
-  // clamp - where OcTree::updateNode would return unchanged after a descent of the tree.
+  // field, with the free cells marked in bit chunks rather than a hash set (compute_update), and
+  // with a miss skipped where the field knows the voxel's log-odds sit at the lower clamp -
+  // where OcTree::updateNode would return unchanged after a descent of the tree.
   auto& tree = impl_->tree;
-  auto& free_cells = impl_->free_cells;
-  auto& occupied_cells = impl_->occupied_cells;
-  free_cells.clear();
-  occupied_cells.clear();
-  const octomap::point3d o = to_octo(origin);
-  if (params_.discretize)
-    tree.computeDiscreteUpdate(cloud, o, free_cells, occupied_cells, r > 0 ? r : -1.0);
-  else
-    tree.computeUpdate(cloud, o, free_cells, occupied_cells, r > 0 ? r : -1.0);
+  ScanUpdate& u = impl_->scan;
+  compute_update(tree, cloud, to_octo(origin), r > 0 ? r : -1.0, params_.discretize, u);
+  const KeyMarks& free_cells = u.free;
+  const octomap::KeySet& occupied_cells = u.occupied;
   const bool mirror = params_.edt;
-  for (const octomap::OcTreeKey& k : free_cells) {
+  for (const octomap::OcTreeKey& k : free_cells.keys()) {
+    if (occupied_cells.count(k)) continue;  // occupied wins (computeUpdate erases it from the free set)
     if (mirror && (impl_->edt.flags(voxel_of(k)) & DistanceChunk::kSaturatedFree)) {
       ++st.misses_skipped;
       continue;
