@@ -155,7 +155,8 @@ TEST_CASE("incremental EDT: a chunk allocated next to known obstacles gets their
   edt.set(VoxelIndex(10, 3, 3), Occupancy::Free);  // the neighbouring chunk, first seen now
   edt.update();
   CHECK(*edt.field()->distance(VoxelIndex(10, 3, 3)) == Approx(0.3));
-  CHECK_THROWS_WITH(IncrementalEdt(0.001, 100.0, true), Catch::Contains("30000"));
+  CHECK_THROWS_WITH(IncrementalEdt(0.001, 100.0, true), Catch::Contains("exceeds 1000"));
+  CHECK_NOTHROW(IncrementalEdt(0.01, 10.0, true));
 }
 
 TEST_CASE("incremental EDT: the occupied sphere makes unknown voxels obstacles until observed", "[maps_octomap]") {

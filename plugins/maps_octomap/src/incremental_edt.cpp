@@ -227,9 +227,9 @@ IncrementalEdt::IncrementalEdt(double resolution, double max_distance, bool unkn
     : impl_(std::make_unique<Impl>()) {
   if (!(resolution > 0) || !(max_distance > 0))
     throw std::invalid_argument("distance field needs a positive resolution and max_distance");
-  if (!(max_distance / resolution <= 30000.0))
+  if (!(max_distance / resolution <= 1000.0))
     throw std::invalid_argument("distance field: max_distance / resolution = " +
-                                std::to_string(max_distance / resolution) + " voxels exceeds 30000");
+                                std::to_string(max_distance / resolution) + " voxels exceeds 1000");
   impl_->resolution = resolution;
   impl_->max_distance = max_distance;
   impl_->unknown_is_occupied = unknown_is_occupied;

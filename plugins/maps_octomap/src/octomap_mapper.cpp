@@ -50,7 +50,7 @@ void OctomapParams::validate() const {
     bad("clamping_max must be in (occupancy_threshold, 1)");
   if (edt && !(max_distance > 0)) bad("max_distance must be positive");
   if (edt_box && edt_box->isEmpty()) bad("edt box is empty (min must be below max)");
-  if (edt && !(max_distance / resolution <= 30000.0)) bad("max_distance must be at most 30000 voxels");
+  if (edt && !(max_distance / resolution <= 1000.0)) bad("max_distance must be at most 1000 voxels (resolution)");
   if (!(clear_sphere_radius >= 0)) bad("clear sphere radius must not be negative");
   if (!(occupied_sphere_radius >= 0)) bad("occupied sphere radius must not be negative");
   if (occupied_sphere_radius > 0 && !edt) bad("the occupied sphere needs the distance field (edt)");

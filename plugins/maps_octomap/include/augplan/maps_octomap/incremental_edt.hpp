@@ -22,8 +22,8 @@ namespace augplan::maps_octomap {
 /// stays valid and unchanged while this object goes on updating. Not thread-safe itself.
 class IncrementalEdt {
  public:
-  /// Throws std::invalid_argument when max_distance / resolution exceeds 30000 voxels (the
-  /// relative obstacle offsets are 16-bit).
+  /// Throws std::invalid_argument when max_distance / resolution exceeds 1000 voxels (the wave
+  /// queue holds a bucket per squared voxel distance: a million of them at that limit).
   IncrementalEdt(double resolution, double max_distance, bool unknown_is_occupied);
   ~IncrementalEdt();
 
