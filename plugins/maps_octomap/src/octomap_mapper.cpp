@@ -72,7 +72,8 @@ struct OctomapMapper::Impl {
 
 OctomapMapper::OctomapMapper(const OctomapParams& params) : params_(params) {
   params_.validate();
-  impl_ = std::make_unique<Impl>(params_.resolution, params_.edt ? params_.max_distance : 1.0,
+  // Without the field the EDT object stays empty (a one-voxel clamp, valid at any resolution).
+  impl_ = std::make_unique<Impl>(params_.resolution, params_.edt ? params_.max_distance : params_.resolution,
                                  params_.unknown_is_occupied);
   auto& t = impl_->tree;
   t.setProbHit(params_.prob_hit);
