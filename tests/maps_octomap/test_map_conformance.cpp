@@ -365,6 +365,12 @@ TEST_CASE("conformance: the planning spheres are assumptions, not observations",
     CHECK(so->state(unseen_near) == VoxelState::Occupied);
     CHECK(so->observed_state(unseen_near) == VoxelState::Unknown);
     CHECK(so->state(unseen_far) == VoxelState::Unknown);
+    // Rays stop there too, even when unknown space does not block them.
+    const Eigen::Vector3d back = -Tk.linear().col(2);
+    const auto hit = so->raycast(Tk.translation() + 0.2 * back, back, 2.0, false);
+    INFO("ray into the occupied sphere");
+    REQUIRE(hit);
+    CHECK((*hit - Tk.translation()).norm() < 1.5);
     // Sticky until observed: the clear sphere arriving later does not free it.
     o.spheres(unseen_near + Eigen::Vector3d(0.3, 0.0, 0.0));
     CHECK(o.snapshot()->state(unseen_near) == VoxelState::Occupied);

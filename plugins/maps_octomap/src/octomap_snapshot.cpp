@@ -170,7 +170,8 @@ std::optional<Eigen::Vector3d> OctomapSnapshot::raycast_field(const Eigen::Vecto
     t_max[a] += t_delta[a];
     if (std::abs(v[a]) >= 32768) return std::nullopt;  // left OctoMap's key range
     const Occupancy o = g.occupancy(v);
-    if (o == Occupancy::Occupied || (o == Occupancy::Unknown && unknown_blocks))
+    // As state(): the occupied sphere's voxels block like occupied ones.
+    if (o == Occupancy::Occupied || (o == Occupancy::Unknown && (unknown_blocks || g.hallucinated(v))))
       return Eigen::Vector3d(origin + std::max(t_entry, 0.0) * dir);
   }
 }
