@@ -276,7 +276,7 @@ TEST_CASE("snapshots are immutable while the mapper goes on", "[maps_octomap]") 
   CHECK(first->tree() != &mapper.tree());  // shares nothing mutable (null: the field mirrors the states)
 }
 
-TEST_CASE("mapper options: cloud input, lazy evaluation, fixed EDT box, no EDT", "[maps_octomap]") {
+TEST_CASE("mapper options: cloud input, lazy evaluation, EDT bounds, no EDT", "[maps_octomap]") {
   const CameraInfo c = box_room::camera_info();
   OctomapParams p;
   p.lazy_eval = true;

@@ -89,7 +89,7 @@ TEST_CASE(".bt and .ot files round-trip", "[maps_octomap][files]") {
       }
   CHECK(state_eq == probes);
   CHECK(dist_n > 1000);
-  CHECK(dist_close >= 0.98 * dist_n);  // the EDT boxes differ slightly at the borders
+  CHECK(dist_close >= 0.98 * dist_n);  // the loaded field covers the whole tree, the mapper's its observations: borders differ
 }
 
 TEST_CASE("bad OctoMap files give clear errors", "[maps_octomap][files]") {
