@@ -106,7 +106,8 @@ TEST_CASE("incremental EDT: from scratch and after changes, as the exact transfo
 
   // No bit of the update in progress is left in the voxels.
   long transient = 0;
-  for (const auto& [c, chunk] : edt.field()->chunks)
+  const auto now = edt.field();  // held: a range over a temporary's member would dangle
+  for (const auto& [c, chunk] : now->chunks)
     for (const std::uint8_t f : chunk->flags) transient += (f & (DistanceChunk::kRaise | DistanceChunk::kQueued)) != 0;
   CHECK(transient == 0);
 
