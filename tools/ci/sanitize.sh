@@ -18,6 +18,8 @@ cmake --build "$dir" -j "$(nproc)"
 # size past a page boundary, reads a bogus range from it and the leak checker's tracer dies at exit
 # ("Tracer caught signal 11", google/sanitizers#1322): a failure that depends on where malloc put
 # a plugin's TLS, i.e. a flake. Without the interceptor the dynamic TLS of the dlopen'ed plugins
-# is not scanned as a root; none of our plugins keeps heap memory only through thread_local.
+# is not scanned as a root: heap memory reachable only from a thread_local (maps' ESDF scratch)
+# must be freed by its destructor when its thread ends - the main thread's run at exit, before
+# the leak check - or it is reported, which is what we want.
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:intercept_tls_get_addr=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir "$dir" --output-on-failure -j "$(nproc)" "$@"
