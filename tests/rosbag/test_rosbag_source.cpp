@@ -25,6 +25,14 @@ std::string collect(const std::string& key) {
   return s;
 }
 
+/// A pipeline head: the clock and a dataset.rosbag stage `src` on the sample bag's depth topic,
+/// with `params` (YAML flow entries) after the common ones.
+std::string bag_source(const std::string& dt, const std::string& params) {
+  return "clock: {dt: " + dt + "}\nstages:\n  src:\n    type: dataset.rosbag\n    params: {bag: \"" +
+         sample_bag().string() + "\", depth_topic: /camera/depth/image_raw, depth_unit: 0.0002,\n             " +
+         params + "}\n";
+}
+
 // dataset.tum: the first 6 frames of the folder, ground truth interpolated like the bag reader.
 const Frames& folder_frames() {
   static bool done = false;
@@ -58,14 +66,8 @@ TEST_CASE("dataset.rosbag: python3-rosbag sample bag gives dataset.tum's images,
   REQUIRE(folder.depth.size() == 6);
   REQUIRE(folder.pose.size() == 6);
 
-  const RunResult r = run_yaml(temp_dir("bag_tf"), R"(
-clock: {dt: 0.1}
-stages:
-  src:
-    type: dataset.rosbag
-    params: {bag: ")" + sample_bag().string() + R"(", depth_topic: /camera/depth/image_raw, depth_unit: 0.0002,
-             pose_tolerance: 0.02, stamps: bag}
-)" + collect("bag_tf"));
+  const RunResult r = run_yaml(temp_dir("bag_tf"),
+      bag_source("0.1", R"(pose_tolerance: 0.02, stamps: bag)") + collect("bag_tf"));
   REQUIRE(r.ok);
   CHECK(r.ticks == 5);  // 6 frames, frame 3 has no /tf within 0.02 s: one frame per tick
   CHECK(metric(r, "src", "frames_emitted") == 5);
@@ -101,14 +103,8 @@ stages:
 TEST_CASE("dataset.rosbag: colour_registered overrides the header rule for complete.network's colour: auto",
           "[rosbag]") {
   AUGPLAN_REQUIRE_TUM_DATA();
-  const RunResult r = run_yaml(temp_dir("bag_unregistered"), R"(
-clock: {dt: 0.1}
-stages:
-  src:
-    type: dataset.rosbag
-    params: {bag: ")" + sample_bag().string() + R"(", depth_topic: /camera/depth/image_raw, depth_unit: 0.0002,
-             poses: none, colour_registered: false, max_frames: 2}
-)" + collect("bag_unregistered"));
+  const RunResult r = run_yaml(temp_dir("bag_unregistered"),
+      bag_source("0.1", R"(poses: none, colour_registered: false, max_frames: 2)") + collect("bag_unregistered"));
   REQUIRE(r.ok);
   const Frames& bag = collected()["bag_unregistered"];
   REQUIRE(bag.rgb.size() == 2);
@@ -121,14 +117,9 @@ TEST_CASE("dataset.rosbag: poses from a PoseStamped or Odometry topic, no gap th
   const Frames& folder = folder_frames();
   for (const std::string topic : {"/camera/pose", "/odom"}) {
     const std::string key = "bag_topic" + topic;
-    const RunResult r = run_yaml(temp_dir("bag_topic"), R"(
-clock: {dt: 0.1}
-stages:
-  src:
-    type: dataset.rosbag
-    params: {bag: ")" + sample_bag().string() + R"(", depth_topic: /camera/depth/image_raw, depth_unit: 0.0002,
-             poses: topic, pose_topic: )" + topic + R"(, pose_tolerance: 0.02, colour_topic: ""}
-)" + collect(key));
+    const RunResult r = run_yaml(temp_dir("bag_topic"),
+        bag_source("0.1", R"(poses: topic, pose_topic: )" + topic + R"(, pose_tolerance: 0.02, colour_topic: "")") +
+            collect(key));
     REQUIRE(r.ok);
     const Frames& bag = collected()[key];
     REQUIRE(bag.pose.size() == 6);
@@ -144,14 +135,8 @@ stages:
 TEST_CASE("dataset.rosbag: time window, stride and bag-time playback", "[rosbag]") {
   AUGPLAN_REQUIRE_TUM_DATA();
   // Frames are ~0.1 s apart; at dt 0.25 bag_time plays the newest due frame and drops the rest.
-  const RunResult r = run_yaml(temp_dir("bag_clock"), R"(
-clock: {dt: 0.25}
-stages:
-  src:
-    type: dataset.rosbag
-    params: {bag: ")" + sample_bag().string() + R"(", depth_topic: /camera/depth/image_raw, depth_unit: 0.0002,
-             poses: none, playback: bag_time, stamps: bag}
-)" + collect("bag_clock"));
+  const RunResult r = run_yaml(temp_dir("bag_clock"),
+      bag_source("0.25", R"(poses: none, playback: bag_time, stamps: bag)") + collect("bag_clock"));
   REQUIRE(r.ok);
   const Frames& f = collected()["bag_clock"];
   // Frames at ~0, 0.1, 0.2, 0.3, 0.4, 0.5 s: ticks 0 (0), 1 (0.25: 0.2), 2 (0.5: 0.4 or 0.5).
@@ -161,14 +146,8 @@ stages:
   CHECK(f.depth[1]->stamp == Approx(folder_frames().depth[2]->stamp).margin(1e-6));
   CHECK(metric(r, "src", "dropped_by_clock") + metric(r, "src", "frames_emitted") == 6);
 
-  const RunResult w = run_yaml(temp_dir("bag_window"), R"(
-clock: {dt: 0.1}
-stages:
-  src:
-    type: dataset.rosbag
-    params: {bag: ")" + sample_bag().string() + R"(", depth_topic: /camera/depth/image_raw, depth_unit: 0.0002,
-             poses: none, start_time: 0.15, stride: 2, stamps: bag}
-)" + collect("bag_window"));
+  const RunResult w = run_yaml(temp_dir("bag_window"),
+      bag_source("0.1", R"(poses: none, start_time: 0.15, stride: 2, stamps: bag)") + collect("bag_window"));
   REQUIRE(w.ok);
   const Frames& g = collected()["bag_window"];
   REQUIRE(g.depth.size() == 2);  // frames 2..5, every 2nd: 2 and 4
@@ -180,14 +159,9 @@ stages:
 TEST_CASE("dataset.rosbag: PointCloud2 xyz with the sensor pose of its stamp", "[rosbag]") {
   AUGPLAN_REQUIRE_TUM_DATA();
   // Clouds exist for frames 0 and 1: every 16th pixel of every 16th row with depth.
-  const RunResult r = run_yaml(temp_dir("bag_cloud"), R"(
-clock: {dt: 0.1}
-stages:
-  src:
-    type: dataset.rosbag
-    params: {bag: ")" + sample_bag().string() + R"(", depth_topic: /camera/depth/image_raw, depth_unit: 0.0002,
-             pose_tolerance: 0.02, cloud_topic: /camera/depth/points, cloud_tolerance: 0.01}
-  sink:
+  const RunResult r = run_yaml(temp_dir("bag_cloud"),
+      bag_source("0.1", R"(pose_tolerance: 0.02, cloud_topic: /camera/depth/points, cloud_tolerance: 0.01)") +
+          R"(  sink:
     type: test.collect
     inputs: {depth: src.depth, pose: src.pose, cloud: src.cloud}
     params: {key: cloud}

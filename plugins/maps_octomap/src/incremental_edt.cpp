@@ -350,8 +350,6 @@ std::shared_ptr<const DistanceField> IncrementalEdt::field(const std::optional<E
   return f;
 }
 
-std::size_t IncrementalEdt::num_chunks() const { return impl_->chunks.size(); }
-
 double IncrementalEdt::memory_mb() const {
   return impl_->chunks.size() * sizeof(DistanceChunk) / (1024.0 * 1024.0);
 }

@@ -83,8 +83,6 @@ struct DistanceField {
   /// Distance (m, clamped at max_distance) at the centre of voxel v; nullopt outside the
   /// allocated chunks or the box.
   std::optional<double> distance(const VoxelIndex& v) const;
-  std::size_t num_chunks() const { return chunks.size(); }
-  double memory_mb() const { return chunks.size() * sizeof(DistanceChunk) / (1024.0 * 1024.0); }
 };
 
 }  // namespace augplan::maps_octomap

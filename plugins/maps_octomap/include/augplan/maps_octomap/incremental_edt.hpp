@@ -44,7 +44,6 @@ class IncrementalEdt {
   /// An immutable view of the current state (call update() first for current distances),
   /// answering distances only inside `box` when given.
   std::shared_ptr<const DistanceField> field(const std::optional<Eigen::AlignedBox3d>& box = {}) const;
-  std::size_t num_chunks() const;
   double memory_mb() const;
 
  private:
