@@ -99,6 +99,37 @@ TEST_CASE("network: a prior-copy model reproduces the nearest fill, Laplace scal
   }
 }
 
+TEST_CASE("network: lower_bound_scales moves predicted pixels k scales toward the camera", "[complete][network]") {
+  const fs::path model = prior_model(64, 48, "prior_lb", true);  // depth = nearest fill, b = 0.05 m
+  write(default_card_path(model), card_text(64, 48, "  depth: {name: depth, mode: absolute}\n  laplace_scale: {name: b}\n"));
+  NetworkCompleter net(load_model_card(default_card_path(model)));
+  test::Frame f = small_frame(64, 48);
+  f.depth.at(3, 3) = 0.15f;  // its nearest-fill neighbours: 0.15 - 2 * 0.05 < 0.15 / 2 -> invalid
+  const Image<float> nn = nearest_fill(f.depth).depth;
+  complete::RunOptions opt;
+  opt.lower_bound_scales = 2.0;
+  const NetworkOutput out = net.run(&f.bgr, f.depth, opt);
+  std::size_t shifted = 0, dropped = 0;
+  for (std::size_t i = 0; i < nn.size(); ++i) {
+    const float z = out.depth.data()[i];
+    if (f.depth.data()[i] > 0) {
+      REQUIRE(z == f.depth.data()[i]);  // measured: unchanged
+    } else if (nn.data()[i] - 0.1f >= 0.5f * nn.data()[i]) {
+      REQUIRE(z == Approx(nn.data()[i] - 0.1f).margin(1e-5));
+      ++shifted;
+    } else {
+      REQUIRE(z == 0.0f);
+      ++dropped;
+    }
+  }
+  CHECK(shifted > 2000);
+  CHECK(dropped > 0);
+  // Off (0) is the plain output.
+  opt.lower_bound_scales = 0.0;
+  const NetworkOutput plain = net.run(&f.bgr, f.depth, opt);
+  for (std::size_t i = 0; i < nn.size(); ++i) REQUIRE(plain.depth.data()[i] == Approx(nn.data()[i]).margin(1e-5));
+}
+
 TEST_CASE("network: residual output adds to the prior, colour channels are normalised as the card says", "[complete][network]") {
   const test::Frame f = small_frame(32, 32);
   const Image<float> nn = nearest_fill(f.depth).depth;
@@ -226,4 +257,12 @@ TEST_CASE("network: the stage's check hook reports model errors as ParamError on
   write(default_card_path(good), card_text(32, 32, "  depth: {}\n"));
   v["model"] = good.string();
   CHECK_NOTHROW(spec.check(Params(v), types));
+  v["lower_bound_scales"] = 1.0;  // the card has no laplace_scale output
+  try {
+    spec.check(Params(v), types);
+    FAIL("expected a ParamError");
+  } catch (const ParamError& e) {
+    CHECK(e.key() == "lower_bound_scales");
+    CHECK_THAT(std::string(e.what()), Catch::Matchers::Contains("laplace_scale"));
+  }
 }

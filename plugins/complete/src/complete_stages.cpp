@@ -91,6 +91,7 @@ struct NetworkParams {
   bool keep_measured = true;
   ColourMode colour = ColourMode::Auto;
   bool calibrated = true;  // calibration: card (else none)
+  double lower_bound_scales = 0.0;
   ReportParams report;
 };
 
@@ -109,6 +110,9 @@ const ParamSet<NetworkParams>& network_params() {
                 "colour_free card; rgb may then be left unconnected)")
       .bind_choice("calibration", &P::calibrated, {{"card", true}, {"none", false}})
       .describe("card: apply the card's calibration block to b (when it has one); none: the raw b (for fitting it)")
+      .bind("lower_bound_scales", &P::lower_bound_scales).range(0.0, 10.0)
+      .describe("k > 0: predicted pixels output z - k b, a lower bound of their depth (Laplace P = exp(-k)/2), and "
+                "invalid (0) where that is below z/2; measured pixels unchanged; 0 = off (needs a laplace_scale card)")
       .include(&P::report, report_params());
   return set;
 }
@@ -216,12 +220,20 @@ void check_colour(const NetworkParams& o, const ModelCard& card, bool rgb_connec
     throw ParamError("colour", "the rgb input is not connected, and the colour cannot be left out: " + why);
 }
 
+// What the card must offer for these params; ParamError otherwise.
+void check_card(const NetworkParams& o, const ModelCard& card, bool rgb_connected) {
+  check_colour(o, card, rgb_connected);
+  if (o.lower_bound_scales > 0 && !card.has_laplace_scale)
+    throw ParamError("lower_bound_scales",
+                     "needs a model whose card has output.laplace_scale; '" + card.card_path.string() + "' has none");
+}
+
 class Network final : public Stage {
  public:
   explicit Network(StageContext& ctx)
       : ctx_(ctx), params_(network_params().read(ctx.params())), net_(load_network(ctx.params(), params_)),
         rgb_connected_(ctx.port_types().inputs.count(kRgb.name()) > 0) {
-    check_colour(params_, net_->card(), rgb_connected_);
+    check_card(params_, net_->card(), rgb_connected_);
   }
   void process(Io& io) override {
     auto rgb = kRgb(io);
@@ -234,6 +246,7 @@ class Network final : public Stage {
     opt.keep_measured = params_.keep_measured;
     opt.use_colour = *use;
     opt.calibrate = params_.calibrated;
+    opt.lower_bound_scales = params_.lower_bound_scales;
     NetworkOutput r = net_->run(rgb ? &rgb->image : nullptr, sparse->depth, opt);
     const double non_finite = r.model_pixels ? static_cast<double>(r.non_finite) / r.model_pixels : 0.0;
     if (r.non_finite > 0 && !warned_) {  // once; the metrics carry it per frame
@@ -324,7 +337,7 @@ StageSpec network_spec() {
   add_params(s, network_params());
   s.checked_by([](const Params& p, PortTypes& types) {
     const NetworkParams o = network_params().read(p);
-    check_colour(o, load_network(p, o)->card(), types.inputs.count(kRgb.name()) > 0);
+    check_card(o, load_network(p, o)->card(), types.inputs.count(kRgb.name()) > 0);
   });
   return s;
 }

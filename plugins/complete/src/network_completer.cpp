@@ -281,10 +281,19 @@ NetworkOutput NetworkCompleter::run(const Image<std::uint8_t>* bgr_in, const Ima
   }
   const float* in = sparse.data();
   float* out = r.depth.data();
+  const auto k = static_cast<float>(opt.lower_bound_scales);
+  const float* b = k > 0.0f && r.scale ? r.scale->data() : nullptr;
   for (std::size_t i = 0; i < r.depth.size(); ++i) {
-    if (keep_measured && in[i] > 0.0f && std::isfinite(in[i])) out[i] = in[i];
-    else if (!std::isfinite(out[i])) out[i] = 0.0f;        // the network gave no depth here
-    else if (!(out[i] > 1e-3f)) out[i] = 1e-3f;            // dense elsewhere: never 0
+    if (keep_measured && in[i] > 0.0f && std::isfinite(in[i])) {
+      out[i] = in[i];
+      continue;
+    }
+    if (!std::isfinite(out[i])) out[i] = 0.0f;        // the network gave no depth here
+    else if (!(out[i] > 1e-3f)) out[i] = 1e-3f;       // dense elsewhere: never 0
+    if (b && out[i] > 0.0f) {
+      const float lower = out[i] - k * b[i];
+      out[i] = lower >= 0.5f * out[i] ? lower : 0.0f;
+    }
   }
   return r;
 }

@@ -30,6 +30,11 @@ struct RunOptions {
   /// the colour dropout of training; the colour image is then not read (may be null).
   bool use_colour = true;
   bool calibrate = true;      // apply the card's calibration (if any) to b
+  /// > 0 (needs a card with laplace_scale): every predicted pixel moves k scales toward the
+  /// camera, z - k b, a lower bound of its depth (Laplace: P(true < z - k b) = exp(-k) / 2), so
+  /// that a surface the network is unsure of is placed no farther than it may be; a pixel whose
+  /// bound falls below half its depth is left invalid (0). Measured pixels kept as they are.
+  double lower_bound_scales = 0.0;
 };
 
 class NetworkCompleter {
