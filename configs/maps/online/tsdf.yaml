@@ -6,8 +6,8 @@
 # esdf_min_distance 0.2 m (two voxels, the truncation is three): with completed depth, free-space voxels
 # average the truncation (0.30 m) with a few in-band updates of predicted surfaces that moved and land
 # at 0.28-0.299 m; inside a fixed band of the full truncation they became ESDF sources at that value,
-# so whole rooms read 0.3 m from an obstacle and a 0.35 m check could not enter them (8 of the 11
-# augmented failures on the validation worlds were such timeouts; docs/results.md).
+# so whole rooms read 0.3 m from an obstacle and a 0.35 m check could not enter them (validation
+# worlds, augmented: timeouts 8 -> 2 of 72 trials with this band; docs/results.md).
 stages:
   map:
     type: map.tsdf
