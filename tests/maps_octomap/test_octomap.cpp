@@ -451,3 +451,47 @@ TEST_CASE("the distance field's mirror: the same tree as insertPointCloud, the s
   }
   CHECK(ray_eq >= rays - 2);  // a ray through a voxel edge may step either way
 }
+
+TEST_CASE("lazy_eval with the distance field: the same leaves and the same answers, the tree unpruned", "[maps_octomap]") {
+  // The online study's OctoMap options (docs/octomap.md) with and without lazy inner nodes.
+  OctomapParams eager, lazy;
+  for (OctomapParams* p : {&eager, &lazy}) {
+    p->unknown_is_occupied = false;
+    p->occupied_sphere_radius = 3.0;
+    p->clear_sphere_radius = 1.0;
+  }
+  lazy.lazy_eval = true;
+  OctomapMapper a(eager), b(lazy);
+  const CameraInfo c = box_room::camera_info();
+  for (int k = 0; k < 2 * kFrames; ++k) {
+    const Eigen::Isometry3d T = box_room::camera_pose(k % kFrames, kFrames);
+    a.integrate_depth(frames()[k % kFrames], c, T);
+    b.integrate_depth(frames()[k % kFrames], c, T);
+    a.apply_clear_sphere(T.translation());
+    b.apply_clear_sphere(T.translation());
+  }
+  const auto sa = a.snapshot(), sb = b.snapshot();
+  long probes = 0, same = 0;
+  for_each_voxel(0.1, [&](const Eigen::Vector3d& q) {
+    ++probes;
+    const auto da = sa->distance(q), db = sb->distance(q);
+    same += sa->state(q) == sb->state(q) && sa->observed_state(q) == sb->observed_state(q) &&
+            da.has_value() == db.has_value() && (!da || da->distance == db->distance);
+  });
+  CHECK(probes > 10000);
+  CHECK(same == probes);
+  // Every leaf of each tree is found in the other with the same log-odds (a pruned leaf of the
+  // eager tree is an inner node of the lazy one, whose value is then its children's).
+  const auto leaves_in = [](const octomap::OcTree& x, const octomap::OcTree& y) {
+    long leaves = 0, found = 0;
+    for (auto it = x.begin_leafs(); it != x.end_leafs(); ++it, ++leaves) {
+      const octomap::OcTreeNode* n = y.search(it.getKey(), it.getDepth());
+      found += n && n->getLogOdds() == it->getLogOdds();
+    }
+    CHECK(leaves > 10000);
+    CHECK(found == leaves);
+  };
+  leaves_in(a.tree(), b.tree());
+  leaves_in(b.tree(), a.tree());
+  CHECK(b.tree().size() > a.tree().size());  // lazy: not pruned while inserting
+}
