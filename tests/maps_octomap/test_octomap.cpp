@@ -382,6 +382,19 @@ TEST_CASE("clear sphere: unknown space near the sensor is assumed free, not obse
   CHECK_THROWS_WITH(OctomapMapper(bad), Catch::Contains("clear sphere"));
 }
 
+namespace {
+// How many leaves x has, and how many of them y holds with the same log-odds (found at the
+// leaf's depth or above it: where y is pruned, its leaf covers x's deeper ones).
+std::pair<long, long> leaves_found(const octomap::OcTree& x, const octomap::OcTree& y) {
+  long leaves = 0, found = 0;
+  for (auto it = x.begin_leafs(); it != x.end_leafs(); ++it, ++leaves) {
+    const octomap::OcTreeNode* n = y.search(it.getKey(), it.getDepth());
+    found += n && n->getLogOdds() == it->getLogOdds();
+  }
+  return {leaves, found};
+}
+}  // namespace
+
 TEST_CASE("the distance field's mirror: the same tree as insertPointCloud, the same states as the tree", "[maps_octomap]") {
   // With the field on, the mapper runs insertPointCloud's steps itself and skips misses on voxels
   // at the lower clamp, and its snapshots answer states from the field. Against a mapper without
@@ -401,11 +414,7 @@ TEST_CASE("the distance field's mirror: the same tree as insertPointCloud, the s
   }
   // Identical trees: every leaf of one is in the other with the same log-odds.
   const auto same_tree = [](const octomap::OcTree& x, const octomap::OcTree& y) {
-    long leaves = 0, same = 0;
-    for (auto it = x.begin_leafs(); it != x.end_leafs(); ++it, ++leaves) {
-      const octomap::OcTreeNode* n = y.search(it.getKey(), it.getDepth());
-      same += n && n->getLogOdds() == it->getLogOdds();
-    }
+    const auto [leaves, same] = leaves_found(x, y);
     CHECK(leaves > 10000);
     CHECK(same == leaves);
     CHECK(x.size() == y.size());
@@ -483,11 +492,7 @@ TEST_CASE("lazy_eval with the distance field: the same leaves and the same answe
   // Every leaf of each tree is found in the other with the same log-odds (a pruned leaf of the
   // eager tree is an inner node of the lazy one, whose value is then its children's).
   const auto leaves_in = [](const octomap::OcTree& x, const octomap::OcTree& y) {
-    long leaves = 0, found = 0;
-    for (auto it = x.begin_leafs(); it != x.end_leafs(); ++it, ++leaves) {
-      const octomap::OcTreeNode* n = y.search(it.getKey(), it.getDepth());
-      found += n && n->getLogOdds() == it->getLogOdds();
-    }
+    const auto [leaves, found] = leaves_found(x, y);
     CHECK(leaves > 10000);
     CHECK(found == leaves);
   };
