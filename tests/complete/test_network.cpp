@@ -246,23 +246,24 @@ TEST_CASE("network: the stage's check hook reports model errors as ParamError on
                                                    {"keep_measured", true}, {"report_ms", true}};
   PortTypes types;
   types.inputs = {{"rgb", "RgbImage"}, {"depth", "DepthImage"}};  // as wired in a pipeline
-  try {
-    spec.check(Params(v), types);
-    FAIL("expected a ParamError");
-  } catch (const ParamError& e) {
-    CHECK(e.key() == "model");
-    CHECK_THAT(std::string(e.what()), Catch::Matchers::StartsWith("cannot load ONNX model"));
-  }
+  // The ParamError the check hook throws for v: its key and message (an empty key: none thrown).
+  const auto check_error = [&]() -> std::pair<std::string, std::string> {
+    try {
+      spec.check(Params(v), types);
+    } catch (const ParamError& e) {
+      return {std::string(e.key()), e.what()};
+    }
+    return {};
+  };
+  const auto [corrupt_key, corrupt_what] = check_error();
+  CHECK(corrupt_key == "model");
+  CHECK_THAT(corrupt_what, Catch::Matchers::StartsWith("cannot load ONNX model"));
   const fs::path good = prior_model(32, 32, "hook_good", false);
   write(default_card_path(good), card_text(32, 32, "  depth: {}\n"));
   v["model"] = good.string();
   CHECK_NOTHROW(spec.check(Params(v), types));
   v["lower_bound_scales"] = 1.0;  // the card has no laplace_scale output
-  try {
-    spec.check(Params(v), types);
-    FAIL("expected a ParamError");
-  } catch (const ParamError& e) {
-    CHECK(e.key() == "lower_bound_scales");
-    CHECK_THAT(std::string(e.what()), Catch::Matchers::Contains("laplace_scale"));
-  }
+  const auto [bound_key, bound_what] = check_error();
+  CHECK(bound_key == "lower_bound_scales");
+  CHECK_THAT(bound_what, Catch::Matchers::Contains("laplace_scale"));
 }
