@@ -94,7 +94,7 @@ int ClearanceGrid::components(double radius, std::vector<int>& label) const {
       const int i = stack.back();
       stack.pop_back();
       const int x = i % nx_, y = i / nx_;
-      for (const auto [dx, dy] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
+      for (const auto& [dx, dy] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
         const int u = x + dx, v = y + dy;
         if (u < 0 || v < 0 || u >= nx_ || v >= ny_) continue;
         const int j = v * nx_ + u;

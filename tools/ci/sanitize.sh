@@ -2,7 +2,7 @@
 # The whole test suite under AddressSanitizer + UndefinedBehaviorSanitizer: every plugin family,
 # every test (unit tests, pipeline and study scripts, the malformed-input campaign, the fuzz
 # corpus replays), in a Debug build (assertions on) compiled at -O1, the optimisation level ASan
-# is designed for: at -O0 the closed-loop flights ran 10x slower than in Release and the suite
+# is designed for, with line tables only (-g1: file:line in every report, a ninth of the disk): at -O0 the closed-loop flights ran 10x slower than in Release and the suite
 # did not fit CI's hour. Only the out-of-tree SDK test is left out (it builds against an install
 # of this tree, which would need the sanitizer runtime in the plugin's link too).
 #   tools/ci/sanitize.sh [ctest arguments...]     e.g. -L maps, or -R test_explore
@@ -10,7 +10,7 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$PWD}
 dir=${BUILD_DIR:-build-asan}
-cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g" "-DCMAKE_C_FLAGS_DEBUG=-O1 -g" \
+cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g1" "-DCMAKE_C_FLAGS_DEBUG=-O1 -g1" \
   -DAUGPLAN_CORE_ONLY=OFF -DAUGPLAN_FAMILIES= -DAUGPLAN_BUILD_BENCH=OFF -DAUGPLAN_SANITIZE=address,undefined
 cmake --build "$dir" -j "$(nproc)"
 # intercept_tls_get_addr=0: up to GCC 13 the runtime's __tls_get_addr interceptor takes a dynamic TLS
