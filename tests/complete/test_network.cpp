@@ -183,6 +183,52 @@ TEST_CASE("network: frames at another size are resized, or rejected when the car
                     "(on_size_mismatch: reject)");
 }
 
+TEST_CASE("network: downscale runs the model at 1/f, keeps the nearest sample per cell, upsamples onto the full prior", "[complete][network]") {
+  // 64x48 at downscale 2: the model sees 32x24 data rows padded to 32x32 (multiple_of 16).
+  const fs::path model = prior_model(64, 48, "downscale", true);  // depth = prior channel, b = 0.05 m
+  write(default_card_path(model), card_text(64, 48, "  depth: {name: depth, mode: absolute}\n  laplace_scale: {name: b}\n"));
+  NetworkCompleter net(load_model_card(default_card_path(model)));
+  test::Frame f = small_frame(64, 48);
+  // Dense depth rising by 1 cm per row: each 2x2 cell keeps its upper row (the nearer sample),
+  // 1 + 0.02 Y at model row Y; bilinear x2 (pixel centres) gives 1 + 0.01 y - 0.005 at row y.
+  for (int y = 0; y < 48; ++y)
+    for (int x = 0; x < 64; ++x) f.depth.at(x, y) = 1.0f + 0.01f * y;
+  complete::RunOptions opt;
+  opt.keep_measured = false;
+  opt.downscale = 2;
+  const NetworkOutput out = net.run(&f.bgr, f.depth, opt);
+  REQUIRE(out.depth.width() == 64);
+  REQUIRE(out.depth.height() == 48);
+  CHECK(out.model_pixels == 32 * 24);
+  REQUIRE(out.scale);
+  for (int y = 0; y < 48; ++y)
+    for (int x = 0; x < 64; ++x) {
+      const double expect = y == 0 ? 1.0 : y == 47 ? 1.46 : 1.0 + 0.01 * y - 0.005;
+      REQUIRE(out.depth.at(x, y) == Approx(expect).margin(1e-5));  // a crop off by a padding row: 2 cm
+      REQUIRE(out.scale->at(x, y) == Approx(0.05).margin(1e-7));
+    }
+  // Residual mode: the upsampled residual lands on the full-resolution nearest fill, so depth
+  // edges stay where they were measured.
+  onnx::Model m;
+  m.input_shape = {1, 6, 48, 64};
+  onnx::add_pointwise(m, "res", std::vector<float>(6, 0.0f), 0.01f);  // +0.1 m
+  const fs::path p = tmp_dir() / "downscale_residual.onnx";
+  m.write(p.string());
+  write(default_card_path(p), card_text(64, 48, "  depth: {mode: residual}\n"));
+  NetworkCompleter res(load_model_card(default_card_path(p)));
+  const test::Frame g = small_frame(64, 48);
+  const Image<float> nn = nearest_fill(g.depth).depth;
+  const NetworkOutput r = res.run(&g.bgr, g.depth, opt);
+  for (std::size_t i = 0; i < nn.size(); ++i) REQUIRE(r.depth.data()[i] == Approx(nn.data()[i] + 0.1f).margin(1e-5));
+  // Frames must be at the card's size; the factor must be >= 1.
+  const test::Frame big = small_frame(128, 96);
+  CHECK_THROWS_WITH(res.run(&big.bgr, big.depth, opt),
+                    "complete.network: input is rgb 128x96, depth 128x96; the model takes 64x48, and downscale 2 "
+                    "needs frames at the model's size");
+  opt.downscale = 0;
+  CHECK_THROWS_WITH(res.run(&g.bgr, g.depth, opt), "complete.network: downscale 0: expected >= 1");
+}
+
 TEST_CASE("network: bad model files and card mismatches give the documented errors", "[complete][network]") {
   const std::string dir = tmp_dir().string();
   // Corrupt model file.

@@ -235,3 +235,39 @@ TEST_CASE("an uncertain prediction still carves the free space well in front of 
   // The surface band keeps the precision weight either way.
   CHECK(weight_at(band_probe, b.data(), true) == Approx(w_band * surface_factor));
 }
+
+TEST_CASE("snapshot: voxel lookups answer the same through the dense block index and the hash", "[maps]") {
+  // Three blocks; with the third one 2000 blocks away on each axis the bounding box has 8e9
+  // cells, so that snapshot looks blocks up by hash (a map gone astray), the other by array.
+  auto block = [](float d) {
+    auto e = std::make_shared<EsdfBlock>();
+    auto t = std::make_shared<TsdfBlock>();
+    for (int i = 0; i < kVoxelsPerBlock; ++i) {
+      e->distance[i] = d + 0.001f * i;
+      e->flags[i] = kEsdfObserved;
+      t->voxels[i].distance = 0.2f;
+      t->voxels[i].weight = 1.0f;
+    }
+    return BlockPair{t, e};
+  };
+  MapInfo info;
+  info.voxel_size = 0.1;
+  BlockMap near_blocks;
+  near_blocks[BlockIndex{0, 0, 0}] = block(1.0f);
+  near_blocks[BlockIndex{-1, 2, 1}] = block(2.0f);
+  BlockMap far_blocks = near_blocks;
+  far_blocks[BlockIndex{2000, 2000, 2000}] = block(3.0f);
+  const MapSnapshot dense(info, near_blocks), hashed(info, far_blocks);
+  for (const MapSnapshot* s : {&dense, &hashed}) {
+    CHECK(s->esdf_value(3, 4, 5) == Approx(1.0 + 0.001 * local_index(3, 4, 5)));
+    CHECK(s->esdf_value(-8 + 7, 16, 8) == Approx(2.0 + 0.001 * local_index(7, 0, 0)));
+    CHECK(s->tsdf_voxel(-1, 16, 8) != nullptr);
+    CHECK(!s->esdf_value(8, 0, 0));          // block (1, 0, 0): inside the box, not allocated
+    CHECK(!s->esdf_value(-9, 0, 0));         // outside the box
+    CHECK(!s->esdf_value(0, 0, 1 << 30));    // far outside: no overflow
+    CHECK(s->voxel_state(0, 0, 0) == VoxelState::Free);
+    CHECK(s->state(Eigen::Vector3d(-1e6, 0, 0)) == VoxelState::Unknown);
+  }
+  CHECK(hashed.esdf_value(16000, 16000, 16000) == Approx(3.0));
+  CHECK(!dense.esdf_value(16000, 16000, 16000));
+}

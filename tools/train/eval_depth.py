@@ -102,6 +102,8 @@ def main():
     ap.add_argument("--generated-worlds", type=int, default=3, help="worlds per family")
     ap.add_argument("--no-named", action="store_true", help="skip the built-in layouts")
     ap.add_argument("--no-real", action="store_true", help="skip the real frames")
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                    help="extra override for the synthetic runs (repeatable), e.g. stages.network.params.downscale=2")
     args = ap.parse_args()
     model = os.path.abspath(args.model)
     rows = []
@@ -121,7 +123,7 @@ def main():
                 out = os.path.join(args.out, f"generated_{family}_{seed}")
                 s = summaries(run(args.binary, "depth_eval_synthetic.yaml", out,
                                   [f"+views.params.generator={family}", f"vars.world_seed={seed}",
-                                   f"vars.views={args.views}", f"vars.model={model}"]))
+                                   f"vars.views={args.views}", f"vars.model={model}", *args.set]))
                 calib["synthetic"].add(s["eval_network"])
                 for m in METHODS:
                     gen[m].add(s[f"eval_{m}"])
@@ -137,7 +139,7 @@ def main():
             out = os.path.join(args.out, f"synthetic_{layout}_{seed}")
             s = summaries(run(args.binary, "depth_eval_synthetic.yaml", out,
                               [f"vars.layout={layout}", f"vars.world_seed={seed}", f"vars.views={args.views}",
-                               f"vars.model={model}"]))
+                               f"vars.model={model}", *args.set]))
             calib["synthetic"].add(s["eval_network"])
             for m in METHODS:
                 synth[m].add(s[f"eval_{m}"])

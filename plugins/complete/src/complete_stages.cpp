@@ -92,6 +92,7 @@ struct NetworkParams {
   ColourMode colour = ColourMode::Auto;
   bool calibrated = true;  // calibration: card (else none)
   double lower_bound_scales = 0.0;
+  int downscale = 1;
   ReportParams report;
 };
 
@@ -113,6 +114,9 @@ const ParamSet<NetworkParams>& network_params() {
       .bind("lower_bound_scales", &P::lower_bound_scales).range(0.0, 10.0)
       .describe("k > 0: predicted pixels output z - k b, a lower bound of their depth (Laplace P = exp(-k)/2), and "
                 "invalid (0) where that is below z/2; measured pixels unchanged; 0 = off (needs a laplace_scale card)")
+      .bind("downscale", &P::downscale).range(1, 4)
+      .describe("f > 1: run the model at 1/f of the frame (about 1/f^2 of the time; frames at the card's size): "
+                "nearest valid sparse sample per f x f cell, residual and b upsampled onto the full-size nearest fill")
       .include(&P::report, report_params());
   return set;
 }
@@ -247,6 +251,7 @@ class Network final : public Stage {
     opt.use_colour = *use;
     opt.calibrate = params_.calibrated;
     opt.lower_bound_scales = params_.lower_bound_scales;
+    opt.downscale = params_.downscale;
     NetworkOutput r = net_->run(rgb ? &rgb->image : nullptr, sparse->depth, opt);
     const double non_finite = r.model_pixels ? static_cast<double>(r.non_finite) / r.model_pixels : 0.0;
     if (r.non_finite > 0 && !warned_) {  // once; the metrics carry it per frame

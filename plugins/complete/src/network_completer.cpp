@@ -72,6 +72,25 @@ std::size_t count_non_finite(const cv::Mat& m) {
   return n;
 }
 
+// The sparse depth at 1/f: each f x f cell (clipped at the border) keeps its nearest valid
+// sample, 0 where it has none; so every cell with a measurement keeps one, and where an edge
+// mixes depths the nearer surface - the one a planner must not fly into - wins.
+Image<float> nearest_valid_pool(const Image<float>& sparse, int f) {
+  const int W = sparse.width(), H = sparse.height();
+  const int w = (W + f - 1) / f, h = (H + f - 1) / f;
+  Image<float> out(w, h);
+  for (int y = 0; y < H; ++y) {
+    const float* s = &sparse.at(0, y);
+    float* o = &out.at(0, y / f);
+    for (int x = 0; x < W; ++x) {
+      const float v = s[x];
+      float& c = o[x / f];
+      if (v > 0.0f && std::isfinite(v) && (c == 0.0f || v < c)) c = v;
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 struct NetworkCompleter::Impl {
@@ -156,7 +175,9 @@ NetworkOutput NetworkCompleter::run(const Image<std::uint8_t>& bgr, const Image<
 
 NetworkOutput NetworkCompleter::run(const Image<std::uint8_t>* bgr_in, const Image<float>& sparse, const RunOptions& opt) {
   const int W = card_.width, H = card_.height;
+  const int f = opt.downscale;
   const bool keep_measured = opt.keep_measured;
+  if (f < 1) throw std::invalid_argument("complete.network: downscale " + std::to_string(f) + ": expected >= 1");
   // Without colour the image is never read, so neither its size nor its presence matters.
   const bool needs_colour = opt.use_colour && card_.has_colour_channels();
   const Image<std::uint8_t>* bgr = needs_colour ? bgr_in : nullptr;
@@ -164,17 +185,26 @@ NetworkOutput NetworkCompleter::run(const Image<std::uint8_t>* bgr_in, const Ima
   if (bgr && bgr->channels() != 3) throw std::invalid_argument("complete.network: rgb must have 3 channels (BGR)");
   const bool rgb_fits = !bgr || (bgr->width() == W && bgr->height() == H);
   const bool depth_fits = sparse.width() == W && sparse.height() == H;
+  const auto frame_size = [&] {
+    return (bgr ? "rgb " + std::to_string(bgr->width()) + "x" + std::to_string(bgr->height()) + ", " : std::string()) +
+           "depth " + std::to_string(sparse.width()) + "x" + std::to_string(sparse.height()) + "; the model takes " +
+           std::to_string(W) + "x" + std::to_string(H);
+  };
+  if (f > 1 && (!rgb_fits || !depth_fits))
+    throw std::invalid_argument("complete.network: input is " + frame_size() + ", and downscale " + std::to_string(f) +
+                                " needs frames at the model's size");
   if ((!rgb_fits || !depth_fits) && !card_.resize_on_mismatch)
-    throw std::invalid_argument("complete.network: input is " +
-                                (bgr ? "rgb " + std::to_string(bgr->width()) + "x" + std::to_string(bgr->height()) + ", "
-                                     : std::string()) +
-                                "depth " + std::to_string(sparse.width()) + "x" +
-                                std::to_string(sparse.height()) + "; the model takes " + std::to_string(W) + "x" +
-                                std::to_string(H) + " and resizing is off (on_size_mismatch: reject)");
+    throw std::invalid_argument("complete.network: input is " + frame_size() + " and resizing is off (on_size_mismatch: reject)");
+
+  // The model's input: w x h of data (the card's size, or 1/f of it), zero-padded to wm x hm.
+  const int w = (W + f - 1) / f, h = (H + f - 1) / f;
+  const int mult = f > 1 ? std::max(1, card_.multiple_of) : 1;
+  const int wm = (w + mult - 1) / mult * mult, hm = (h + mult - 1) / mult * mult;
   cv::Mat colour;
   if (bgr) {
     colour = as_mat(*bgr);
     if (!rgb_fits) cv::resize(colour, colour, cv::Size(W, H), 0, 0, cv::INTER_AREA);
+    else if (f > 1) cv::resize(colour, colour, cv::Size(w, h), 0, 0, cv::INTER_AREA);
   }
   Image<float> sp_small;
   const Image<float>* sp = &sparse;
@@ -184,6 +214,9 @@ NetworkOutput NetworkCompleter::run(const Image<std::uint8_t>* bgr_in, const Ima
     cv::Mat dst = as_mat(sp_small);
     cv::resize(as_mat(sparse), dst, cv::Size(W, H), 0, 0, cv::INTER_NEAREST);
     sp = &sp_small;
+  } else if (f > 1) {
+    sp_small = nearest_valid_pool(sparse, f);
+    sp = &sp_small;
   }
   Image<float> prior;
   const bool need_prior = std::any_of(card_.channels.begin(), card_.channels.end(),
@@ -191,7 +224,15 @@ NetworkOutput NetworkCompleter::run(const Image<std::uint8_t>* bgr_in, const Ima
   if (need_prior) prior = nearest_fill(*sp).depth;
 
   cv::Mat grey;
-  const std::size_t plane = static_cast<std::size_t>(W) * H;
+  const std::size_t plane = static_cast<std::size_t>(wm) * hm;
+  if (impl_->blob.size[2] != hm || impl_->blob.size[3] != wm) {
+    const int sz[] = {1, static_cast<int>(card_.channels.size()), hm, wm};
+    impl_->blob = cv::Mat(4, sz, CV_32F);
+  }
+  // The data rows sit in the middle, the padding rows repeat the first and last of them (below):
+  // measured on 4 validation worlds x 10 views at downscale 2, zero rows at the bottom gave
+  // RMSE 1.18 m, zero rows split top/bottom 1.10, repeated rows 1.04 (full size: 0.95).
+  const int ox = (wm - w) / 2, oy = (hm - h) / 2;
   float* blob = impl_->blob.ptr<float>();
   for (std::size_t c = 0; c < card_.channels.size(); ++c) {
     const ChannelSpec& ch = card_.channels[c];
@@ -209,17 +250,17 @@ NetworkOutput NetworkCompleter::run(const Image<std::uint8_t>* bgr_in, const Ima
       case ChannelSource::Green:
       case ChannelSource::Blue: {
         const int k = ch.source == ChannelSource::Blue ? 0 : ch.source == ChannelSource::Green ? 1 : 2;
-        for (int y = 0; y < H; ++y) {
+        for (int y = 0; y < h; ++y) {
           const std::uint8_t* s = colour.ptr<std::uint8_t>(y);
-          for (int x = 0; x < W; ++x) dst[y * W + x] = a * s[3 * x + k] + b;
+          for (int x = 0; x < w; ++x) dst[(y + oy) * wm + ox + x] = a * s[3 * x + k] + b;
         }
         break;
       }
       case ChannelSource::Grey: {
         if (grey.empty()) cv::cvtColor(colour, grey, cv::COLOR_BGR2GRAY);
-        for (int y = 0; y < H; ++y) {
+        for (int y = 0; y < h; ++y) {
           const std::uint8_t* s = grey.ptr<std::uint8_t>(y);
-          for (int x = 0; x < W; ++x) dst[y * W + x] = a * s[x] + b;
+          for (int x = 0; x < w; ++x) dst[(y + oy) * wm + ox + x] = a * s[x] + b;
         }
         break;
       }
@@ -228,14 +269,27 @@ NetworkOutput NetworkCompleter::run(const Image<std::uint8_t>* bgr_in, const Ima
       case ChannelSource::PriorNearest: {
         const float* s = ch.source == ChannelSource::PriorNearest ? prior.data() : sp->data();
         const bool mask = ch.source == ChannelSource::ValidMask;
-        for (std::size_t i = 0; i < plane; ++i) {
-          float v = s[i];
-          if (!(v > 0.0f && std::isfinite(v))) v = 0.0f;
-          else if (mask) v = 1.0f;
-          dst[i] = a * v + b;
-        }
+        for (int y = 0; y < h; ++y)
+          for (int x = 0; x < w; ++x) {
+            float v = s[static_cast<std::size_t>(y) * w + x];
+            if (!(v > 0.0f && std::isfinite(v))) v = 0.0f;
+            else if (mask) v = 1.0f;
+            dst[(y + oy) * wm + ox + x] = a * v + b;
+          }
         break;
       }
+    }
+  }
+  if (wm > w || hm > h) {
+    for (std::size_t c = 0; c < card_.channels.size(); ++c) {
+      float* dst = blob + c * plane;
+      for (int y = oy; y < oy + h; ++y) {
+        float* row = dst + static_cast<std::size_t>(y) * wm;
+        std::fill(row, row + ox, row[ox]);
+        std::fill(row + ox + w, row + wm, row[ox + w - 1]);
+      }
+      for (int y = 0; y < oy; ++y) std::copy(dst + oy * wm, dst + (oy + 1) * wm, dst + y * wm);
+      for (int y = oy + h; y < hm; ++y) std::copy(dst + (oy + h - 1) * wm, dst + (oy + h) * wm, dst + y * wm);
     }
   }
   std::vector<cv::Mat> outs;
@@ -246,11 +300,18 @@ NetworkOutput NetworkCompleter::run(const Image<std::uint8_t>* bgr_in, const Ima
   } catch (const cv::Exception& e) {
     throw ModelError("model '" + card_.model_path.string() + "' failed on a frame: " + cv_reason(e));
   }
+  for (std::size_t i = 0; i < outs.size(); ++i)
+    if (outs[i].dims != 4 || outs[i].size[2] != hm || outs[i].size[3] != wm)
+      throw ModelError("model '" + card_.model_path.string() + "': output '" + impl_->out_names[i] + "' has shape " +
+                       shape_str(outs[i]) + " for a " + std::to_string(wm) + "x" + std::to_string(hm) + " input");
 
   const auto zmax = static_cast<float>(card_.z_max);
-  cv::Mat d(H, W, CV_32F, outs[0].ptr<float>());
-  cv::Mat depth(H, W, CV_32F);
-  if (card_.depth_mode == DepthOutputMode::Residual) {
+  const cv::Rect data_area(ox, oy, w, h);
+  const cv::Mat d = cv::Mat(hm, wm, CV_32F, outs[0].ptr<float>())(data_area);
+  cv::Mat depth(h, w, CV_32F);
+  if (f > 1) {
+    depth = d * zmax;  // the residual (or depth) in metres, at 1/f; composed at full size below
+  } else if (card_.depth_mode == DepthOutputMode::Residual) {
     cv::Mat pr = as_mat(prior);
     depth = pr + d * zmax;
   } else {
@@ -263,17 +324,18 @@ NetworkOutput NetworkCompleter::run(const Image<std::uint8_t>* bgr_in, const Ima
   r.non_finite = count_non_finite(depth);
   if (r.non_finite == r.model_pixels)
     throw ModelError("model '" + card_.model_path.string() + "' output NaN or infinite depth at every pixel of a " +
-                     std::to_string(W) + "x" + std::to_string(H) + " frame; expected finite depth");
+                     std::to_string(w) + "x" + std::to_string(h) + " input; expected finite depth");
   r.depth = Image<float>(sparse.width(), sparse.height());
   cv::Mat full = as_mat(r.depth);
   // Bilinear resizing carries NaN to the pixels interpolated from it, so holes stay holes.
-  if (depth_fits) depth.copyTo(full);
+  if (depth_fits && f == 1) depth.copyTo(full);
   else cv::resize(depth, full, full.size(), 0, 0, cv::INTER_LINEAR);
+  if (f > 1 && card_.depth_mode == DepthOutputMode::Residual) full += as_mat(nearest_fill(sparse).depth);
   if (card_.has_laplace_scale) {
-    cv::Mat s(H, W, CV_32F, outs[1].ptr<float>());
+    const cv::Mat s = cv::Mat(hm, wm, CV_32F, outs[1].ptr<float>())(data_area);
     r.scale = Image<float>(sparse.width(), sparse.height());
     cv::Mat sf = as_mat(*r.scale);
-    if (depth_fits) s.copyTo(sf);
+    if (depth_fits && f == 1) s.copyTo(sf);
     else cv::resize(s, sf, sf.size(), 0, 0, cv::INTER_LINEAR);
     const auto lo = static_cast<float>(card_.min_scale);
     for (float& v : r.scale->storage()) v = std::isfinite(v) ? std::max(v, lo) : lo;

@@ -1,6 +1,7 @@
 // augplan maps — MapSnapshot: MapQuery over shared immutable TSDF/ESDF blocks.
 #include "augplan/maps/map_snapshot.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -10,13 +11,30 @@ namespace augplan::maps {
 
 MapSnapshot::MapSnapshot(MapInfo info, BlockMap blocks) : info_(info), blocks_(std::move(blocks)) {
   const double bs = info_.block_size();
+  if (blocks_.empty()) return;
+  BlockIndex lo = blocks_.begin()->first, hi = lo;
   for (const auto& [b, pair] : blocks_) {
     bounds_.extend(Eigen::Vector3d(b.x, b.y, b.z) * bs);
     bounds_.extend(Eigen::Vector3d(b.x + 1, b.y + 1, b.z + 1) * bs);
+    lo = {std::min(lo.x, b.x), std::min(lo.y, b.y), std::min(lo.z, b.z)};
+    hi = {std::max(hi.x, b.x), std::max(hi.y, b.y), std::max(hi.z, b.z)};
   }
+  const long long nx = 1LL + hi.x - lo.x, ny = 1LL + hi.y - lo.y, nz = 1LL + hi.z - lo.z;
+  if (nx * ny > kMaxDenseBlocks || nx * ny * nz > kMaxDenseBlocks) return;  // a map gone astray: hash only
+  dense_lo_ = lo;
+  dense_nx_ = static_cast<int>(nx), dense_ny_ = static_cast<int>(ny), dense_nz_ = static_cast<int>(nz);
+  dense_.assign(static_cast<std::size_t>(nx * ny * nz), nullptr);
+  for (const auto& [b, pair] : blocks_)
+    dense_[(static_cast<std::size_t>(b.z - lo.z) * ny + (b.y - lo.y)) * nx + (b.x - lo.x)] = &pair;
 }
 
 const BlockPair* MapSnapshot::find(int bx, int by, int bz) const {
+  if (!dense_.empty()) {
+    const long long x = static_cast<long long>(bx) - dense_lo_.x, y = static_cast<long long>(by) - dense_lo_.y,
+                    z = static_cast<long long>(bz) - dense_lo_.z;
+    if (x < 0 || y < 0 || z < 0 || x >= dense_nx_ || y >= dense_ny_ || z >= dense_nz_) return nullptr;
+    return dense_[(static_cast<std::size_t>(z) * dense_ny_ + y) * dense_nx_ + x];
+  }
   auto it = blocks_.find({bx, by, bz});
   return it == blocks_.end() ? nullptr : &it->second;
 }

@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <unordered_map>
+#include <vector>
 
 #include "augplan/map_query.hpp"
 #include "augplan/maps/voxel_layer.hpp"
@@ -35,6 +36,9 @@ using BlockMap = std::unordered_map<BlockIndex, BlockPair, BlockIndexHash>;
 class MapSnapshot final : public MapQuery {
  public:
   MapSnapshot(MapInfo info, BlockMap blocks);
+  // Not copyable: the block index points into this snapshot's own BlockMap.
+  MapSnapshot(const MapSnapshot&) = delete;
+  MapSnapshot& operator=(const MapSnapshot&) = delete;
 
   std::string backend() const override { return "tsdf"; }
   double resolution() const override { return info_.voxel_size; }
@@ -72,6 +76,12 @@ class MapSnapshot final : public MapQuery {
   MapInfo info_;
   BlockMap blocks_;
   Eigen::AlignedBox3d bounds_;
+  // Dense index over the blocks' bounding box (when it has at most kMaxDenseBlocks cells):
+  // the planners' per-voxel queries cost one array read instead of a hash lookup.
+  static constexpr long long kMaxDenseBlocks = 1 << 20;
+  BlockIndex dense_lo_;
+  int dense_nx_ = 0, dense_ny_ = 0, dense_nz_ = 0;
+  std::vector<const BlockPair*> dense_;
 };
 
 }  // namespace augplan::maps
