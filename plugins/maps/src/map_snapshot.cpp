@@ -20,7 +20,11 @@ MapSnapshot::MapSnapshot(MapInfo info, BlockMap blocks) : info_(info), blocks_(s
     hi = {std::max(hi.x, b.x), std::max(hi.y, b.y), std::max(hi.z, b.z)};
   }
   const long long nx = 1LL + hi.x - lo.x, ny = 1LL + hi.y - lo.y, nz = 1LL + hi.z - lo.z;
-  if (nx * ny > kMaxDenseBlocks || nx * ny * nz > kMaxDenseBlocks) return;  // a map gone astray: hash only
+  // A map gone astray (or a file with far-off blocks): hash only. Each factor first, so that no
+  // product overflows.
+  if (nx > kMaxDenseBlocks || ny > kMaxDenseBlocks || nz > kMaxDenseBlocks || nx * ny > kMaxDenseBlocks ||
+      nx * ny * nz > kMaxDenseBlocks)
+    return;
   dense_lo_ = lo;
   dense_nx_ = static_cast<int>(nx), dense_ny_ = static_cast<int>(ny), dense_nz_ = static_cast<int>(nz);
   dense_.assign(static_cast<std::size_t>(nx * ny * nz), nullptr);
