@@ -188,3 +188,41 @@ TEST_CASE("incremental EDT: the occupied sphere makes unknown voxels obstacles u
   CHECK_FALSE(edt.field()->hallucinated(VoxelIndex(8, 8, 8)));
   CHECK(*edt.field()->distance(VoxelIndex(8, 8, 7)) == Approx(2 * kRes));
 }
+
+TEST_CASE("distance field: chunk lookups answer the same through the dense index and the hash", "[maps_octomap]") {
+  DistanceField f;
+  f.resolution = 0.1;
+  f.max_distance = 2.0;
+  auto chunk = [](std::int32_t sq) {
+    auto c = std::make_shared<DistanceChunk>();
+    c->sqdist.fill(sq);
+    c->flags.fill(static_cast<std::uint8_t>(Occupancy::Free));
+    return c;
+  };
+  f.chunks[Eigen::Vector3i(0, 0, 0)] = chunk(4);
+  f.chunks[Eigen::Vector3i(-2, 1, 3)] = chunk(9);
+  DistanceField far = f;
+  far.chunks[Eigen::Vector3i(4000, -4000, 4000)] = chunk(16);  // 8000^3 chunks: too many to index
+  auto answers = [](const DistanceField& g) {
+    std::vector<std::optional<double>> a;
+    for (const VoxelIndex& v : {VoxelIndex(3, 4, 5), VoxelIndex(-16, 8, 24), VoxelIndex(-9, 15, 31), VoxelIndex(8, 0, 0),
+                                VoxelIndex(-17, 0, 0), VoxelIndex(32000, -32000, 32000), VoxelIndex(-32768, 0, 0)})
+      a.push_back(g.distance(v));
+    return a;
+  };
+  const auto hashed = answers(f);
+  CHECK(hashed[0] == Approx(0.2));
+  CHECK(hashed[1] == Approx(0.3));
+  CHECK(hashed[2] == Approx(0.3));
+  CHECK(!hashed[3]);
+  CHECK(!hashed[4]);
+  f.index_chunks();
+  CHECK(answers(f) == hashed);
+  far.index_chunks();
+  const auto far_answers = answers(far);
+  CHECK(far_answers[5] == Approx(0.4));
+  CHECK(std::vector<std::optional<double>>(far_answers.begin(), far_answers.begin() + 5) ==
+        std::vector<std::optional<double>>(hashed.begin(), hashed.begin() + 5));
+  CHECK(f.occupancy(VoxelIndex(3, 4, 5)) == Occupancy::Free);
+  CHECK(f.occupancy(VoxelIndex(100, 4, 5)) == Occupancy::Unknown);
+}

@@ -5,6 +5,25 @@
 
 namespace augplan::maps_octomap {
 
+void DistanceField::index_chunks() {
+  dense_.clear();
+  if (chunks.empty()) return;
+  Eigen::Vector3i lo = chunks.begin()->first, hi = lo;
+  for (const auto& [c, p] : chunks) {
+    lo = lo.cwiseMin(c);
+    hi = hi.cwiseMax(c);
+  }
+  const Eigen::Matrix<long long, 3, 1> n = (hi - lo).cast<long long>().array() + 1;
+  if (n.x() * n.y() * n.z() > kMaxDenseChunks) return;  // each factor < 2^14: no overflow
+  dense_lo_ = lo;
+  dense_n_ = n.cast<int>();
+  dense_.assign(static_cast<std::size_t>(n.x() * n.y() * n.z()), nullptr);
+  for (const auto& [c, p] : chunks) {
+    const Eigen::Vector3i o = c - lo;
+    dense_[(static_cast<std::size_t>(o.z()) * n.y() + o.y()) * n.x() + o.x()] = p.get();
+  }
+}
+
 std::optional<VoxelIndex> DistanceField::voxel_of(const Eigen::Vector3d& p) const {
   // Exactly OcTree::coordToKeyChecked(point3d): the coordinate as float, times 1 / resolution.
   const double factor = 1.0 / resolution;

@@ -347,6 +347,7 @@ std::shared_ptr<const DistanceField> IncrementalEdt::field(const std::optional<E
   f->box = box;
   f->chunks.reserve(im.chunks.size());
   for (const auto& [c, p] : im.chunks) f->chunks.emplace(c, p);
+  f->index_chunks();
   return f;
 }
 
