@@ -21,10 +21,9 @@ MapSnapshot::MapSnapshot(MapInfo info, BlockMap blocks) : info_(info), blocks_(s
   }
   const long long nx = 1LL + hi.x - lo.x, ny = 1LL + hi.y - lo.y, nz = 1LL + hi.z - lo.z;
   // A map gone astray (or a file with far-off blocks): hash only. Each factor first, so that no
-  // product overflows.
-  if (nx > kMaxDenseBlocks || ny > kMaxDenseBlocks || nz > kMaxDenseBlocks || nx * ny > kMaxDenseBlocks ||
-      nx * ny * nz > kMaxDenseBlocks)
-    return;
+  // product overflows; a box mostly empty (over 64 cells a block) is not worth its memory.
+  const long long cap = std::min<long long>(kMaxDenseBlocks, std::max<long long>(1 << 16, 64LL * blocks_.size()));
+  if (nx > cap || ny > cap || nz > cap || nx * ny > cap || nx * ny * nz > cap) return;
   dense_lo_ = lo;
   dense_nx_ = static_cast<int>(nx), dense_ny_ = static_cast<int>(ny), dense_nz_ = static_cast<int>(nz);
   dense_.assign(static_cast<std::size_t>(nx * ny * nz), nullptr);

@@ -14,7 +14,9 @@ void DistanceField::index_chunks() {
     hi = hi.cwiseMax(c);
   }
   const Eigen::Matrix<long long, 3, 1> n = (hi - lo).cast<long long>().array() + 1;
-  if (n.x() * n.y() * n.z() > kMaxDenseChunks) return;  // each factor < 2^14: no overflow
+  // Each factor < 2^14: no overflow. A box mostly empty (over 64 cells a chunk) keeps the hash.
+  const long long cap = std::min<long long>(kMaxDenseChunks, std::max<long long>(1 << 16, 64LL * chunks.size()));
+  if (n.x() * n.y() * n.z() > cap) return;
   dense_lo_ = lo;
   dense_n_ = n.cast<int>();
   dense_.assign(static_cast<std::size_t>(n.x() * n.y() * n.z()), nullptr);

@@ -76,7 +76,8 @@ class MapSnapshot final : public MapQuery {
   MapInfo info_;
   BlockMap blocks_;
   Eigen::AlignedBox3d bounds_;
-  // Dense index over the blocks' bounding box (when it has at most kMaxDenseBlocks cells):
+  // Dense index over the blocks' bounding box (when it has at most kMaxDenseBlocks cells, and
+  // at most 64 per block beyond 2^16):
   // the planners' per-voxel queries cost one array read instead of a hash lookup.
   static constexpr long long kMaxDenseBlocks = 1 << 20;
   BlockIndex dense_lo_;
