@@ -12,6 +12,7 @@
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <utility>
 
 #include "augplan/version.hpp"
 #include "thread_pool.hpp"
@@ -87,6 +88,7 @@ struct NodeState {
   std::string stop_reason;
   std::string error;
   Welford timing;
+  double tick_s = 0.0;  // process() time in the current tick
   std::vector<MetricsRecord> records;
 };
 
@@ -239,10 +241,17 @@ RunResult run_graph(const Graph& graph, const RunOptions& options) {
     } catch (const std::exception& e) {
       st.error = e.what();
     }
-    st.timing.add(std::chrono::duration<double>(Clock::now() - t0).count());
+    st.tick_s = std::chrono::duration<double>(Clock::now() - t0).count();
+    st.timing.add(st.tick_s);
   };
 
   std::int64_t tick = 0;
+  // The stages' summed time per tick: what one core spends on a tick, whatever ran in parallel.
+  auto record_tick = [&] {
+    double sum = 0.0;
+    for (auto& st : states) sum += std::exchange(st.tick_s, 0.0);
+    result.tick_stage_s.push_back(sum);
+  };
   for (; tick < limit; ++tick) {
     const double time = static_cast<double>(tick) * graph.clock.dt;
     for (std::size_t i = 0; i < n; ++i) {
@@ -274,6 +283,7 @@ RunResult run_graph(const Graph& graph, const RunOptions& options) {
       }
       if (!result.ok) break;
     }
+    record_tick();
     if (!result.ok) {
       ++tick;
       break;
@@ -374,7 +384,25 @@ std::string format_timing_table(const RunResult& r) {
       << t.mean_s * 1e3 << std::setw(11) << t.std_s * 1e3 << std::setw(11) << t.min_s * 1e3
       << std::setw(11) << t.max_s * 1e3 << "\n";
   }
+  if (const TickTiming tt = tick_timing(r); tt.ticks > 0)
+    s << "per tick, the stages summed (one core): mean " << tt.mean_s * 1e3 << " ms, median " << tt.median_s * 1e3
+      << " ms, p90 " << tt.p90_s * 1e3 << " ms, max " << tt.max_s * 1e3 << " ms over " << tt.ticks << " ticks\n";
   return s.str();
+}
+
+TickTiming tick_timing(const RunResult& r) {
+  TickTiming t;
+  if (r.tick_stage_s.empty()) return t;
+  std::vector<double> v = r.tick_stage_s;
+  std::sort(v.begin(), v.end());
+  t.ticks = static_cast<std::int64_t>(v.size());
+  double sum = 0.0;
+  for (double x : v) sum += x;
+  t.mean_s = sum / static_cast<double>(v.size());
+  t.median_s = v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+  t.p90_s = v[std::min(v.size() - 1, static_cast<std::size_t>(std::ceil(0.9 * static_cast<double>(v.size()))) - 1)];
+  t.max_s = v.back();
+  return t;
 }
 
 namespace {
@@ -429,6 +457,9 @@ std::string timing_json(const RunResult& r) {
                       {"total_s", t.total_s}, {"mean_s", t.mean_s}, {"std_s", t.std_s},
                       {"min_s", t.min_s}, {"max_s", t.max_s}});
   j["stages"] = stages;
+  const TickTiming tt = tick_timing(r);
+  j["per_tick"] = {{"ticks", tt.ticks}, {"mean_s", tt.mean_s}, {"median_s", tt.median_s}, {"p90_s", tt.p90_s},
+                   {"max_s", tt.max_s}};
   // Wall-clock values reported by stages in their metrics: mean and max per stage and key.
   std::map<std::pair<std::string, std::string>, std::vector<double>> reported;
   for (const auto& rec : r.records)

@@ -194,6 +194,29 @@ stages:
   CHECK(table.find("test.to_metrics") != std::string::npos);
   CHECK(table.find("mean ms") != std::string::npos);
   CHECK(timing_json(r).find("\"calls\": 20") != std::string::npos);
+  // One summed time per tick: the stages' process() times of that tick.
+  REQUIRE(static_cast<std::int64_t>(r.tick_stage_s.size()) == r.ticks);
+  double summed = 0.0;
+  for (double t : r.tick_stage_s) summed += t;
+  CHECK(summed == Approx(r.timings[0].total_s + r.timings[1].total_s).epsilon(1e-9));
+  CHECK(table.find("per tick, the stages summed (one core): mean ") != std::string::npos);
+  CHECK(timing_json(r).find("\"per_tick\": {\n    \"ticks\": 21,") != std::string::npos);
+}
+
+TEST_CASE("per-tick timing: mean, median, p90 and max of the summed stage times", "[scheduler]") {
+  RunResult r;
+  CHECK(tick_timing(r).ticks == 0);
+  r.tick_stage_s = {0.004, 0.001, 0.003, 0.002};
+  TickTiming t = tick_timing(r);
+  CHECK(t.ticks == 4);
+  CHECK(t.mean_s == Approx(0.0025));
+  CHECK(t.median_s == Approx(0.0025));  // even count: the middle two averaged
+  CHECK(t.p90_s == Approx(0.004));      // the 4th of 4 (ceil(0.9 * 4) = 4)
+  CHECK(t.max_s == Approx(0.004));
+  r.tick_stage_s = {0.003, 0.001, 0.002};
+  t = tick_timing(r);
+  CHECK(t.median_s == Approx(0.002));
+  CHECK(t.p90_s == Approx(0.003));
 }
 
 TEST_CASE("graph order is topological with file order for ties, levels mark parallel stages", "[scheduler]") {

@@ -2,8 +2,9 @@
 # The whole test suite under AddressSanitizer + UndefinedBehaviorSanitizer: every plugin family,
 # every test (unit tests, pipeline and study scripts, the malformed-input campaign, the fuzz
 # corpus replays), in a Debug build (assertions on) compiled at -O1, the optimisation level ASan
-# is designed for, with line tables only (-g1: file:line in every report, a ninth of the disk): at -O0 the closed-loop flights ran 10x slower than in Release and the suite
-# did not fit CI's hour. Only the out-of-tree SDK test is left out (it builds against an install
+# is designed for (at -O0 the closed-loop flights ran 10x slower than in Release and the suite
+# did not fit CI's hour), with line tables only (-g1: file:line in every report, a ninth of the
+# disk of -g). Only the out-of-tree SDK test is left out (it builds against an install
 # of this tree, which would need the sanitizer runtime in the plugin's link too).
 #   tools/ci/sanitize.sh [ctest arguments...]     e.g. -L maps, or -R test_explore
 set -euo pipefail

@@ -196,7 +196,7 @@ NetworkOutput NetworkCompleter::run(const Image<std::uint8_t>* bgr_in, const Ima
   if ((!rgb_fits || !depth_fits) && !card_.resize_on_mismatch)
     throw std::invalid_argument("complete.network: input is " + frame_size() + " and resizing is off (on_size_mismatch: reject)");
 
-  // The model's input: w x h of data (the card's size, or 1/f of it), zero-padded to wm x hm.
+  // The model's input: w x h of data (the card's size, or 1/f of it), padded to wm x hm.
   const int w = (W + f - 1) / f, h = (H + f - 1) / f;
   const int mult = f > 1 ? std::max(1, card_.multiple_of) : 1;
   const int wm = (w + mult - 1) / mult * mult, hm = (h + mult - 1) / mult * mult;

@@ -59,6 +59,8 @@ struct RunResult {
   std::string stop_reason;
   double wall_s = 0.0;
   std::vector<StageTiming> timings;  // graph order
+  /// Per tick run, the process() times of its stages summed (s): one core's cost of the tick.
+  std::vector<double> tick_stage_s;
   std::vector<MetricsRecord> records;  // (tick, graph order, emission order); summaries last
 };
 
@@ -67,7 +69,14 @@ struct RunResult {
 /// keep every record produced so far.
 RunResult run_graph(const Graph& graph, const RunOptions& options = {});
 
-/// The per-stage timing table, aligned columns, times in milliseconds.
+/// RunResult::tick_stage_s summarised (p90: the smallest value >= 90 % of the ticks).
+struct TickTiming {
+  std::int64_t ticks = 0;
+  double mean_s = 0, median_s = 0, p90_s = 0, max_s = 0;
+};
+TickTiming tick_timing(const RunResult& result);
+
+/// The per-stage timing table, aligned columns, times in milliseconds, then the per-tick line.
 std::string format_timing_table(const RunResult& result);
 
 /// Metrics file content (JSON). Contains no wall-clock figures, so that the same config and

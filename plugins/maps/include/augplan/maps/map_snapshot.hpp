@@ -77,8 +77,8 @@ class MapSnapshot final : public MapQuery {
   BlockMap blocks_;
   Eigen::AlignedBox3d bounds_;
   // Dense index over the blocks' bounding box (when it has at most kMaxDenseBlocks cells, and
-  // at most 64 per block beyond 2^16):
-  // the planners' per-voxel queries cost one array read instead of a hash lookup.
+  // at most 64 per block beyond 2^16): the planners' per-voxel queries cost one array read
+  // instead of a hash lookup.
   static constexpr long long kMaxDenseBlocks = 1 << 20;
   BlockIndex dense_lo_;
   int dense_nx_ = 0, dense_ny_ = 0, dense_nz_ = 0;

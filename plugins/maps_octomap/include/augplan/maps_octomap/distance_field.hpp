@@ -70,9 +70,10 @@ struct DistanceField {
   ChunkMap chunks;
 
   /// Indexes `chunks` in a dense array over their bounding box (when it has at most
-  /// kMaxDenseChunks cells, and at most 64 per chunk beyond 2^16), so that chunk() - every voxel query of a planner - is an array read
-  /// instead of a hash lookup. Call it after the last change to `chunks`; without it (or with
-  /// chunks too far apart) chunk() looks up by hash, with the same answers.
+  /// kMaxDenseChunks cells, and at most 64 per chunk beyond 2^16), so that chunk() - every voxel
+  /// query of a planner - is an array read instead of a hash lookup. Call it after the last
+  /// change to `chunks` (the index holds pointers to their chunks); without it (or with chunks
+  /// too far apart) chunk() looks up by hash, with the same answers.
   void index_chunks();
   const DistanceChunk* chunk(const Eigen::Vector3i& c) const {
     if (!dense_.empty()) {
