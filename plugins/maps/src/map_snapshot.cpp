@@ -19,25 +19,12 @@ MapSnapshot::MapSnapshot(MapInfo info, BlockMap blocks) : info_(info), blocks_(s
     lo = {std::min(lo.x, b.x), std::min(lo.y, b.y), std::min(lo.z, b.z)};
     hi = {std::max(hi.x, b.x), std::max(hi.y, b.y), std::max(hi.z, b.z)};
   }
-  const long long nx = 1LL + hi.x - lo.x, ny = 1LL + hi.y - lo.y, nz = 1LL + hi.z - lo.z;
-  // A map gone astray (or a file with far-off blocks): hash only. Each factor first, so that no
-  // product overflows; a box mostly empty (over 64 cells a block) is not worth its memory.
-  const long long cap = std::min<long long>(kMaxDenseBlocks, std::max<long long>(1 << 16, 64LL * blocks_.size()));
-  if (nx > cap || ny > cap || nz > cap || nx * ny > cap || nx * ny * nz > cap) return;
-  dense_lo_ = lo;
-  dense_nx_ = static_cast<int>(nx), dense_ny_ = static_cast<int>(ny), dense_nz_ = static_cast<int>(nz);
-  dense_.assign(static_cast<std::size_t>(nx * ny * nz), nullptr);
-  for (const auto& [b, pair] : blocks_)
-    dense_[(static_cast<std::size_t>(b.z - lo.z) * ny + (b.y - lo.y)) * nx + (b.x - lo.x)] = &pair;
+  if (dense_.reset({lo.x, lo.y, lo.z}, {hi.x, hi.y, hi.z}, blocks_.size()))
+    for (const auto& [b, pair] : blocks_) dense_.set(b.x, b.y, b.z, &pair);
 }
 
 const BlockPair* MapSnapshot::find(int bx, int by, int bz) const {
-  if (!dense_.empty()) {
-    const long long x = static_cast<long long>(bx) - dense_lo_.x, y = static_cast<long long>(by) - dense_lo_.y,
-                    z = static_cast<long long>(bz) - dense_lo_.z;
-    if (x < 0 || y < 0 || z < 0 || x >= dense_nx_ || y >= dense_ny_ || z >= dense_nz_) return nullptr;
-    return dense_[(static_cast<std::size_t>(z) * dense_ny_ + y) * dense_nx_ + x];
-  }
+  if (!dense_.empty()) return dense_.find(bx, by, bz);
   auto it = blocks_.find({bx, by, bz});
   return it == blocks_.end() ? nullptr : &it->second;
 }

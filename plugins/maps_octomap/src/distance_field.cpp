@@ -6,24 +6,15 @@
 namespace augplan::maps_octomap {
 
 void DistanceField::index_chunks() {
-  dense_.clear();
+  dense_ = {};
   if (chunks.empty()) return;
   Eigen::Vector3i lo = chunks.begin()->first, hi = lo;
   for (const auto& [c, p] : chunks) {
     lo = lo.cwiseMin(c);
     hi = hi.cwiseMax(c);
   }
-  const Eigen::Matrix<long long, 3, 1> n = (hi - lo).cast<long long>().array() + 1;
-  // Each factor < 2^14: no overflow. A box mostly empty (over 64 cells a chunk) keeps the hash.
-  const long long cap = std::min<long long>(kMaxDenseChunks, std::max<long long>(1 << 16, 64LL * chunks.size()));
-  if (n.x() * n.y() * n.z() > cap) return;
-  dense_lo_ = lo;
-  dense_n_ = n.cast<int>();
-  dense_.assign(static_cast<std::size_t>(n.x() * n.y() * n.z()), nullptr);
-  for (const auto& [c, p] : chunks) {
-    const Eigen::Vector3i o = c - lo;
-    dense_[(static_cast<std::size_t>(o.z()) * n.y() + o.y()) * n.x() + o.x()] = p.get();
-  }
+  if (dense_.reset({lo.x(), lo.y(), lo.z()}, {hi.x(), hi.y(), hi.z()}, chunks.size()))
+    for (const auto& [c, p] : chunks) dense_.set(c.x(), c.y(), c.z(), p.get());
 }
 
 std::optional<VoxelIndex> DistanceField::voxel_of(const Eigen::Vector3d& p) const {

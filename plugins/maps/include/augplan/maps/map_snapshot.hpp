@@ -9,8 +9,8 @@
 #include <memory>
 #include <optional>
 #include <unordered_map>
-#include <vector>
 
+#include "augplan/dense_grid_index.hpp"
 #include "augplan/map_query.hpp"
 #include "augplan/maps/voxel_layer.hpp"
 
@@ -76,13 +76,8 @@ class MapSnapshot final : public MapQuery {
   MapInfo info_;
   BlockMap blocks_;
   Eigen::AlignedBox3d bounds_;
-  // Dense index over the blocks' bounding box (when it has at most kMaxDenseBlocks cells, and
-  // at most 64 per block beyond 2^16): the planners' per-voxel queries cost one array read
-  // instead of a hash lookup.
-  static constexpr long long kMaxDenseBlocks = 1 << 20;
-  BlockIndex dense_lo_;
-  int dense_nx_ = 0, dense_ny_ = 0, dense_nz_ = 0;
-  std::vector<const BlockPair*> dense_;
+  // Into blocks_, unless too sparse: the planners' per-voxel queries read an array, not the hash.
+  DenseGridIndex<BlockPair> dense_;
 };
 
 }  // namespace augplan::maps

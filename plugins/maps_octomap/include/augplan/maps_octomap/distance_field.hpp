@@ -8,7 +8,8 @@
 #include <memory>
 #include <optional>
 #include <unordered_map>
-#include <vector>
+
+#include "augplan/dense_grid_index.hpp"
 
 namespace augplan::maps_octomap {
 
@@ -69,18 +70,13 @@ struct DistanceField {
   std::optional<Eigen::AlignedBox3d> box;
   ChunkMap chunks;
 
-  /// Indexes `chunks` in a dense array over their bounding box (when it has at most
-  /// kMaxDenseChunks cells, and at most 64 per chunk beyond 2^16), so that chunk() - every voxel
+  /// Indexes `chunks` in a DenseGridIndex over their bounding box, so that chunk() - every voxel
   /// query of a planner - is an array read instead of a hash lookup. Call it after the last
   /// change to `chunks` (the index holds pointers to their chunks); without it (or with chunks
   /// too far apart) chunk() looks up by hash, with the same answers.
   void index_chunks();
   const DistanceChunk* chunk(const Eigen::Vector3i& c) const {
-    if (!dense_.empty()) {
-      const Eigen::Vector3i o = c - dense_lo_;  // |c| < 2^13 (16-bit keys / 8): no overflow
-      if ((o.array() < 0).any() || (o.array() >= dense_n_.array()).any()) return nullptr;
-      return dense_[(static_cast<std::size_t>(o.z()) * dense_n_.y() + o.y()) * dense_n_.x() + o.x()];
-    }
+    if (!dense_.empty()) return dense_.find(c.x(), c.y(), c.z());
     const auto it = chunks.find(c);
     return it == chunks.end() ? nullptr : it->second.get();
   }
@@ -96,11 +92,8 @@ struct DistanceField {
   /// allocated chunks or the box.
   std::optional<double> distance(const VoxelIndex& v) const;
 
-  static constexpr long long kMaxDenseChunks = 1 << 20;
-
  private:
-  Eigen::Vector3i dense_lo_{0, 0, 0}, dense_n_{0, 0, 0};
-  std::vector<const DistanceChunk*> dense_;  // into `chunks`' shared chunks, or empty
+  DenseGridIndex<DistanceChunk> dense_;  // into `chunks`' shared chunks, or empty
 };
 
 }  // namespace augplan::maps_octomap
