@@ -1,5 +1,6 @@
 #include "augplan/maps_octomap/incremental_edt.hpp"
 
+#include <array>
 #include <cmath>
 #include <functional>
 #include <algorithm>
@@ -27,6 +28,23 @@ bool unmarked_flags(std::uint8_t f) {
          !(f & DistanceChunk::kHallucinated);
 }
 
+
+/// The 26 neighbours of a voxel, in for_neighbours' order (z, then y, then x outermost to
+/// innermost), with their cell index offset inside a chunk.
+struct NeighbourStep {
+  int dx, dy, dz, di;
+};
+constexpr std::array<NeighbourStep, 26> make_neighbour_steps() {
+  std::array<NeighbourStep, 26> out{};
+  int n = 0;
+  for (int dz = -1; dz <= 1; ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx)
+        if ((dx | dy | dz) != 0)
+          out[n++] = {dx, dy, dz, (dz * DistanceChunk::kSide + dy) * DistanceChunk::kSide + dx};
+  return out;
+}
+constexpr std::array<NeighbourStep, 26> kNeighbourSteps = make_neighbour_steps();
 
 struct Entry {
   std::int32_t key;  // squared distance in voxels
@@ -68,11 +86,14 @@ struct IncrementalEdt::Impl {
   std::unordered_map<Eigen::Vector3i, std::shared_ptr<DistanceChunk>, ChunkIndexHash> chunks;
   BucketQueue open;
 
-  // Writable chunks looked up in this update: a chunk that a view shares is copied once, then
-  // its pointer stays valid until the next field() (which clears the cache).
+  // Chunks looked up since the last field(), direct-mapped by hash: `owned` once writable() made
+  // the chunk this object's alone (a chunk that a view shares is copied once), after which its
+  // pointer stays valid until the next field() (which clears the cache). A read takes whatever
+  // the slot holds: the copy-on-write of chunk c happens in c's own slot.
   struct Slot {
     Eigen::Vector3i chunk{0, 0, 0};
     DistanceChunk* ptr = nullptr;
+    bool owned = false;
   };
   std::array<Slot, 256> cache{};
 
@@ -80,12 +101,21 @@ struct IncrementalEdt::Impl {
 
   DistanceChunk* writable(const Eigen::Vector3i& c) {
     Slot& slot = cache[ChunkIndexHash{}(c) & 255];
-    if (slot.ptr && slot.chunk == c) return slot.ptr;
+    if (slot.ptr && slot.owned && slot.chunk == c) return slot.ptr;
     const auto it = chunks.find(c);
     if (it == chunks.end()) return nullptr;
     if (it->second.use_count() > 1) it->second = std::make_shared<DistanceChunk>(*it->second);
-    slot = {c, it->second.get()};
+    slot = {c, it->second.get(), true};
     return slot.ptr;
+  }
+
+  const DistanceChunk* readable(const Eigen::Vector3i& c) {
+    Slot& slot = cache[ChunkIndexHash{}(c) & 255];
+    if (slot.ptr && slot.chunk == c) return slot.ptr;
+    const auto it = chunks.find(c);
+    if (it == chunks.end()) return nullptr;
+    if (!slot.owned) slot = {c, it->second.get(), false};  // an owned slot is worth more: keep it
+    return it->second.get();
   }
 
   DistanceChunk* allocate(const Eigen::Vector3i& c) {
@@ -139,7 +169,7 @@ struct IncrementalEdt::Impl {
   }
 
   bool is_obstacle(const VoxelIndex& v) {
-    const DistanceChunk* ch = writable(chunk_of(v));
+    const DistanceChunk* ch = readable(chunk_of(v));
     if (!ch) return unknown_is_occupied;
     return is_obstacle_flags(ch->flags[cell_of(v)], unknown_is_occupied);
   }
@@ -209,6 +239,24 @@ struct IncrementalEdt::Impl {
 
   void lower(const VoxelIndex& v, DistanceChunk* ch, int i) {
     const auto& off = ch->obstacle[i];
+    const int lx = v.x() & 7, ly = v.y() & 7, lz = v.z() & 7;
+    if (lx > 0 && lx < 7 && ly > 0 && ly < 7 && lz > 0 && lz < 7) {
+      // Inside its chunk (about half of the voxels a wave visits): the 26 neighbours are cells
+      // of the same chunk at fixed index offsets, visited in for_neighbours' order, so that the
+      // queue - and every distance - is the same.
+      const int ox = off[0], oy = off[1], oz = off[2];  // the obstacle - v
+      for (const NeighbourStep& st : kNeighbourSteps) {
+        const int ni = i + st.di;
+        if (ch->flags[ni] & kRaise) continue;
+        const int rx = ox - st.dx, ry = oy - st.dy, rz = oz - st.dz;
+        const std::int32_t d = rx * rx + ry * ry + rz * rz;
+        if (d > max_sq || d >= ch->sqdist[ni]) continue;
+        ch->sqdist[ni] = d;
+        ch->obstacle[ni] = {static_cast<std::int16_t>(rx), static_cast<std::int16_t>(ry), static_cast<std::int16_t>(rz)};
+        push_changed(VoxelIndex(v.x() + st.dx, v.y() + st.dy, v.z() + st.dz), ch, ni);
+      }
+      return;
+    }
     const VoxelIndex o = v + Eigen::Vector3i(off[0], off[1], off[2]);
     for_neighbours(v, ch, [&](const VoxelIndex& n, DistanceChunk* nch, int ni) {
       if (!nch || (nch->flags[ni] & kRaise)) return;
@@ -241,8 +289,8 @@ IncrementalEdt::IncrementalEdt(double resolution, double max_distance, bool unkn
 IncrementalEdt::~IncrementalEdt() = default;
 
 std::uint8_t IncrementalEdt::flags(const VoxelIndex& v) const {
-  const auto it = impl_->chunks.find(chunk_of(v));
-  return it == impl_->chunks.end() ? 0 : it->second->flags[cell_of(v)];
+  const DistanceChunk* ch = impl_->readable(chunk_of(v));
+  return ch ? ch->flags[cell_of(v)] : 0;
 }
 
 void IncrementalEdt::set(const VoxelIndex& v, Occupancy state, bool assumed_free, bool saturated_free) {
@@ -252,12 +300,12 @@ void IncrementalEdt::set(const VoxelIndex& v, Occupancy state, bool assumed_free
   auto flags = static_cast<std::uint8_t>(static_cast<std::uint8_t>(state) |
                                          (assumed_free ? DistanceChunk::kAssumedFree : 0) |
                                          (saturated_free ? DistanceChunk::kSaturatedFree : 0));
-  const auto it = im.chunks.find(c);
+  const DistanceChunk* current = im.readable(c);
   // A voxel still unknown keeps its hallucination; an observed one loses it.
-  if (it != im.chunks.end() && state == Occupancy::Unknown)
-    flags |= static_cast<std::uint8_t>(it->second->flags[i] & DistanceChunk::kHallucinated);
+  if (current && state == Occupancy::Unknown)
+    flags |= static_cast<std::uint8_t>(current->flags[i] & DistanceChunk::kHallucinated);
   // Unchanged: no write, so that a chunk shared with a view is not copied for nothing.
-  if (it != im.chunks.end() && (it->second->flags[i] & ~kTransient) == flags) return;
+  if (current && (current->flags[i] & ~kTransient) == flags) return;
   DistanceChunk* ch = im.writable(c);
   if (!ch) ch = im.allocate(c);
   const bool was = is_obstacle_flags(ch->flags[i], im.unknown_is_occupied);
@@ -290,8 +338,7 @@ std::size_t IncrementalEdt::hallucinate(const Eigen::Vector3d& centre, double ra
         const Eigen::Vector3d lo = c.cast<double>() * side;
         const Eigen::Vector3d q = centre.cwiseMax(lo).cwiseMin(lo + Eigen::Vector3d::Constant(side));
         if ((q - centre).squaredNorm() > r2) continue;  // the chunk lies outside the sphere
-        const auto it = im.chunks.find(c);
-        if (it != im.chunks.end() && it->second->unmarked == 0) continue;
+        if (const DistanceChunk* current = im.readable(c); current && current->unmarked == 0) continue;
         DistanceChunk* ch = im.writable(c);
         if (!ch) ch = im.allocate(c);
         for (int z = 0; z < S; ++z)

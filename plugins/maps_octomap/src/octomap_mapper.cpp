@@ -223,9 +223,15 @@ std::size_t OctomapMapper::apply_clear_sphere(const Eigen::Vector3d& c) {
         const octomap::point3d q = tree.keyToCoord(key);
         const double ex = q.x() - c.x(), ey = q.y() - c.y(), ez = q.z() - c.z();
         if (ex * ex + ey * ey + ez * ez > r2) continue;
-        if (tree.search(key) != nullptr) continue;  // observed (or already assumed)
-        // A hallucinated obstacle stays one until observed (as map.tsdf's).
-        if (params_.edt && (impl_->edt.flags(voxel_of(key)) & DistanceChunk::kHallucinated)) continue;
+        if (params_.edt) {
+          // The field mirrors the tree: a voxel with a node there has a known state here.
+          const std::uint8_t f = impl_->edt.flags(voxel_of(key));
+          if ((f & DistanceChunk::kStateMask) != static_cast<std::uint8_t>(Occupancy::Unknown)) continue;
+          // A hallucinated obstacle stays one until observed (as map.tsdf's).
+          if (f & DistanceChunk::kHallucinated) continue;
+        } else if (tree.search(key) != nullptr) {
+          continue;  // observed (or already assumed)
+        }
         const octomap::OcTreeNode* node = tree.setNodeValue(key, tag, params_.lazy_eval);
         if (params_.edt) note(key, node);
         ++marked;

@@ -5,6 +5,7 @@
 #include <octomap/OcTree.h>
 
 #include <bitset>
+#include <cstdint>
 #include <unordered_map>
 #include <vector>
 
@@ -12,18 +13,32 @@
 
 namespace augplan::maps_octomap {
 
-/// A set of OctoMap keys for one scan: one bit per voxel in 8^3 chunks of bits kept between
-/// scans, and the keys in first-seen order. Inserting costs a bit test (the chunk of the last key
-/// is remembered: consecutive keys of a ray mostly share it); clear() resets the bits it set.
+/// A set of OctoMap keys for one scan: one bit per voxel, and the keys in first-seen order.
+/// Inside the box given to begin() (the scan's reach) the bits are one flat array, so that an
+/// insert is an index computation and a bit test; a key outside it (never, for a box that holds
+/// every ray) falls back to 8^3 chunks of bits in a hash map. clear() resets the bits it set.
 class KeyMarks {
  public:
+  /// Prepares the flat bits for keys in [lo, hi] (inclusive; left to the hash map when that box
+  /// holds more than kMaxFlatBits voxels) and clears the set.
+  void begin(const octomap::OcTreeKey& lo, const octomap::OcTreeKey& hi);
   /// True when k was not in the set yet.
   bool insert(const octomap::OcTreeKey& k);
   void clear();
   const std::vector<octomap::OcTreeKey>& keys() const { return keys_; }
 
+  static constexpr long long kMaxFlatBits = 1LL << 26;  // 8 MB of bits
+
  private:
+  /// Index of k's bit in the flat array, or -1 outside its box.
+  long long flat_index(const octomap::OcTreeKey& k) const {
+    const int u = k[0] - lo_[0], v = k[1] - lo_[1], w = k[2] - lo_[2];
+    if (u < 0 || v < 0 || w < 0 || u >= n_[0] || v >= n_[1] || w >= n_[2]) return -1;
+    return (static_cast<long long>(w) * n_[1] + v) * n_[0] + u;
+  }
   std::bitset<512>& bits_of(const octomap::OcTreeKey& k);
+  int lo_[3] = {0, 0, 0}, n_[3] = {0, 0, 0};  // the flat box (n_ = 0: none)
+  std::vector<std::uint64_t> flat_;
   std::unordered_map<Eigen::Vector3i, std::bitset<512>, ChunkIndexHash> bits_;
   Eigen::Vector3i last_chunk_{-1, -1, -1};
   std::bitset<512>* last_ = nullptr;
