@@ -48,7 +48,10 @@ std::optional<double> DistanceField::distance(const VoxelIndex& v) const {
   const DistanceChunk* ch = chunk(chunk_of(v));
   if (!ch) return std::nullopt;
   if (box && !box->contains(((v.cast<double>().array() + 0.5) * resolution).matrix())) return std::nullopt;
-  const std::int32_t sq = ch->sqdist[cell_of(v)];
+  const int i = cell_of(v);
+  if (!through_unknown && !unknown_is_occupied && ch->occupancy(i) == Occupancy::Unknown && !ch->hallucinated(i))
+    return std::nullopt;
+  const std::int32_t sq = ch->sqdist[i];
   return sq == DistanceChunk::kFar ? max_distance : std::min(std::sqrt(static_cast<double>(sq)) * resolution, max_distance);
 }
 

@@ -82,6 +82,7 @@ struct IncrementalEdt::Impl {
   double resolution;
   double max_distance;
   bool unknown_is_occupied;
+  bool through_unknown;
   std::int32_t max_sq;  // squared clamp in voxels: farther obstacles are not recorded
   std::unordered_map<Eigen::Vector3i, std::shared_ptr<DistanceChunk>, ChunkIndexHash> chunks;
   BucketQueue open;
@@ -126,7 +127,7 @@ struct IncrementalEdt::Impl {
     chunk->sqdist.fill(unknown_is_occupied ? 0 : kFar);
     DistanceChunk* p = chunk.get();
     chunks.emplace(c, std::move(chunk));
-    if (!unknown_is_occupied) wake_borders(c);
+    if (!unknown_is_occupied && through_unknown) wake_borders(c);
     return p;
   }
 
@@ -247,7 +248,7 @@ struct IncrementalEdt::Impl {
       const int ox = off[0], oy = off[1], oz = off[2];  // the obstacle - v
       for (const NeighbourStep& st : kNeighbourSteps) {
         const int ni = i + st.di;
-        if (ch->flags[ni] & kRaise) continue;
+        if ((ch->flags[ni] & kRaise) || (!through_unknown && unmarked_flags(ch->flags[ni]))) continue;
         const int rx = ox - st.dx, ry = oy - st.dy, rz = oz - st.dz;
         const std::int32_t d = rx * rx + ry * ry + rz * rz;
         if (d > max_sq || d >= ch->sqdist[ni]) continue;
@@ -259,7 +260,7 @@ struct IncrementalEdt::Impl {
     }
     const VoxelIndex o = v + Eigen::Vector3i(off[0], off[1], off[2]);
     for_neighbours(v, ch, [&](const VoxelIndex& n, DistanceChunk* nch, int ni) {
-      if (!nch || (nch->flags[ni] & kRaise)) return;
+      if (!nch || (nch->flags[ni] & kRaise) || (!through_unknown && unmarked_flags(nch->flags[ni]))) return;
       const Eigen::Vector3i rel = o - n;
       const std::int32_t d = rel.squaredNorm();
       if (d > max_sq || d >= nch->sqdist[ni]) return;
@@ -271,7 +272,7 @@ struct IncrementalEdt::Impl {
   }
 };
 
-IncrementalEdt::IncrementalEdt(double resolution, double max_distance, bool unknown_is_occupied)
+IncrementalEdt::IncrementalEdt(double resolution, double max_distance, bool unknown_is_occupied, bool through_unknown)
     : impl_(std::make_unique<Impl>()) {
   if (!(resolution > 0) || !(max_distance > 0))
     throw std::invalid_argument("distance field needs a positive resolution and max_distance");
@@ -281,6 +282,7 @@ IncrementalEdt::IncrementalEdt(double resolution, double max_distance, bool unkn
   impl_->resolution = resolution;
   impl_->max_distance = max_distance;
   impl_->unknown_is_occupied = unknown_is_occupied;
+  impl_->through_unknown = through_unknown;
   const double max_voxels = max_distance / resolution;
   impl_->max_sq = static_cast<std::int32_t>(std::floor(max_voxels * max_voxels));
   impl_->open.reset(impl_->max_sq + 8);
@@ -310,9 +312,22 @@ void IncrementalEdt::set(const VoxelIndex& v, Occupancy state, bool assumed_free
   if (!ch) ch = im.allocate(c);
   const bool was = is_obstacle_flags(ch->flags[i], im.unknown_is_occupied);
   const bool now = is_obstacle_flags(flags, im.unknown_is_occupied);
-  ch->unmarked += int(unmarked_flags(flags)) - int(unmarked_flags(ch->flags[i]));
+  const bool was_unmarked = unmarked_flags(ch->flags[i]), now_unmarked = unmarked_flags(flags);
+  ch->unmarked += int(now_unmarked) - int(was_unmarked);
   ch->flags[i] = static_cast<std::uint8_t>((ch->flags[i] & kTransient) | flags);
-  if (was == now) return;
+  if (was == now) {
+    if (!im.through_unknown && !now && was_unmarked != now_unmarked) {
+      if (now_unmarked) {
+        ch->sqdist[i] = kFar;  // back to unknown: no distance (the voxels it relayed to keep theirs)
+      } else {
+        // Became known: the neighbours with a distance lower into it.
+        im.for_neighbours(v, ch, [&](const VoxelIndex& n, DistanceChunk* nch, int ni) {
+          if (nch && !(nch->flags[ni] & kRaise) && nch->sqdist[ni] < kFar) im.push_again(n, nch, ni);
+        });
+      }
+    }
+    return;
+  }
   if (now) {
     ch->sqdist[i] = 0;
     ch->obstacle[i] = {0, 0, 0};
@@ -391,6 +406,7 @@ std::shared_ptr<const DistanceField> IncrementalEdt::field(const std::optional<E
   f->resolution = im.resolution;
   f->max_distance = im.max_distance;
   f->unknown_is_occupied = im.unknown_is_occupied;
+  f->through_unknown = im.through_unknown;
   f->box = box;
   f->chunks.reserve(im.chunks.size());
   for (const auto& [c, p] : im.chunks) f->chunks.emplace(c, p);

@@ -41,6 +41,7 @@ struct OctomapStageParams {
   bool edt = true;
   double max_distance = 2.0;
   bool unknown_is_occupied = true;
+  bool distance_through_unknown = true;
   std::optional<std::vector<double>> edt_bounds;  // [xmin, ymin, zmin, xmax, ymax, zmax]
   double clear_sphere_radius = 0.0;
   double occupied_sphere_radius = 0.0;
@@ -63,6 +64,7 @@ struct OctomapStageParams {
     o.edt = edt;
     o.max_distance = max_distance;
     o.unknown_is_occupied = unknown_is_occupied;
+    o.distance_through_unknown = distance_through_unknown;
     if (const auto& v = edt_bounds) {
       o.edt_box = Eigen::AlignedBox3d(Eigen::Vector3d((*v)[0], (*v)[1], (*v)[2]),
                                       Eigen::Vector3d((*v)[3], (*v)[4], (*v)[5]));
@@ -113,6 +115,10 @@ const ParamSet<OctomapStageParams>& octomap_stage_params() {
       .bind("unknown_is_occupied", &P::unknown_is_occupied)
       .describe("distance field treats unknown voxels as obstacles (free-space distances never exceed the distance "
                 "to unknown space)")
+      .bind("distance_through_unknown", &P::distance_through_unknown)
+      .describe("distance waves cross unknown voxels that are not obstacles (the exact transform of the whole grid); "
+                "false: unknown voxels hold no distance and distances travel along known voxels only, as map.tsdf's "
+                "ESDF (fewer voxels to update)")
       .bind("edt_bounds", &P::edt_bounds).with_length(6).in("m")
       .describe("answer distances only inside this box [xmin, ymin, zmin, xmax, ymax, zmax]; default: wherever "
                 "observed")

@@ -62,7 +62,8 @@ float OctomapParams::assumed_free_logodds() const {
 }
 
 struct OctomapMapper::Impl {
-  Impl(double res, double max_distance, bool unknown_is_occupied) : tree(res), edt(res, max_distance, unknown_is_occupied) {}
+  Impl(double res, double max_distance, bool unknown_is_occupied, bool through_unknown)
+      : tree(res), edt(res, max_distance, unknown_is_occupied, through_unknown) {}
   octomap::OcTree tree;
   octomap::Pointcloud cloud;  // reused between frames
   ScanUpdate scan;
@@ -74,7 +75,7 @@ OctomapMapper::OctomapMapper(const OctomapParams& params) : params_(params) {
   params_.validate();
   // Without the field the EDT object stays empty (a one-voxel clamp, valid at any resolution).
   impl_ = std::make_unique<Impl>(params_.resolution, params_.edt ? params_.max_distance : params_.resolution,
-                                 params_.unknown_is_occupied);
+                                 params_.unknown_is_occupied, params_.distance_through_unknown);
   auto& t = impl_->tree;
   t.setProbHit(params_.prob_hit);
   t.setProbMiss(params_.prob_miss);

@@ -1,6 +1,8 @@
 #include "ray_update.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace augplan::maps_octomap {
 
@@ -32,6 +34,19 @@ void KeyMarks::begin(const octomap::OcTreeKey& lo, const octomap::OcTreeKey& hi)
   if (flat_.size() < words) flat_.resize(words, 0);  // cleared bits stay cleared between scans
 }
 
+octomap::OcTreeKey KeyMarks::box_lo() const {
+  if (n_[0] == 0) return octomap::OcTreeKey(1, 1, 1);
+  return octomap::OcTreeKey(static_cast<octomap::key_type>(lo_[0]), static_cast<octomap::key_type>(lo_[1]),
+                            static_cast<octomap::key_type>(lo_[2]));
+}
+
+octomap::OcTreeKey KeyMarks::box_hi() const {
+  if (n_[0] == 0) return octomap::OcTreeKey(0, 0, 0);
+  return octomap::OcTreeKey(static_cast<octomap::key_type>(lo_[0] + n_[0] - 1),
+                            static_cast<octomap::key_type>(lo_[1] + n_[1] - 1),
+                            static_cast<octomap::key_type>(lo_[2] + n_[2] - 1));
+}
+
 bool KeyMarks::insert(const octomap::OcTreeKey& k) {
   if (const long long f = flat_index(k); f >= 0) {
     std::uint64_t& word = flat_[static_cast<std::size_t>(f >> 6)];
@@ -58,6 +73,48 @@ void KeyMarks::clear() {
   }
   keys_.clear();
 }
+
+namespace {
+
+/// The voxels a ray from `origin` to `end` crosses before the one holding `end`, marked in
+/// `marks`: the 3D DDA of Amanatides & Woo ("A fast voxel traversal algorithm for ray tracing",
+/// Eurographics 1987) with OcTreeBaseImpl::computeRayKeys' arithmetic in OctoMap 1.9.7 (float
+/// direction and length, double parameters along the ray), so that the keys are the same, but
+/// without the intermediate KeyRay. False (nothing marked) when either end is outside the tree.
+bool mark_ray(const octomap::OcTree& tree, const octomap::point3d& origin, const octomap::point3d& end, KeyMarks& marks) {
+  octomap::OcTreeKey key, key_end;
+  if (!tree.coordToKeyChecked(origin, key) || !tree.coordToKeyChecked(end, key_end)) return false;
+  if (key == key_end) return true;
+  marks.insert(key);
+  octomap::point3d direction = end - origin;
+  const float length = static_cast<float>(direction.norm());
+  direction /= length;
+  const double res = tree.getResolution();
+  int step[3];
+  double t_max[3], t_delta[3];
+  for (int a = 0; a < 3; ++a) {
+    step[a] = direction(a) > 0.0 ? 1 : (direction(a) < 0.0 ? -1 : 0);
+    if (step[a] != 0) {
+      double border = tree.keyToCoord(key[a]);  // the voxel's face the ray leaves through
+      border += static_cast<float>(step[a] * res * 0.5);
+      t_max[a] = (border - origin(a)) / direction(a);
+      t_delta[a] = res / std::fabs(direction(a));
+    } else {
+      t_max[a] = t_delta[a] = std::numeric_limits<double>::max();
+    }
+  }
+  for (;;) {
+    const int a = t_max[0] < t_max[1] ? (t_max[0] < t_max[2] ? 0 : 2) : (t_max[1] < t_max[2] ? 1 : 2);
+    key[a] = static_cast<octomap::key_type>(key[a] + step[a]);
+    t_max[a] += t_delta[a];
+    if (key == key_end) return true;
+    // Rounding can step past the end's voxel: stop where the ray is longer than the segment.
+    if (std::min(std::min(t_max[0], t_max[1]), t_max[2]) > length) return true;
+    marks.insert(key);
+  }
+}
+
+}  // namespace
 
 void compute_update(const octomap::OcTree& tree, const octomap::Pointcloud& scan, const octomap::point3d& origin,
                     double maxrange, bool discretize, ScanUpdate& u) {
@@ -87,31 +144,29 @@ void compute_update(const octomap::OcTree& tree, const octomap::Pointcloud& scan
     else
       u.free.begin(octomap::OcTreeKey(1, 1, 1), octomap::OcTreeKey(0, 0, 0));  // hash map only
   }
-  auto& [free, occupied, ray, discrete, endpoints] = u;
+  auto& [free, occupied, discrete, endpoints] = u;
   const octomap::Pointcloud* points = &scan;
   if (discretize) {
     // computeDiscreteUpdate: one point per endpoint voxel, at its centre, in first-seen order.
     discrete.clear();
     discrete.reserve(scan.size());
-    endpoints.clear();
+    endpoints.begin(free.box_lo(), free.box_hi());
     for (std::size_t i = 0; i < scan.size(); ++i) {
       const octomap::OcTreeKey k = tree.coordToKey(scan[i]);
-      if (endpoints.insert(k).second) discrete.push_back(tree.keyToCoord(k));
+      if (endpoints.insert(k)) discrete.push_back(tree.keyToCoord(k));
     }
     points = &discrete;
   }
   for (std::size_t i = 0; i < points->size(); ++i) {
     const octomap::point3d& p = (*points)[i];
     if (maxrange < 0.0 || (p - origin).norm() <= maxrange) {
-      if (tree.computeRayKeys(origin, p, ray))
-        for (const octomap::OcTreeKey& k : ray) free.insert(k);
+      mark_ray(tree, origin, p, free);
       octomap::OcTreeKey key;
       if (tree.coordToKeyChecked(p, key)) occupied.insert(key);
     } else {
       const octomap::point3d direction = (p - origin).normalized();
       const octomap::point3d new_end = origin + direction * static_cast<float>(maxrange);
-      if (tree.computeRayKeys(origin, new_end, ray))
-        for (const octomap::OcTreeKey& k : ray) free.insert(k);
+      mark_ray(tree, origin, new_end, free);
     }
   }
 }

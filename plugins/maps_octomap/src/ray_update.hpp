@@ -26,6 +26,9 @@ class KeyMarks {
   bool insert(const octomap::OcTreeKey& k);
   void clear();
   const std::vector<octomap::OcTreeKey>& keys() const { return keys_; }
+  /// The box of the flat bits (empty, lo above hi, when there are none).
+  octomap::OcTreeKey box_lo() const;
+  octomap::OcTreeKey box_hi() const;
 
   static constexpr long long kMaxFlatBits = 1LL << 26;  // 8 MB of bits
 
@@ -49,9 +52,8 @@ class KeyMarks {
 struct ScanUpdate {
   KeyMarks free;              // still holds the occupied keys: skip those (occupied wins)
   octomap::KeySet occupied;
-  octomap::KeyRay ray;
   octomap::Pointcloud discrete;
-  octomap::KeySet endpoints;
+  KeyMarks endpoints;         // the endpoint voxels seen, when discretizing
 };
 
 /// OccupancyOcTreeBase::computeDiscreteUpdate / computeUpdate of OctoMap 1.9.7 (no bounding box),

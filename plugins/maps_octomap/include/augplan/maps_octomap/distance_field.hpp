@@ -66,6 +66,9 @@ struct DistanceField {
   double resolution = 0.0;   // m
   double max_distance = 0.0; // m, distances are clamped here
   bool unknown_is_occupied = true;
+  /// False: Unknown voxels that are not obstacles hold no distance (IncrementalEdt's
+  /// through_unknown).
+  bool through_unknown = true;
   /// When set, distances are answered only inside this box (map.octomap's edt_bounds).
   std::optional<Eigen::AlignedBox3d> box;
   ChunkMap chunks;
@@ -89,7 +92,7 @@ struct DistanceField {
   /// Whether voxel v is Unknown but an obstacle by the mapper's occupied sphere.
   bool hallucinated(const VoxelIndex& v) const;
   /// Distance (m, clamped at max_distance) at the centre of voxel v; nullopt outside the
-  /// allocated chunks or the box.
+  /// allocated chunks or the box, and at a voxel that holds none (through_unknown false).
   std::optional<double> distance(const VoxelIndex& v) const;
 
  private:

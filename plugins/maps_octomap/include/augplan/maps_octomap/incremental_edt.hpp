@@ -18,13 +18,19 @@ namespace augplan::maps_octomap {
 /// voxel of a chunk not allocated yet, so allocating a chunk changes no distance. Distances are
 /// between voxel centres, in voxels internally, clamped at max_distance.
 ///
+/// With `through_unknown` false (voxblox's ESDF, which holds distances in observed voxels
+/// only) the waves do not enter Unknown voxels that are not obstacles: such a voxel has no
+/// distance, a distance reaches a voxel along known (or hallucinated) voxels only, and a voxel
+/// that becomes known is lowered into by its neighbours. The distance is still Euclidean to the
+/// obstacle found. With it true, distances are those of the whole grid (DynamicEDT3D's).
+///
 /// Chunks are shared copy-on-write with the DistanceField views handed out by field(): a view
 /// stays valid and unchanged while this object goes on updating. Not thread-safe itself.
 class IncrementalEdt {
  public:
   /// Throws std::invalid_argument when max_distance / resolution exceeds 1000 voxels (the wave
   /// queue holds a bucket per squared voxel distance: a million of them at that limit).
-  IncrementalEdt(double resolution, double max_distance, bool unknown_is_occupied);
+  IncrementalEdt(double resolution, double max_distance, bool unknown_is_occupied, bool through_unknown = true);
   ~IncrementalEdt();
 
   /// Records the current occupancy of voxel v (and whether it is only assumed free, whether its

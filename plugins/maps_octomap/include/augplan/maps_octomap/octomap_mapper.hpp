@@ -31,6 +31,9 @@ struct OctomapParams {
   bool edt = true;                        // maintain the distance field
   double max_distance = 2.0;              // m, EDT clamp
   bool unknown_is_occupied = true;        // EDT treats unknown voxels as obstacles
+  /// EDT waves cross Unknown voxels that are not obstacles (exact transform of the whole grid);
+  /// false: distances only in known voxels, reached along them (voxblox's ESDF; IncrementalEdt).
+  bool distance_through_unknown = true;
   std::optional<Eigen::AlignedBox3d> edt_box;  // distances answered only inside; none = everywhere observed
   /// m; unknown voxels this close to the robot are assumed free (voxblox's clear sphere, the same
   /// meaning as map.tsdf's clear_sphere_radius): the camera frustum is too narrow near the camera
