@@ -147,6 +147,45 @@ TEST_CASE("incremental EDT: unknown space, allocated or not, is an obstacle when
   CHECK_FALSE(partial.field()->distance(VoxelIndex(500, 0, 0)));  // never observed: no distance
 }
 
+TEST_CASE("incremental EDT without distances through unknown space (voxblox's ESDF meaning)", "[maps_octomap]") {
+  // A wall at y = 10 (x < 30) and an unknown slab at y = 11..14 across the whole region: beyond
+  // the slab, the wall is reachable only through unknown space (around the region is never set).
+  Region r;
+  for_each([&](const VoxelIndex& v) {
+    if (v.y() == 10 && v.x() < 30) r.at(v) = Occupancy::Occupied;
+    if (v.y() >= 11 && v.y() <= 14) r.at(v) = Occupancy::Unknown;
+  });
+  const VoxelIndex beyond = kLo + VoxelIndex(5, 20, 5), in_slab = kLo + VoxelIndex(5, 12, 5);
+  IncrementalEdt through(kRes, kMax, false, true), known_only(kRes, kMax, false, false);
+  load(through, r);
+  load(known_only, r);
+  through.update();
+  known_only.update();
+  CHECK(*through.field()->distance(beyond) == Approx(1.0));  // 10 voxels, straight through the slab
+  CHECK(*through.field()->distance(in_slab) == Approx(0.2));
+  CHECK(*known_only.field()->distance(beyond) == Approx(kMax));  // no known path: nothing within the clamp
+  CHECK_FALSE(known_only.field()->distance(in_slab));            // unknown voxels hold no distance
+  CHECK(*known_only.field()->distance(kLo + VoxelIndex(5, 7, 5)) == Approx(0.3));  // the wall's own side
+  // The slab observed free: its neighbours lower into it, and beyond it the exact transform again.
+  for_each([&](const VoxelIndex& v) {
+    if (r.at(v) == Occupancy::Unknown) {
+      r.at(v) = Occupancy::Free;
+      known_only.set(kLo + v, Occupancy::Free);
+    }
+  });
+  known_only.update();
+  const Errors e = compare(*known_only.field(), r, false);
+  std::printf("[incremental EDT, known space only] after observing: %.4f exact, max error %.4f m\n",
+              double(e.exact) / e.n, e.max);
+  CHECK(e.exact >= 0.98 * e.n);
+  CHECK(e.max < 0.5 * kRes);
+  CHECK(*known_only.field()->distance(beyond) == Approx(1.0));
+  // A voxel set back to unknown drops its distance.
+  known_only.set(in_slab, Occupancy::Unknown);
+  known_only.update();
+  CHECK_FALSE(known_only.field()->distance(in_slab));
+}
+
 TEST_CASE("incremental EDT: a chunk allocated next to known obstacles gets their distances", "[maps_octomap]") {
   IncrementalEdt edt(kRes, kMax, false);
   for (int x = 0; x < 8; ++x)

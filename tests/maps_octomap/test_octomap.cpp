@@ -396,19 +396,23 @@ std::pair<long, long> leaves_found(const octomap::OcTree& x, const octomap::OcTr
 }  // namespace
 
 TEST_CASE("the distance field's mirror: the same tree as insertPointCloud, the same states as the tree", "[maps_octomap]") {
-  // With the field on, the mapper runs insertPointCloud's steps itself and skips misses on voxels
-  // at the lower clamp, and its snapshots answer states from the field. Against a mapper without
+  // With the field on, the mapper runs insertPointCloud's steps itself and skips misses (hits) on
+  // voxels at the lower (upper) clamp, and its snapshots answer states from the field. Against a mapper without
   // field (OctoMap's own insertPointCloud, snapshots from a copy of the tree), with the clear sphere.
   OctomapParams with_field, tree_only;
   with_field.clear_sphere_radius = tree_only.clear_sphere_radius = 1.0;
   tree_only.edt = false;
   OctomapMapper a(with_field), b(tree_only);
   const CameraInfo c = box_room::camera_info();
-  std::size_t skipped = 0;
+  std::size_t skipped = 0, hits_skipped = 0;
   for (int k = 0; k < 4 * kFrames; ++k) {  // four rounds of the path: free space saturates
     const Eigen::Isometry3d T = box_room::camera_pose(k % kFrames, kFrames);
-    skipped += a.integrate_depth(frames()[k % kFrames], c, T).misses_skipped;
-    CHECK(b.integrate_depth(frames()[k % kFrames], c, T).misses_skipped == 0);
+    const IntegrationStats sa = a.integrate_depth(frames()[k % kFrames], c, T);
+    skipped += sa.misses_skipped;
+    hits_skipped += sa.hits_skipped;
+    const IntegrationStats sb = b.integrate_depth(frames()[k % kFrames], c, T);
+    CHECK(sb.misses_skipped == 0);
+    CHECK(sb.hits_skipped == 0);
     a.apply_clear_sphere(T.translation());
     b.apply_clear_sphere(T.translation());
   }
@@ -435,7 +439,8 @@ TEST_CASE("the distance field's mirror: the same tree as insertPointCloud, the s
   }
   same_tree(plain.tree(), reference);
   same_tree(reference, plain.tree());
-  CHECK(skipped > 10000);  // the path re-observes its free space
+  CHECK(skipped > 10000);     // the path re-observes its free space
+  CHECK(hits_skipped > 1000);  // ... and its surfaces
   const auto sa = a.snapshot(), sb = b.snapshot();
   CHECK(sa->tree() == nullptr);
   REQUIRE(sb->tree() != nullptr);

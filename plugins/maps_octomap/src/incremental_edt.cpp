@@ -295,13 +295,15 @@ std::uint8_t IncrementalEdt::flags(const VoxelIndex& v) const {
   return ch ? ch->flags[cell_of(v)] : 0;
 }
 
-void IncrementalEdt::set(const VoxelIndex& v, Occupancy state, bool assumed_free, bool saturated_free) {
+void IncrementalEdt::set(const VoxelIndex& v, Occupancy state, bool assumed_free, bool saturated_free,
+                         bool saturated_occupied) {
   auto& im = *impl_;
   const Eigen::Vector3i c = chunk_of(v);
   const int i = cell_of(v);
   auto flags = static_cast<std::uint8_t>(static_cast<std::uint8_t>(state) |
                                          (assumed_free ? DistanceChunk::kAssumedFree : 0) |
-                                         (saturated_free ? DistanceChunk::kSaturatedFree : 0));
+                                         (saturated_free ? DistanceChunk::kSaturatedFree : 0) |
+                                         (saturated_occupied ? DistanceChunk::kSaturatedOccupied : 0));
   const DistanceChunk* current = im.readable(c);
   // A voxel still unknown keeps its hallucination; an observed one loses it.
   if (current && state == Occupancy::Unknown)

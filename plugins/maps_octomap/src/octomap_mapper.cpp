@@ -83,6 +83,7 @@ OctomapMapper::OctomapMapper(const OctomapParams& params) : params_(params) {
   t.setClampingThresMax(params_.clamping_max);
   t.setOccupancyThres(params_.occupancy_threshold);
   clamp_min_logodds_ = t.getClampingThresMinLog();
+  clamp_max_logodds_ = t.getClampingThresMaxLog();
 }
 
 OctomapMapper::~OctomapMapper() = default;
@@ -156,8 +157,8 @@ IntegrationStats OctomapMapper::integrate_points(const std::vector<Eigen::Vector
   // insertPointCloud's own steps (OccupancyOcTreeBase::insertPointCloud: the key sets of one
   // update, then the misses, then the hits), so that every voxel it changes reaches the distance
   // field, with the free cells marked in bit chunks rather than a hash set (compute_update), and
-  // with a miss skipped where the field knows the voxel's log-odds sit at the lower clamp -
-  // where OcTree::updateNode would return unchanged after a descent of the tree.
+  // with a miss (a hit) skipped where the field knows the voxel's log-odds sit at the lower
+  // (upper) clamp - where OcTree::updateNode would return unchanged after a descent of the tree.
   auto& tree = impl_->tree;
   ScanUpdate& u = impl_->scan;
   compute_update(tree, cloud, to_octo(origin), r > 0 ? r : -1.0, params_.discretize, u);
@@ -174,6 +175,10 @@ IntegrationStats OctomapMapper::integrate_points(const std::vector<Eigen::Vector
     if (mirror) note(k, node);
   }
   for (const octomap::OcTreeKey& k : occupied_cells) {
+    if (mirror && (impl_->edt.flags(voxel_of(k)) & DistanceChunk::kSaturatedOccupied)) {
+      ++st.hits_skipped;  // at the upper clamp: updateNode would return it unchanged
+      continue;
+    }
     const octomap::OcTreeNode* node = tree.updateNode(k, true, params_.lazy_eval);
     if (mirror) note(k, node);
   }
@@ -249,7 +254,8 @@ std::size_t OctomapMapper::apply_clear_sphere(const Eigen::Vector3d& c) {
 void OctomapMapper::note(const octomap::OcTreeKey& key, const octomap::OcTreeNode* node) {
   const float v = node->getLogOdds();
   const std::optional<float> tag = assumed_tag();
-  impl_->edt.set(voxel_of(key), occupancy_of(impl_->tree, node), tag && v == *tag, v <= clamp_min_logodds_);
+  impl_->edt.set(voxel_of(key), occupancy_of(impl_->tree, node), tag && v == *tag, v <= clamp_min_logodds_,
+                 v >= clamp_max_logodds_);
 }
 
 std::size_t OctomapMapper::apply_occupied_sphere(const Eigen::Vector3d& c) {

@@ -1,16 +1,18 @@
 // map_bench — TSDF integration and incremental ESDF on shared/data/box_room_320x240, one thread.
 //
-//   map_bench [--data DIR] [--frames N] [--voxels 0.05,0.10] [--sphere R]
+//   map_bench [--data DIR] [--frames N] [--voxels 0.05,0.10] [--sphere R] [--online]
 //
 // Prints, per voxel size: median TSDF ms/frame, TSDF RMSE in the truncation band vs the exact
 // SDF, median incremental ESDF ms/frame (updated after every frame), ESDF RMSE vs the exact
-// distance, bytes per allocated voxel and peak RSS.
+// distance, bytes per allocated voxel and peak RSS. --online: both backends with the online
+// study's map settings, the whole per-frame map update of each and their ratio.
 #ifdef AUGPLAN_WITH_OCTOMAP
 #include "augplan/maps_octomap/octomap_mapper.hpp"
 #endif
 #include <sys/resource.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -172,6 +174,63 @@ void run_octomap(const std::vector<Frame>& frames, double voxel, bool discretize
 }
 #endif
 
+#ifdef AUGPLAN_WITH_OCTOMAP
+// Both backends with the online study's map settings (configs/maps/online/{tsdf,octomap}.yaml:
+// occupied sphere 3 m, clear sphere 1 m, rays clear up to 5 m, the TSDF's ESDF band 0.2 m, OctoMap
+// lazy and with distances in known space only), the camera as the robot: the per-frame cost of
+// each backend's whole map update (integration + distance field + snapshot) and their ratio.
+void run_online(const std::vector<Frame>& frames, double voxel) {
+  MapperConfig c;
+  c.voxel_size = voxel;
+  c.truncation = 3.0 * voxel;
+  c.max_ray_length = 5.0;
+  c.clearing_distance = 5.0;
+  c.occupied_sphere_radius = 3.0;
+  c.clear_sphere_radius = 1.0;
+  c.esdf_min_distance = 0.2;
+  TsdfEsdfMapper tsdf(c);
+  augplan::maps_octomap::OctomapParams p;
+  p.resolution = voxel;
+  p.max_range = 5.0;
+  p.max_distance = 2.0;
+  p.unknown_is_occupied = false;
+  p.occupied_sphere_radius = 3.0;
+  p.clear_sphere_radius = 1.0;
+  p.lazy_eval = true;
+  p.distance_through_unknown = false;
+  augplan::maps_octomap::OctomapMapper octo(p);
+  augplan::CameraInfo info;
+  info.width = 320, info.height = 240, info.fx = info.fy = 262.5, info.cx = 159.5, info.cy = 119.5;
+  using Clock = std::chrono::steady_clock;
+  const auto ms = [](Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); };
+  std::vector<double> t_tsdf, t_octo, ratio;
+  for (const Frame& fr : frames) {
+    DepthFrame f;
+    f.depth = fr.depth.data();
+    f.width = 320, f.height = 240;
+    f.fx = f.fy = 262.5, f.cx = 159.5, f.cy = 119.5;
+    f.T_world_camera = fr.T;
+    auto t0 = Clock::now();
+    tsdf.integrate_depth(f);
+    tsdf.update_esdf(fr.T.translation());
+    auto ts = tsdf.snapshot();
+    t_tsdf.push_back(ms(t0));
+    augplan::Image<float> depth(320, 240);
+    std::copy(fr.depth.begin(), fr.depth.end(), depth.data());
+    t0 = Clock::now();
+    octo.integrate_depth(depth, info, fr.T);
+    octo.apply_clear_sphere(fr.T.translation());
+    octo.apply_occupied_sphere(fr.T.translation());
+    octo.update_edt();
+    auto os = octo.snapshot();
+    t_octo.push_back(ms(t0));
+    ratio.push_back(t_octo.back() / t_tsdf.back());
+  }
+  std::printf("%6.2f  %9.2f  %12.2f  %8.2f  %14.2f\n", voxel, median(t_tsdf), median(t_octo), median(t_octo) / median(t_tsdf),
+              median(ratio));
+}
+#endif
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -179,6 +238,7 @@ int main(int argc, char** argv) {
   int n = 100;
   std::vector<double> voxels = {0.05, 0.10};
   double sphere = 0.0;
+  bool online = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -188,17 +248,28 @@ int main(int argc, char** argv) {
     if (a == "--data") dir = next();
     else if (a == "--frames") n = std::stoi(next());
     else if (a == "--sphere") sphere = std::stod(next());
+    else if (a == "--online") online = true;
     else if (a == "--voxels") {
       voxels.clear();
       std::stringstream ss(next());
       for (std::string t; std::getline(ss, t, ',');) voxels.push_back(std::stod(t));
     } else {
-      std::cerr << "usage: map_bench [--data DIR] [--frames N] [--voxels 0.05,0.10] [--sphere R]\n";
+      std::cerr << "usage: map_bench [--data DIR] [--frames N] [--voxels 0.05,0.10] [--sphere R] [--online]\n";
       return 2;
     }
   }
   try {
     const auto frames = load(dir, n);
+#ifdef AUGPLAN_WITH_OCTOMAP
+    if (online) {
+      std::printf("box_room_320x240, %zu frames, both backends with the online study's map settings, 1 thread\n"
+                  "(ms per frame: integration + distance field + snapshot; medians over frames)\n",
+                  frames.size());
+      std::printf(" voxel    tsdf_ms    octomap_ms     ratio  median_of_ratios\n");
+      for (double v : voxels) run_online(frames, v);
+      return 0;
+    }
+#endif
     std::printf("box_room_320x240, %zu frames, truncation 0.2 m, max ray 5 m, ESDF every frame, occupied sphere %.1f m, 1 thread\n",
                 frames.size(), sphere);
     std::printf(" voxel  tsdf_ms  tsdf_rmse  esdf_ms  esdf_rmse   blocks  observed  B/voxel  rss_MiB\n");

@@ -29,11 +29,11 @@ struct DistanceChunk {
   /// Squared distance of a voxel with no obstacle within the clamp.
   static constexpr std::int32_t kFar = 0x7fffffff;
   /// Flag bits: the occupancy, assumed free (the mapper's clear sphere), raise and queued
-  /// (during an update only), saturated free (the tree's log-odds at the lower clamp: a miss changes
-  /// nothing, so the mapper skips it) and hallucinated (an unknown voxel the mapper's occupied
-  /// sphere made an obstacle, until observed).
+  /// (during an update only), saturated free / occupied (the tree's log-odds at the lower / upper
+  /// clamp: a miss / a hit changes nothing, so the mapper skips it) and hallucinated (an unknown
+  /// voxel the mapper's occupied sphere made an obstacle, until observed).
   static constexpr std::uint8_t kStateMask = 0x3, kAssumedFree = 0x4, kRaise = 0x8, kSaturatedFree = 0x10,
-                                kHallucinated = 0x20, kQueued = 0x40;
+                                kHallucinated = 0x20, kQueued = 0x40, kSaturatedOccupied = 0x80;
 
   std::array<std::int32_t, kCells> sqdist;            // squared voxels (voxel centre to voxel centre)
   std::array<std::array<std::int16_t, 3>, kCells> obstacle;  // nearest obstacle - this voxel

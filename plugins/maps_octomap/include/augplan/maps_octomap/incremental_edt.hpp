@@ -34,8 +34,9 @@ class IncrementalEdt {
   ~IncrementalEdt();
 
   /// Records the current occupancy of voxel v (and whether it is only assumed free, whether its
-  /// log-odds sit at the lower clamp); the distances follow at the next update().
-  void set(const VoxelIndex& v, Occupancy state, bool assumed_free = false, bool saturated_free = false);
+  /// log-odds sit at the lower / upper clamp); the distances follow at the next update().
+  void set(const VoxelIndex& v, Occupancy state, bool assumed_free = false, bool saturated_free = false,
+           bool saturated_occupied = false);
   /// The flags of voxel v (DistanceChunk::flags; 0 = Unknown when its chunk is not allocated).
   std::uint8_t flags(const VoxelIndex& v) const;
   /// The occupied sphere (map.tsdf's occupied_sphere_radius, voxblox's planning map): every

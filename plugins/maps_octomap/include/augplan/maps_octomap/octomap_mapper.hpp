@@ -58,6 +58,7 @@ struct IntegrationStats {
   double insert_ms = 0.0;
   std::size_t points = 0;
   std::size_t misses_skipped = 0;  // misses on voxels at the lower clamp (no change, not applied)
+  std::size_t hits_skipped = 0;    // hits on voxels at the upper clamp (no change, not applied)
 };
 
 /// Owns the mutable working tree and its incremental EDT. Not thread-safe; hand out
@@ -120,6 +121,7 @@ class OctomapMapper {
   std::optional<Eigen::Vector3d> last_sphere_centre_, last_occupied_centre_;
 
   float clamp_min_logodds_ = 0.0f;
+  float clamp_max_logodds_ = 0.0f;
 
   /// The log-odds assumed-free voxels carry, when the clear sphere is on.
   std::optional<float> assumed_tag() const;
