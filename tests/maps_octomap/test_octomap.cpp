@@ -505,3 +505,56 @@ TEST_CASE("lazy_eval with the distance field: the same leaves and the same answe
   leaves_in(b.tree(), a.tree());
   CHECK(b.tree().size() > a.tree().size());  // lazy: not pruned while inserting
 }
+
+TEST_CASE("hit weights from a depth image's confidence, as map.tsdf weighs its surface updates", "[maps_octomap]") {
+  Image<float> depth(3, 2), conf(3, 2);
+  const float z[6] = {1.0f, 0.0f, 2.0f, 3.0f, 4.0f, 5.0f};  // pixel 1 invalid: no point, no weight
+  const float b[6] = {0.0f, 9.0f, 0.05f, 0.15f, std::nanf(""), -1.0f};
+  std::copy(z, z + 6, depth.data());
+  std::copy(b, b + 6, conf.data());
+  const std::vector<float> w = depth_hit_weights(depth, conf, "laplace_scale", 0.05);
+  REQUIRE(w.size() == 5);
+  CHECK(w[0] == Approx(1.0));
+  CHECK(w[1] == Approx(0.5));  // b = b0 halves the weight
+  CHECK(w[2] == Approx(0.1));  // 1 / (1 + 3^2)
+  CHECK(w[3] == 0.0f);         // NaN and negative scales weigh nothing
+  CHECK(w[4] == 0.0f);
+  const float c[6] = {0.5f, 0.0f, 2.0f, 0.25f, 0.0f, 1.0f};
+  std::copy(c, c + 6, conf.data());
+  CHECK(depth_hit_weights(depth, conf, "weight", 0.05) == std::vector<float>{0.5f, 1.0f, 0.25f, 0.0f, 1.0f});
+  CHECK_THROWS_WITH(depth_hit_weights(depth, conf, "variance", 0.05), Catch::Contains("expected laplace_scale or weight"));
+  CHECK_THROWS_WITH(depth_hit_weights(depth, Image<float>(2, 2), "weight", 0.05), Catch::Contains("2x2"));
+}
+
+TEST_CASE("weighted hits: a weak hit does not flip free space, a full one does, a null one is no hit", "[maps_octomap]") {
+  // Rays from the origin along +x: two scans through x = 2 (misses there), then a hit at x = 2.
+  OctomapParams p;
+  p.max_range = 10.0;
+  const Eigen::Vector3d origin(0.05, 0.05, 0.05);
+  const auto row = [](double x) {
+    std::vector<Eigen::Vector3f> pts;
+    for (int j = 0; j < 5; ++j) pts.emplace_back(float(x), 0.05f + 0.1f * j, 0.05f);
+    return pts;
+  };
+  const Eigen::Vector3d at_two(2.05, 0.25, 0.05);
+  const auto state_after_hit = [&](float weight) {
+    OctomapMapper m(p);
+    m.integrate_points(row(3.05), origin);
+    m.integrate_points(row(3.05), origin);  // log-odds at x = 2: 2 x logodds(0.4) = -0.81
+    const std::vector<float> w(5, weight);
+    const IntegrationStats st = m.integrate_points(row(2.05), origin, &w);
+    CHECK(st.points == 5);
+    return m.snapshot()->state(at_two);
+  };
+  CHECK(state_after_hit(1.0f) == VoxelState::Occupied);  // -0.81 + 0.85 > 0
+  CHECK(state_after_hit(0.1f) == VoxelState::Free);      // -0.81 + 0.085
+  CHECK(state_after_hit(0.0f) == VoxelState::Free);      // no hit at all
+  // In unknown space a null-weight point only clears its ray.
+  OctomapMapper fresh(p);
+  const std::vector<float> none(5, 0.0f);
+  fresh.integrate_points(row(2.05), origin, &none);
+  CHECK(fresh.snapshot()->state(at_two) == VoxelState::Unknown);
+  CHECK(fresh.snapshot()->state(Eigen::Vector3d(1.05, 0.25, 0.05)) == VoxelState::Free);
+  const std::vector<float> wrong(3, 1.0f);
+  CHECK_THROWS_WITH(fresh.integrate_points(row(2.05), origin, &wrong), Catch::Contains("3 for 5 points"));
+}

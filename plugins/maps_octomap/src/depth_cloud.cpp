@@ -1,5 +1,6 @@
 #include "augplan/maps_octomap/depth_cloud.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -30,6 +31,43 @@ std::vector<Eigen::Vector3f> depth_to_world_points(const Image<float>& depth, co
       if (!(z > 0.0f) || !std::isfinite(z)) continue;
       const Eigen::Vector3d p_c(sx[u] * z, sy[v] * z, z);
       out.push_back((R * p_c + t).cast<float>());
+    }
+  }
+  return out;
+}
+
+std::vector<float> depth_hit_weights(const Image<float>& depth, const Image<float>& confidence,
+                                     const std::string& confidence_kind, double b0, int stride) {
+  if (confidence.width() != depth.width() || confidence.height() != depth.height())
+    throw std::invalid_argument("confidence image is " + std::to_string(confidence.width()) + "x" +
+                                std::to_string(confidence.height()) + " but the depth image is " +
+                                std::to_string(depth.width()) + "x" + std::to_string(depth.height()));
+  const bool laplace = confidence_kind == "laplace_scale";
+  if (!laplace && confidence_kind != "weight")
+    throw std::invalid_argument("confidence kind '" + confidence_kind + "': expected laplace_scale or weight");
+  if (!(b0 > 0)) throw std::invalid_argument("confidence b0 must be positive");
+  stride = std::max(1, stride);
+  const float inv_b0 = static_cast<float>(1.0 / b0);
+  std::vector<float> out;
+  out.reserve(depth.size() / (stride * stride));
+  // The same pixels as depth_to_world_points, in its order.
+  for (int v = 0; v < depth.height(); v += stride) {
+    const float* row = depth.row(v);
+    const float* conf = confidence.row(v);
+    for (int u = 0; u < depth.width(); u += stride) {
+      const float z = row[u * depth.channels()];
+      if (!(z > 0.0f) || !std::isfinite(z)) continue;
+      const float q = conf[u * confidence.channels()];
+      float w = 0.0f;
+      if (std::isfinite(q) && q >= 0.0f) {
+        if (laplace) {
+          const float b = q * inv_b0;
+          w = 1.0f / (1.0f + b * b);
+        } else {
+          w = std::min(q, 1.0f);
+        }
+      }
+      out.push_back(w);
     }
   }
   return out;

@@ -38,6 +38,9 @@ struct OctomapStageParams {
   bool discretize = true;
   bool lazy_eval = false;
   int pixel_stride = 1;
+  enum class ConfidenceMode { Ignore, ScaleWeight };
+  ConfidenceMode confidence_mode = ConfidenceMode::Ignore;  // default: insertPointCloud's plain hits
+  double confidence_b0 = 0.05;
   bool edt = true;
   double max_distance = 2.0;
   bool unknown_is_occupied = true;
@@ -110,6 +113,11 @@ const ParamSet<OctomapStageParams>& octomap_stage_params() {
       .bind("lazy_eval", &P::lazy_eval)
       .describe("skip inner-node updates while inserting; they are brought up to date before EDT updates and snapshots")
       .bind("pixel_stride", &P::pixel_stride).range(1, 64).describe("use every n-th depth row and column")
+      .bind_choice("confidence_mode", &P::confidence_mode,
+                   {{"ignore", P::ConfidenceMode::Ignore}, {"scale_weight", P::ConfidenceMode::ScaleWeight}})
+      .describe("scale_weight: weigh each hit by DepthImage::confidence as map.tsdf weighs its surface updates "
+                "(laplace_scale b: 1/(1+(b/b0)^2); weight c: c); misses count in full; ignore: OctoMap's plain hits")
+      .bind("confidence_b0", &P::confidence_b0).at_least(1e-6).in("m").describe("Laplace scale that halves a hit's weight")
       .bind("edt", &P::edt).describe("maintain the distance field (distance() queries; incremental, chunked)")
       .bind("max_distance", &P::max_distance).range(1e-3, 100.0).in("m").describe("distance-field clamp")
       .bind("unknown_is_occupied", &P::unknown_is_occupied)
@@ -162,7 +170,11 @@ class OctomapStage final : public Stage {
                           info ? "a pose" : "camera info");
       } else {
         const auto pts = depth_to_world_points(depth->depth, *info, pose->T_parent_child, params_.pixel_stride);
-        st = mapper_.integrate_points(pts, pose->T_parent_child.translation());
+        std::vector<float> weights;
+        if (params_.confidence_mode == OctomapStageParams::ConfidenceMode::ScaleWeight && depth->confidence)
+          weights = depth_hit_weights(depth->depth, *depth->confidence, depth->confidence_kind, params_.confidence_b0,
+                                      params_.pixel_stride);
+        st = mapper_.integrate_points(pts, pose->T_parent_child.translation(), weights.empty() ? nullptr : &weights);
         mapper_.apply_clear_sphere(pose->T_parent_child.translation());
         mapper_.apply_occupied_sphere(pose->T_parent_child.translation());
       }

@@ -136,7 +136,11 @@ double OctomapMapper::memory_mb() const {
 }
 
 IntegrationStats OctomapMapper::integrate_points(const std::vector<Eigen::Vector3f>& points,
-                                                 const Eigen::Vector3d& origin) {
+                                                 const Eigen::Vector3d& origin,
+                                                 const std::vector<float>* hit_weights) {
+  if (hit_weights && hit_weights->size() != points.size())
+    throw std::invalid_argument("hit weights: " + std::to_string(hit_weights->size()) + " for " +
+                                std::to_string(points.size()) + " points");
   IntegrationStats st;
   st.points = points.size();
   auto& cloud = impl_->cloud;
@@ -161,7 +165,7 @@ IntegrationStats OctomapMapper::integrate_points(const std::vector<Eigen::Vector
   // (upper) clamp - where OcTree::updateNode would return unchanged after a descent of the tree.
   auto& tree = impl_->tree;
   ScanUpdate& u = impl_->scan;
-  compute_update(tree, cloud, to_octo(origin), r > 0 ? r : -1.0, params_.discretize, u);
+  compute_update(tree, cloud, to_octo(origin), r > 0 ? r : -1.0, params_.discretize, u, hit_weights);
   const KeyMarks& free_cells = u.free;
   const octomap::KeySet& occupied_cells = u.occupied;
   const bool mirror = params_.edt;
@@ -179,7 +183,9 @@ IntegrationStats OctomapMapper::integrate_points(const std::vector<Eigen::Vector
       ++st.hits_skipped;  // at the upper clamp: updateNode would return it unchanged
       continue;
     }
-    const octomap::OcTreeNode* node = tree.updateNode(k, true, params_.lazy_eval);
+    const float w = hit_weights ? u.hit_weight.at(k) : 1.0f;
+    const octomap::OcTreeNode* node = w >= 1.0f ? tree.updateNode(k, true, params_.lazy_eval)
+                                                : tree.updateNode(k, w * tree.getProbHitLog(), params_.lazy_eval);
     if (mirror) note(k, node);
   }
   st.insert_ms = ms_since(t0);

@@ -117,8 +117,9 @@ bool mark_ray(const octomap::OcTree& tree, const octomap::point3d& origin, const
 }  // namespace
 
 void compute_update(const octomap::OcTree& tree, const octomap::Pointcloud& scan, const octomap::point3d& origin,
-                    double maxrange, bool discretize, ScanUpdate& u) {
+                    double maxrange, bool discretize, ScanUpdate& u, const std::vector<float>* hit_weights) {
   u.occupied.clear();
+  u.hit_weight.clear();
   // The keys every ray can reach: the origin's voxel +- the range (or the points' bounding box
   // when the range is unlimited), one voxel of margin for the rounding of the keys.
   {
@@ -144,25 +145,47 @@ void compute_update(const octomap::OcTree& tree, const octomap::Pointcloud& scan
     else
       u.free.begin(octomap::OcTreeKey(1, 1, 1), octomap::OcTreeKey(0, 0, 0));  // hash map only
   }
-  auto& [free, occupied, discrete, endpoints] = u;
+  KeyMarks& free = u.free;
+  octomap::KeySet& occupied = u.occupied;
   const octomap::Pointcloud* points = &scan;
+  const std::vector<float>* weights = hit_weights;
   if (discretize) {
-    // computeDiscreteUpdate: one point per endpoint voxel, at its centre, in first-seen order.
-    discrete.clear();
-    discrete.reserve(scan.size());
-    endpoints.begin(free.box_lo(), free.box_hi());
+    // computeDiscreteUpdate: one point per endpoint voxel, at its centre, in first-seen order
+    // (with weights: the largest of the voxel's points).
+    u.discrete.clear();
+    u.discrete.reserve(scan.size());
+    u.endpoints.begin(free.box_lo(), free.box_hi());
+    u.discrete_weight.clear();
+    u.discrete_index.clear();
     for (std::size_t i = 0; i < scan.size(); ++i) {
       const octomap::OcTreeKey k = tree.coordToKey(scan[i]);
-      if (endpoints.insert(k)) discrete.push_back(tree.keyToCoord(k));
+      if (u.endpoints.insert(k)) {
+        u.discrete.push_back(tree.keyToCoord(k));
+        if (hit_weights) {
+          u.discrete_index.emplace(k, u.discrete_weight.size());
+          u.discrete_weight.push_back((*hit_weights)[i]);
+        }
+      } else if (hit_weights) {
+        float& w = u.discrete_weight[u.discrete_index.at(k)];
+        w = std::max(w, (*hit_weights)[i]);
+      }
     }
-    points = &discrete;
+    points = &u.discrete;
+    if (hit_weights) weights = &u.discrete_weight;
   }
   for (std::size_t i = 0; i < points->size(); ++i) {
     const octomap::point3d& p = (*points)[i];
     if (maxrange < 0.0 || (p - origin).norm() <= maxrange) {
       mark_ray(tree, origin, p, free);
       octomap::OcTreeKey key;
-      if (tree.coordToKeyChecked(p, key)) occupied.insert(key);
+      if (weights && !((*weights)[i] >= kMinHitWeight)) continue;  // no hit: the ray only clears
+      if (tree.coordToKeyChecked(p, key)) {
+        occupied.insert(key);
+        if (weights) {
+          const auto [it, added] = u.hit_weight.emplace(key, (*weights)[i]);
+          if (!added) it->second = std::max(it->second, (*weights)[i]);
+        }
+      }
     } else {
       const octomap::point3d direction = (p - origin).normalized();
       const octomap::point3d new_end = origin + direction * static_cast<float>(maxrange);

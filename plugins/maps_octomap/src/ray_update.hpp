@@ -54,6 +54,10 @@ struct ScanUpdate {
   octomap::KeySet occupied;
   octomap::Pointcloud discrete;
   KeyMarks endpoints;         // the endpoint voxels seen, when discretizing
+  /// With hit weights: the weight of each occupied key (the largest of its points').
+  std::unordered_map<octomap::OcTreeKey, float, octomap::OcTreeKey::KeyHash> hit_weight;
+  std::vector<float> discrete_weight;
+  std::unordered_map<octomap::OcTreeKey, std::size_t, octomap::OcTreeKey::KeyHash> discrete_index;
 };
 
 /// OccupancyOcTreeBase::computeDiscreteUpdate / computeUpdate of OctoMap 1.9.7 (no bounding box),
@@ -61,8 +65,12 @@ struct ScanUpdate {
 /// `origin` to every point (to its voxel centre, one per endpoint voxel, when `discretize`) mark
 /// the voxels they cross free; endpoints within `maxrange` (< 0: unlimited) are occupied, longer
 /// rays clear up to `maxrange`. OctoMap then erases the occupied keys from the free set; here the
-/// caller skips them.
+/// caller skips them. With `hit_weights` (one per point, in [0, 1]): an endpoint voxel takes the
+/// largest weight of its points (u.hit_weight), and one whose weight is below kMinHitWeight is
+/// no hit (its rays still clear space).
 void compute_update(const octomap::OcTree& tree, const octomap::Pointcloud& scan, const octomap::point3d& origin,
-                    double maxrange, bool discretize, ScanUpdate& u);
+                    double maxrange, bool discretize, ScanUpdate& u, const std::vector<float>* hit_weights = nullptr);
+
+constexpr float kMinHitWeight = 1e-3f;
 
 }  // namespace augplan::maps_octomap

@@ -82,6 +82,16 @@ std::vector<Frame> load(const std::string& dir, int n) {
   return frames;
 }
 
+// The TSDF mapper's view of a frame (box_room's camera: 320x240, f = 262.5 px).
+DepthFrame depth_frame(const Frame& fr) {
+  DepthFrame f;
+  f.depth = fr.depth.data();
+  f.width = 320, f.height = 240;
+  f.fx = f.fy = 262.5, f.cx = 159.5, f.cy = 119.5;
+  f.T_world_camera = fr.T;
+  return f;
+}
+
 void run(const std::vector<Frame>& frames, double voxel, double sphere) {
   MapperConfig c;
   c.voxel_size = voxel;
@@ -91,11 +101,7 @@ void run(const std::vector<Frame>& frames, double voxel, double sphere) {
   TsdfEsdfMapper mapper(c);
   std::vector<double> t_tsdf, t_esdf;
   for (const Frame& fr : frames) {
-    DepthFrame f;
-    f.depth = fr.depth.data();
-    f.width = 320, f.height = 240;
-    f.fx = f.fy = 262.5, f.cx = 159.5, f.cy = 119.5;
-    f.T_world_camera = fr.T;
+    const DepthFrame f = depth_frame(fr);
     t_tsdf.push_back(mapper.integrate_depth(f).ms);
     t_esdf.push_back(mapper.update_esdf(fr.T.translation()).ms);
   }
@@ -205,11 +211,7 @@ void run_online(const std::vector<Frame>& frames, double voxel) {
   const auto ms = [](Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); };
   std::vector<double> t_tsdf, t_octo, ratio;
   for (const Frame& fr : frames) {
-    DepthFrame f;
-    f.depth = fr.depth.data();
-    f.width = 320, f.height = 240;
-    f.fx = f.fy = 262.5, f.cx = 159.5, f.cy = 119.5;
-    f.T_world_camera = fr.T;
+    const DepthFrame f = depth_frame(fr);
     auto t0 = Clock::now();
     tsdf.integrate_depth(f);
     tsdf.update_esdf(fr.T.translation());

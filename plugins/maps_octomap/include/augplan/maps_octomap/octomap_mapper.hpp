@@ -72,9 +72,12 @@ class OctomapMapper {
 
   const OctomapParams& params() const { return params_; }
 
-  /// Inserts world-frame points seen from `origin` (insertPointCloud).
+  /// Inserts world-frame points seen from `origin` (insertPointCloud). With `hit_weights` (one
+  /// per point, in [0, 1]; depth_hit_weights) an endpoint voxel's hit adds weight x the hit
+  /// log-odds (its points' largest weight; below 1e-3 no hit), misses count in full.
   IntegrationStats integrate_points(const std::vector<Eigen::Vector3f>& points_world,
-                                    const Eigen::Vector3d& origin_world);
+                                    const Eigen::Vector3d& origin_world,
+                                    const std::vector<float>* hit_weights = nullptr);
   /// Back-projects a z-depth image (metres, 0 invalid) and inserts it.
   IntegrationStats integrate_depth(const Image<float>& depth, const CameraInfo& info,
                                    const Eigen::Isometry3d& T_world_camera);
