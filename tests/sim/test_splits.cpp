@@ -30,7 +30,7 @@ TEST_CASE("seed splits are disjoint and the generated-world sweeps use test seed
   int sweeps = 0;
   for (const auto& e : std::filesystem::directory_iterator(src / "sweeps")) {
     const std::string name = e.path().filename().string();
-    if (name.rfind("online_generated", 0) != 0) continue;
+    if (name.rfind("online_generated", 0) != 0 && name.rfind("backends_online_generated", 0) != 0) continue;
     // The validation sweep is the tuning set; every other generated-world sweep reports.
     const bool tuning = name.find("validation") != std::string::npos;
     const auto allowed = tuning ? val : test;
@@ -47,5 +47,5 @@ TEST_CASE("seed splits are disjoint and the generated-world sweeps use test seed
       CHECK(seed <= allowed.second);
     }
   }
-  CHECK(sweeps >= 3);
+  CHECK(sweeps >= 6);
 }
