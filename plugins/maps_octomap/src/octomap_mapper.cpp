@@ -170,7 +170,7 @@ IntegrationStats OctomapMapper::integrate_points(const std::vector<Eigen::Vector
   const octomap::KeySet& occupied_cells = u.occupied;
   const bool mirror = params_.edt;
   for (const octomap::OcTreeKey& k : free_cells.keys()) {
-    if (occupied_cells.count(k)) continue;  // occupied wins (computeUpdate erases it from the free set)
+    if (u.hits.contains(k)) continue;  // occupied wins (computeUpdate erases it from the free set)
     if (mirror && (impl_->edt.flags(voxel_of(k)) & DistanceChunk::kSaturatedFree)) {
       ++st.misses_skipped;
       continue;

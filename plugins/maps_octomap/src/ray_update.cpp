@@ -34,6 +34,11 @@ void KeyMarks::begin(const octomap::OcTreeKey& lo, const octomap::OcTreeKey& hi)
   if (flat_.size() < words) flat_.resize(words, 0);  // cleared bits stay cleared between scans
 }
 
+bool KeyMarks::contains_hashed(const octomap::OcTreeKey& k) const {
+  const auto it = bits_.find(Eigen::Vector3i(k[0] >> 3, k[1] >> 3, k[2] >> 3));
+  return it != bits_.end() && it->second.test(DistanceChunk::local_index(k[0] & 7, k[1] & 7, k[2] & 7));
+}
+
 octomap::OcTreeKey KeyMarks::box_lo() const {
   if (n_[0] == 0) return octomap::OcTreeKey(1, 1, 1);
   return octomap::OcTreeKey(static_cast<octomap::key_type>(lo_[0]), static_cast<octomap::key_type>(lo_[1]),
@@ -47,15 +52,7 @@ octomap::OcTreeKey KeyMarks::box_hi() const {
                             static_cast<octomap::key_type>(lo_[2] + n_[2] - 1));
 }
 
-bool KeyMarks::insert(const octomap::OcTreeKey& k) {
-  if (const long long f = flat_index(k); f >= 0) {
-    std::uint64_t& word = flat_[static_cast<std::size_t>(f >> 6)];
-    const std::uint64_t bit = std::uint64_t{1} << (f & 63);
-    if (word & bit) return false;
-    word |= bit;
-    keys_.push_back(k);
-    return true;
-  }
+bool KeyMarks::insert_hashed(const octomap::OcTreeKey& k) {
   std::bitset<512>& b = bits_of(k);
   const int i = DistanceChunk::local_index(k[0] & 7, k[1] & 7, k[2] & 7);
   if (b.test(i)) return false;
@@ -103,12 +100,42 @@ bool mark_ray(const octomap::OcTree& tree, const octomap::point3d& origin, const
       t_max[a] = t_delta[a] = std::numeric_limits<double>::max();
     }
   }
+  const auto next_axis = [&] {
+    return t_max[0] < t_max[1] ? (t_max[0] < t_max[2] ? 0 : 2) : (t_max[1] < t_max[2] ? 1 : 2);
+  };
+  // Rounding can step past the end's voxel: the walk also stops where the ray is longer than the
+  // segment. It never leaves the box of the two end voxels by more than that one step.
+  const long long f_start = marks.inner_index(key, 2), f_end = marks.inner_index(key_end, 2);
+  if (f_start >= 0 && f_end >= 0) {
+    // Both ends well inside the flat bits: follow the bit index along (one compare per step).
+    // The parameters in registers rather than indexed arrays: the walk is one dependency chain.
+    const long long df0 = step[0], df1 = step[1] * marks.stride(1), df2 = step[2] * marks.stride(2);
+    double t0 = t_max[0], t1 = t_max[1], t2 = t_max[2];
+    const double d0 = t_delta[0], d1 = t_delta[1], d2 = t_delta[2];
+    for (long long f = f_start;;) {
+      if (t0 < t1 && t0 < t2) {  // next_axis(), written out
+        key[0] = static_cast<octomap::key_type>(key[0] + step[0]);
+        f += df0;
+        t0 += d0;
+      } else if (!(t0 < t1) && t1 < t2) {
+        key[1] = static_cast<octomap::key_type>(key[1] + step[1]);
+        f += df1;
+        t1 += d1;
+      } else {
+        key[2] = static_cast<octomap::key_type>(key[2] + step[2]);
+        f += df2;
+        t2 += d2;
+      }
+      if (f == f_end) return true;
+      if (std::min(std::min(t0, t1), t2) > length) return true;
+      marks.insert_at(f, key);
+    }
+  }
   for (;;) {
-    const int a = t_max[0] < t_max[1] ? (t_max[0] < t_max[2] ? 0 : 2) : (t_max[1] < t_max[2] ? 1 : 2);
+    const int a = next_axis();
     key[a] = static_cast<octomap::key_type>(key[a] + step[a]);
     t_max[a] += t_delta[a];
     if (key == key_end) return true;
-    // Rounding can step past the end's voxel: stop where the ray is longer than the segment.
     if (std::min(std::min(t_max[0], t_max[1]), t_max[2]) > length) return true;
     marks.insert(key);
   }
@@ -121,12 +148,13 @@ void compute_update(const octomap::OcTree& tree, const octomap::Pointcloud& scan
   u.occupied.clear();
   u.hit_weight.clear();
   // The keys every ray can reach: the origin's voxel +- the range (or the points' bounding box
-  // when the range is unlimited), one voxel of margin for the rounding of the keys.
+  // when the range is unlimited), with a margin of voxels for the rounding of the keys and for
+  // mark_ray's walk in the flat bits.
   {
     octomap::OcTreeKey lo, hi;
     bool box = false;
     if (maxrange >= 0.0) {
-      const double r = maxrange + 2.0 * tree.getResolution();
+      const double r = maxrange + 4.0 * tree.getResolution();
       const octomap::point3d a(origin.x() - r, origin.y() - r, origin.z() - r);
       const octomap::point3d b(origin.x() + r, origin.y() + r, origin.z() + r);
       box = tree.coordToKeyChecked(a, lo) && tree.coordToKeyChecked(b, hi);
@@ -137,7 +165,7 @@ void compute_update(const octomap::OcTree& tree, const octomap::Pointcloud& scan
           a(k) = std::min(a(k), scan[i](k));
           b(k) = std::max(b(k), scan[i](k));
         }
-      const float m = static_cast<float>(2.0 * tree.getResolution());
+      const float m = static_cast<float>(4.0 * tree.getResolution());
       box = tree.coordToKeyChecked(a - octomap::point3d(m, m, m), lo) && tree.coordToKeyChecked(b + octomap::point3d(m, m, m), hi);
     }
     if (box)
@@ -145,6 +173,7 @@ void compute_update(const octomap::OcTree& tree, const octomap::Pointcloud& scan
     else
       u.free.begin(octomap::OcTreeKey(1, 1, 1), octomap::OcTreeKey(0, 0, 0));  // hash map only
   }
+  u.hits.begin(u.free.box_lo(), u.free.box_hi());
   KeyMarks& free = u.free;
   octomap::KeySet& occupied = u.occupied;
   const octomap::Pointcloud* points = &scan;
@@ -181,6 +210,7 @@ void compute_update(const octomap::OcTree& tree, const octomap::Pointcloud& scan
       if (weights && !((*weights)[i] >= kMinHitWeight)) continue;  // no hit: the ray only clears
       if (tree.coordToKeyChecked(p, key)) {
         occupied.insert(key);
+        u.hits.insert(key);
         if (weights) {
           const auto [it, added] = u.hit_weight.emplace(key, (*weights)[i]);
           if (!added) it->second = std::max(it->second, (*weights)[i]);

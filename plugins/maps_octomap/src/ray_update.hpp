@@ -23,9 +23,35 @@ class KeyMarks {
   /// holds more than kMaxFlatBits voxels) and clears the set.
   void begin(const octomap::OcTreeKey& lo, const octomap::OcTreeKey& hi);
   /// True when k was not in the set yet.
-  bool insert(const octomap::OcTreeKey& k);
+  bool insert(const octomap::OcTreeKey& k) {
+    const long long f = flat_index(k);
+    return f < 0 ? insert_hashed(k) : insert_at(f, k);
+  }
+  bool contains(const octomap::OcTreeKey& k) const {
+    const long long f = flat_index(k);
+    if (f < 0) return contains_hashed(k);
+    return (flat_[static_cast<std::size_t>(f >> 6)] >> (f & 63)) & 1u;
+  }
   void clear();
   const std::vector<octomap::OcTreeKey>& keys() const { return keys_; }
+
+  /// For walking a ray in the flat bits: the bit index of k when k lies in the flat box at least
+  /// `margin` voxels inside its faces (else -1), the index step per axis, and insert() by index
+  /// (f must be the index of k).
+  long long inner_index(const octomap::OcTreeKey& k, int margin) const {
+    for (int a = 0; a < 3; ++a)
+      if (k[a] - lo_[a] < margin || lo_[a] + n_[a] - 1 - k[a] < margin) return -1;
+    return flat_index(k);
+  }
+  long long stride(int axis) const { return axis == 0 ? 1 : axis == 1 ? n_[0] : static_cast<long long>(n_[0]) * n_[1]; }
+  bool insert_at(long long f, const octomap::OcTreeKey& k) {
+    std::uint64_t& word = flat_[static_cast<std::size_t>(f >> 6)];
+    const std::uint64_t bit = std::uint64_t{1} << (f & 63);
+    if (word & bit) return false;
+    word |= bit;
+    keys_.push_back(k);
+    return true;
+  }
   /// The box of the flat bits (empty, lo above hi, when there are none).
   octomap::OcTreeKey box_lo() const;
   octomap::OcTreeKey box_hi() const;
@@ -39,6 +65,8 @@ class KeyMarks {
     if (u < 0 || v < 0 || w < 0 || u >= n_[0] || v >= n_[1] || w >= n_[2]) return -1;
     return (static_cast<long long>(w) * n_[1] + v) * n_[0] + u;
   }
+  bool insert_hashed(const octomap::OcTreeKey& k);
+  bool contains_hashed(const octomap::OcTreeKey& k) const;
   std::bitset<512>& bits_of(const octomap::OcTreeKey& k);
   int lo_[3] = {0, 0, 0}, n_[3] = {0, 0, 0};  // the flat box (n_ = 0: none)
   std::vector<std::uint64_t> flat_;
@@ -51,7 +79,8 @@ class KeyMarks {
 /// The key sets of one scan and the buffers that compute them (reused between scans).
 struct ScanUpdate {
   KeyMarks free;              // still holds the occupied keys: skip those (occupied wins)
-  octomap::KeySet occupied;
+  octomap::KeySet occupied;   // in OctoMap's order (the order of the updates)
+  KeyMarks hits;              // the same keys, for membership tests
   octomap::Pointcloud discrete;
   KeyMarks endpoints;         // the endpoint voxels seen, when discretizing
   /// With hit weights: the weight of each occupied key (the largest of its points').
