@@ -46,6 +46,33 @@ constexpr std::array<NeighbourStep, 26> make_neighbour_steps() {
 }
 constexpr std::array<NeighbourStep, 26> kNeighbourSteps = make_neighbour_steps();
 
+/// For each cell of a chunk and each of kNeighbourSteps: which chunk the neighbour lies in (as
+/// (bz + 1) * 9 + (by + 1) * 3 + (bx + 1) for the chunk offset b) and its cell there.
+struct BorderTable {
+  std::array<std::array<std::uint8_t, 26>, DistanceChunk::kCells> chunk;
+  std::array<std::array<std::uint16_t, 26>, DistanceChunk::kCells> cell;
+  BorderTable() {
+    constexpr int S = DistanceChunk::kSide;
+    for (int z = 0; z < S; ++z)
+      for (int y = 0; y < S; ++y)
+        for (int x = 0; x < S; ++x) {
+          const int i = DistanceChunk::local_index(x, y, z);
+          for (int k = 0; k < 26; ++k) {
+            const NeighbourStep& st = kNeighbourSteps[k];
+            const int n[3] = {x + st.dx, y + st.dy, z + st.dz};
+            int b[3];
+            for (int a = 0; a < 3; ++a) b[a] = n[a] < 0 ? -1 : (n[a] >= S ? 1 : 0);
+            chunk[i][k] = static_cast<std::uint8_t>((b[2] + 1) * 9 + (b[1] + 1) * 3 + (b[0] + 1));
+            cell[i][k] = static_cast<std::uint16_t>(DistanceChunk::local_index(n[0] - b[0] * S, n[1] - b[1] * S, n[2] - b[2] * S));
+          }
+        }
+  }
+};
+const BorderTable& border_table() {
+  static const BorderTable table;
+  return table;
+}
+
 struct Entry {
   std::int32_t key;  // squared distance in voxels
   int x, y, z;
@@ -258,17 +285,32 @@ struct IncrementalEdt::Impl {
       }
       return;
     }
-    const VoxelIndex o = v + Eigen::Vector3i(off[0], off[1], off[2]);
-    for_neighbours(v, ch, [&](const VoxelIndex& n, DistanceChunk* nch, int ni) {
-      if (!nch || (nch->flags[ni] & kRaise) || (!through_unknown && unmarked_flags(nch->flags[ni]))) return;
-      const Eigen::Vector3i rel = o - n;
-      const std::int32_t d = rel.squaredNorm();
-      if (d > max_sq || d >= nch->sqdist[ni]) return;
+    // On its chunk's border: the chunks around looked up once (only those the neighbours reach),
+    // each neighbour's chunk and cell from the table, in the same order.
+    DistanceChunk* around[27];
+    const Eigen::Vector3i c = chunk_of(v);
+    const int lo[3] = {lx == 0 ? -1 : 0, ly == 0 ? -1 : 0, lz == 0 ? -1 : 0};
+    const int hi[3] = {lx == 7 ? 1 : 0, ly == 7 ? 1 : 0, lz == 7 ? 1 : 0};
+    for (int bz = lo[2]; bz <= hi[2]; ++bz)
+      for (int by = lo[1]; by <= hi[1]; ++by)
+        for (int bx = lo[0]; bx <= hi[0]; ++bx)
+          around[(bz + 1) * 9 + (by + 1) * 3 + (bx + 1)] =
+              (bx | by | bz) == 0 ? ch : writable(c + Eigen::Vector3i(bx, by, bz));
+    const BorderTable& table = border_table();
+    const int ox = off[0], oy = off[1], oz = off[2];  // the obstacle - v
+    for (int k = 0; k < 26; ++k) {
+      DistanceChunk* nch = around[table.chunk[i][k]];
+      if (!nch) continue;
+      const int ni = table.cell[i][k];
+      if ((nch->flags[ni] & kRaise) || (!through_unknown && unmarked_flags(nch->flags[ni]))) continue;
+      const NeighbourStep& st = kNeighbourSteps[k];
+      const int rx = ox - st.dx, ry = oy - st.dy, rz = oz - st.dz;
+      const std::int32_t d = rx * rx + ry * ry + rz * rz;
+      if (d > max_sq || d >= nch->sqdist[ni]) continue;
       nch->sqdist[ni] = d;
-      nch->obstacle[ni] = {static_cast<std::int16_t>(rel.x()), static_cast<std::int16_t>(rel.y()),
-                           static_cast<std::int16_t>(rel.z())};
-      push_changed(n, nch, ni);
-    });
+      nch->obstacle[ni] = {static_cast<std::int16_t>(rx), static_cast<std::int16_t>(ry), static_cast<std::int16_t>(rz)};
+      push_changed(VoxelIndex(v.x() + st.dx, v.y() + st.dy, v.z() + st.dz), nch, ni);
+    }
   }
 };
 
