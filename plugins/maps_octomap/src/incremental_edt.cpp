@@ -266,23 +266,13 @@ struct IncrementalEdt::Impl {
   }
 
   void lower(const VoxelIndex& v, DistanceChunk* ch, int i) {
-    const auto& off = ch->obstacle[i];
+    const auto off = ch->obstacle[i];  // a copy: the neighbours' writes cannot alias it
     const int lx = v.x() & 7, ly = v.y() & 7, lz = v.z() & 7;
     if (lx > 0 && lx < 7 && ly > 0 && ly < 7 && lz > 0 && lz < 7) {
       // Inside its chunk (about half of the voxels a wave visits): the 26 neighbours are cells
       // of the same chunk at fixed index offsets, visited in for_neighbours' order, so that the
       // queue - and every distance - is the same.
-      const int ox = off[0], oy = off[1], oz = off[2];  // the obstacle - v
-      for (const NeighbourStep& st : kNeighbourSteps) {
-        const int ni = i + st.di;
-        if ((ch->flags[ni] & kRaise) || (!through_unknown && unmarked_flags(ch->flags[ni]))) continue;
-        const int rx = ox - st.dx, ry = oy - st.dy, rz = oz - st.dz;
-        const std::int32_t d = rx * rx + ry * ry + rz * rz;
-        if (d > max_sq || d >= ch->sqdist[ni]) continue;
-        ch->sqdist[ni] = d;
-        ch->obstacle[ni] = {static_cast<std::int16_t>(rx), static_cast<std::int16_t>(ry), static_cast<std::int16_t>(rz)};
-        push_changed(VoxelIndex(v.x() + st.dx, v.y() + st.dy, v.z() + st.dz), ch, ni);
-      }
+      for (const NeighbourStep& st : kNeighbourSteps) lower_into(v, off, st, ch, i + st.di);
       return;
     }
     // On its chunk's border: the chunks around looked up once (only those the neighbours reach),
@@ -297,20 +287,21 @@ struct IncrementalEdt::Impl {
           around[(bz + 1) * 9 + (by + 1) * 3 + (bx + 1)] =
               (bx | by | bz) == 0 ? ch : writable(c + Eigen::Vector3i(bx, by, bz));
     const BorderTable& table = border_table();
-    const int ox = off[0], oy = off[1], oz = off[2];  // the obstacle - v
-    for (int k = 0; k < 26; ++k) {
-      DistanceChunk* nch = around[table.chunk[i][k]];
-      if (!nch) continue;
-      const int ni = table.cell[i][k];
-      if ((nch->flags[ni] & kRaise) || (!through_unknown && unmarked_flags(nch->flags[ni]))) continue;
-      const NeighbourStep& st = kNeighbourSteps[k];
-      const int rx = ox - st.dx, ry = oy - st.dy, rz = oz - st.dz;
-      const std::int32_t d = rx * rx + ry * ry + rz * rz;
-      if (d > max_sq || d >= nch->sqdist[ni]) continue;
-      nch->sqdist[ni] = d;
-      nch->obstacle[ni] = {static_cast<std::int16_t>(rx), static_cast<std::int16_t>(ry), static_cast<std::int16_t>(rz)};
-      push_changed(VoxelIndex(v.x() + st.dx, v.y() + st.dy, v.z() + st.dz), nch, ni);
-    }
+    for (int k = 0; k < 26; ++k)
+      if (DistanceChunk* nch = around[table.chunk[i][k]]) lower_into(v, off, kNeighbourSteps[k], nch, table.cell[i][k]);
+  }
+
+  // One neighbour n = v + st (cell ni of chunk nch) of a lowering voxel v whose nearest obstacle
+  // lies at `off` from it: n takes that obstacle when it is nearer than n's own.
+  void lower_into(const VoxelIndex& v, const std::array<std::int16_t, 3>& off, const NeighbourStep& st,
+                  DistanceChunk* nch, int ni) {
+    if ((nch->flags[ni] & kRaise) || (!through_unknown && unmarked_flags(nch->flags[ni]))) return;
+    const int rx = off[0] - st.dx, ry = off[1] - st.dy, rz = off[2] - st.dz;
+    const std::int32_t d = rx * rx + ry * ry + rz * rz;
+    if (d > max_sq || d >= nch->sqdist[ni]) return;
+    nch->sqdist[ni] = d;
+    nch->obstacle[ni] = {static_cast<std::int16_t>(rx), static_cast<std::int16_t>(ry), static_cast<std::int16_t>(rz)};
+    push_changed(VoxelIndex(v.x() + st.dx, v.y() + st.dy, v.z() + st.dz), nch, ni);
   }
 };
 
