@@ -10,7 +10,7 @@
 # distance_through_unknown: false - distances in known voxels only, carried along them, as the
 # "tsdf" backend's ESDF holds them (unknown voxels were 45 % of the voxels the distance waves
 # visited): on the 84 four_rooms flights success unchanged (42/42, 41/42), distance field per
-# tick 7.3 -> 3.8 ms with ground truth, 8.7 -> 5.2 ms with augmented depth (docs/results.md).
+# tick 7.3 -> 4.0 ms with ground truth, 8.7 -> 5.6 ms with augmented depth (docs/results.md).
 stages:
   map:
     type: map.octomap
