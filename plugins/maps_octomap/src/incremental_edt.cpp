@@ -29,8 +29,8 @@ bool unmarked_flags(std::uint8_t f) {
 }
 
 
-/// The 26 neighbours of a voxel, in for_neighbours' order (z, then y, then x outermost to
-/// innermost), with their cell index offset inside a chunk.
+/// The 26 neighbours of a voxel (z, then y, then x outermost to innermost: the order every wave
+/// visits them in), with their cell index offset inside a chunk.
 struct NeighbourStep {
   int dx, dy, dz, di;
 };
@@ -202,42 +202,31 @@ struct IncrementalEdt::Impl {
     return is_obstacle_flags(ch->flags[cell_of(v)], unknown_is_occupied);
   }
 
-  // Calls f(neighbour index, its chunk or nullptr, its cell) for the 26 neighbours of v, whose
-  // chunk is `ch`. The chunks around are looked up once per call, and only on the sides where v
-  // touches its chunk's border.
+  // Calls f(step, its chunk or nullptr, its cell) for the 26 neighbours v + step of v (in
+  // kNeighbourSteps' order), whose chunk is `ch`. The chunks around are looked up once per call,
+  // and only on the sides where v touches its chunk's border; cells and chunks come from the table.
   template <class F>
   void for_neighbours(const VoxelIndex& v, DistanceChunk* ch, F&& f) {
-    constexpr int S = DistanceChunk::kSide;
     const int l[3] = {v.x() & 7, v.y() & 7, v.z() & 7};
-    int lo[3], hi[3];  // chunk offsets the neighbours reach, per axis
-    for (int a = 0; a < 3; ++a) {
-      lo[a] = l[a] == 0 ? -1 : 0;
-      hi[a] = l[a] == S - 1 ? 1 : 0;
-    }
-    DistanceChunk* around[3][3][3];
+    DistanceChunk* around[27];  // by BorderTable's chunk code
     const Eigen::Vector3i c = chunk_of(v);
-    for (int bz = lo[2]; bz <= hi[2]; ++bz)
-      for (int by = lo[1]; by <= hi[1]; ++by)
-        for (int bx = lo[0]; bx <= hi[0]; ++bx)
-          around[bz + 1][by + 1][bx + 1] =
+    for (int bz = l[2] == 0 ? -1 : 0; bz <= (l[2] == 7 ? 1 : 0); ++bz)
+      for (int by = l[1] == 0 ? -1 : 0; by <= (l[1] == 7 ? 1 : 0); ++by)
+        for (int bx = l[0] == 0 ? -1 : 0; bx <= (l[0] == 7 ? 1 : 0); ++bx)
+          around[(bz + 1) * 9 + (by + 1) * 3 + (bx + 1)] =
               (bx | by | bz) == 0 ? ch : writable(c + Eigen::Vector3i(bx, by, bz));
-    for (int dz = -1; dz <= 1; ++dz) {
-      const int nz = l[2] + dz, bz = nz < 0 ? -1 : (nz >= S ? 1 : 0);
-      for (int dy = -1; dy <= 1; ++dy) {
-        const int ny = l[1] + dy, by = ny < 0 ? -1 : (ny >= S ? 1 : 0);
-        for (int dx = -1; dx <= 1; ++dx) {
-          if ((dx | dy | dz) == 0) continue;
-          const int nx = l[0] + dx, bx = nx < 0 ? -1 : (nx >= S ? 1 : 0);
-          f(VoxelIndex(v.x() + dx, v.y() + dy, v.z() + dz), around[bz + 1][by + 1][bx + 1],
-            DistanceChunk::local_index(nx - bx * S, ny - by * S, nz - bz * S));
-        }
-      }
-    }
+    const BorderTable& table = border_table();
+    const int i = cell_of(v);
+    for (int k = 0; k < 26; ++k) f(kNeighbourSteps[k], around[table.chunk[i][k]], table.cell[i][k]);
   }
 
+  static VoxelIndex neighbour(const VoxelIndex& v, const NeighbourStep& st) {
+    return {v.x() + st.dx, v.y() + st.dy, v.z() + st.dz};
+  }
 
   void raise(const VoxelIndex& v, DistanceChunk* ch, int i) {
-    for_neighbours(v, ch, [&](const VoxelIndex& n, DistanceChunk* nch, int ni) {
+    for_neighbours(v, ch, [&](const NeighbourStep& st, DistanceChunk* nch, int ni) {
+      const VoxelIndex n = neighbour(v, st);
       if (!nch) {
         // An unallocated neighbour is an obstacle when unknown is: it seeds v directly.
         if (unknown_is_occupied) {
@@ -270,25 +259,14 @@ struct IncrementalEdt::Impl {
     const int lx = v.x() & 7, ly = v.y() & 7, lz = v.z() & 7;
     if (lx > 0 && lx < 7 && ly > 0 && ly < 7 && lz > 0 && lz < 7) {
       // Inside its chunk (about half of the voxels a wave visits): the 26 neighbours are cells
-      // of the same chunk at fixed index offsets, visited in for_neighbours' order, so that the
-      // queue - and every distance - is the same.
+      // of the same chunk at fixed index offsets, in kNeighbourSteps' order as for_neighbours
+      // visits them, so that the queue - and every distance - is the same.
       for (const NeighbourStep& st : kNeighbourSteps) lower_into(v, off, st, ch, i + st.di);
       return;
     }
-    // On its chunk's border: the chunks around looked up once (only those the neighbours reach),
-    // each neighbour's chunk and cell from the table, in the same order.
-    DistanceChunk* around[27];
-    const Eigen::Vector3i c = chunk_of(v);
-    const int lo[3] = {lx == 0 ? -1 : 0, ly == 0 ? -1 : 0, lz == 0 ? -1 : 0};
-    const int hi[3] = {lx == 7 ? 1 : 0, ly == 7 ? 1 : 0, lz == 7 ? 1 : 0};
-    for (int bz = lo[2]; bz <= hi[2]; ++bz)
-      for (int by = lo[1]; by <= hi[1]; ++by)
-        for (int bx = lo[0]; bx <= hi[0]; ++bx)
-          around[(bz + 1) * 9 + (by + 1) * 3 + (bx + 1)] =
-              (bx | by | bz) == 0 ? ch : writable(c + Eigen::Vector3i(bx, by, bz));
-    const BorderTable& table = border_table();
-    for (int k = 0; k < 26; ++k)
-      if (DistanceChunk* nch = around[table.chunk[i][k]]) lower_into(v, off, kNeighbourSteps[k], nch, table.cell[i][k]);
+    for_neighbours(v, ch, [&](const NeighbourStep& st, DistanceChunk* nch, int ni) {
+      if (nch) lower_into(v, off, st, nch, ni);
+    });
   }
 
   // One neighbour n = v + st (cell ni of chunk nch) of a lowering voxel v whose nearest obstacle
@@ -301,7 +279,7 @@ struct IncrementalEdt::Impl {
     if (d > max_sq || d >= nch->sqdist[ni]) return;
     nch->sqdist[ni] = d;
     nch->obstacle[ni] = {static_cast<std::int16_t>(rx), static_cast<std::int16_t>(ry), static_cast<std::int16_t>(rz)};
-    push_changed(VoxelIndex(v.x() + st.dx, v.y() + st.dy, v.z() + st.dz), nch, ni);
+    push_changed(neighbour(v, st), nch, ni);
   }
 };
 
@@ -356,8 +334,8 @@ void IncrementalEdt::set(const VoxelIndex& v, Occupancy state, bool assumed_free
         ch->sqdist[i] = kFar;  // back to unknown: no distance (the voxels it relayed to keep theirs)
       } else {
         // Became known: the neighbours with a distance lower into it.
-        im.for_neighbours(v, ch, [&](const VoxelIndex& n, DistanceChunk* nch, int ni) {
-          if (nch && !(nch->flags[ni] & kRaise) && nch->sqdist[ni] < kFar) im.push_again(n, nch, ni);
+        im.for_neighbours(v, ch, [&](const NeighbourStep& st, DistanceChunk* nch, int ni) {
+          if (nch && !(nch->flags[ni] & kRaise) && nch->sqdist[ni] < kFar) im.push_again(Impl::neighbour(v, st), nch, ni);
         });
       }
     }

@@ -177,45 +177,39 @@ void compute_update(const octomap::OcTree& tree, const octomap::Pointcloud& scan
   KeyMarks& free = u.free;
   octomap::KeySet& occupied = u.occupied;
   const octomap::Pointcloud* points = &scan;
-  const std::vector<float>* weights = hit_weights;
   if (discretize) {
     // computeDiscreteUpdate: one point per endpoint voxel, at its centre, in first-seen order
-    // (with weights: the largest of the voxel's points).
+    // (with weights: the voxel's hit weight is the largest of its points').
     u.discrete.clear();
     u.discrete.reserve(scan.size());
     u.endpoints.begin(free.box_lo(), free.box_hi());
-    u.discrete_weight.clear();
-    u.discrete_index.clear();
     for (std::size_t i = 0; i < scan.size(); ++i) {
       const octomap::OcTreeKey k = tree.coordToKey(scan[i]);
-      if (u.endpoints.insert(k)) {
-        u.discrete.push_back(tree.keyToCoord(k));
-        if (hit_weights) {
-          u.discrete_index.emplace(k, u.discrete_weight.size());
-          u.discrete_weight.push_back((*hit_weights)[i]);
-        }
-      } else if (hit_weights) {
-        float& w = u.discrete_weight[u.discrete_index.at(k)];
-        w = std::max(w, (*hit_weights)[i]);
+      if (u.endpoints.insert(k)) u.discrete.push_back(tree.keyToCoord(k));
+      if (hit_weights) {
+        const auto [it, added] = u.hit_weight.emplace(k, (*hit_weights)[i]);
+        if (!added) it->second = std::max(it->second, (*hit_weights)[i]);
       }
     }
     points = &u.discrete;
-    if (hit_weights) weights = &u.discrete_weight;
   }
   for (std::size_t i = 0; i < points->size(); ++i) {
     const octomap::point3d& p = (*points)[i];
     if (maxrange < 0.0 || (p - origin).norm() <= maxrange) {
       mark_ray(tree, origin, p, free);
       octomap::OcTreeKey key;
-      if (weights && !((*weights)[i] >= kMinHitWeight)) continue;  // no hit: the ray only clears
-      if (tree.coordToKeyChecked(p, key)) {
-        occupied.insert(key);
-        u.hits.insert(key);
-        if (weights) {
-          const auto [it, added] = u.hit_weight.emplace(key, (*weights)[i]);
-          if (!added) it->second = std::max(it->second, (*weights)[i]);
+      if (!tree.coordToKeyChecked(p, key)) continue;
+      if (hit_weights) {
+        // Discretized: the voxel's weight, set above; else this point's.
+        const float w = discretize ? u.hit_weight.at(key) : (*hit_weights)[i];
+        if (!(w >= kMinHitWeight)) continue;  // no hit: the ray only clears
+        if (!discretize) {
+          const auto [it, added] = u.hit_weight.emplace(key, w);
+          if (!added) it->second = std::max(it->second, w);
         }
       }
+      occupied.insert(key);
+      u.hits.insert(key);
     } else {
       const octomap::point3d direction = (p - origin).normalized();
       const octomap::point3d new_end = origin + direction * static_cast<float>(maxrange);

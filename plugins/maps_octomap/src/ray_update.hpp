@@ -85,8 +85,6 @@ struct ScanUpdate {
   KeyMarks endpoints;         // the endpoint voxels seen, when discretizing
   /// With hit weights: the weight of each occupied key (the largest of its points').
   std::unordered_map<octomap::OcTreeKey, float, octomap::OcTreeKey::KeyHash> hit_weight;
-  std::vector<float> discrete_weight;
-  std::unordered_map<octomap::OcTreeKey, std::size_t, octomap::OcTreeKey::KeyHash> discrete_index;
 };
 
 /// OccupancyOcTreeBase::computeDiscreteUpdate / computeUpdate of OctoMap 1.9.7 (no bounding box),
