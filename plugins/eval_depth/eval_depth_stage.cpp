@@ -26,15 +26,14 @@ struct DepthEvalParams : EvalOptions {
 
 const ParamSet<DepthEvalParams>& depth_eval_params() {
   using P = DepthEvalParams;
-  // The members inherited from EvalOptions are `T EvalOptions::*`: bind<T> converts them to P's.
   static const ParamSet<P> set = ParamSet<P>()
-      .bind<double>("z_max", &P::z_max).at_least(0).in("m").describe("near/far split on the true depth")
-      .bind<bool>("unobserved", &P::unobserved)
+      .bind("z_max", &P::z_max).at_least(0).in("m").describe("near/far split on the true depth")
+      .bind("unobserved", &P::unobserved)
       .describe("also report pixels not in the sparse input (needs the sparse port)")
       .bind("use_confidence", &P::use_confidence).describe("evaluate a laplace_scale confidence when present")
-      .bind<int>("bins", &P::bins).range(1, 100).describe("calibration bins (log-spaced in b)")
-      .bind<double>("scale_min", &P::b_min).at_least(1e-6).in("m").describe("lower edge of the calibration bins")
-      .bind<double>("scale_max", &P::b_max).at_least(1e-6).in("m").describe("upper edge of the calibration bins");
+      .bind("bins", &P::bins).range(1, 100).describe("calibration bins (log-spaced in b)")
+      .bind("scale_min", &P::b_min).at_least(1e-6).in("m").describe("lower edge of the calibration bins")
+      .bind("scale_max", &P::b_max).at_least(1e-6).in("m").describe("upper edge of the calibration bins");
   return set;
 }
 

@@ -47,14 +47,12 @@ struct EvalPlanningStageParams : PlanningEvalParams {
 
 const ParamSet<EvalPlanningStageParams>& eval_planning_params() {
   using P = EvalPlanningStageParams;
-  // The members inherited from PlanningEvalParams are `double PlanningEvalParams::*`: bind<double>
-  // converts them to P's.
   static const ParamSet<P> set = ParamSet<P>()
-      .bind<double>("collision_radius", &P::collision_radius).range(0.0, 100.0).in("m")
+      .bind("collision_radius", &P::collision_radius).range(0.0, 100.0).in("m")
       .describe("in collision when the distance to an obstacle is <= this")
-      .bind<double>("tolerance", &P::goal_tolerance).range(0.0, 1e3).in("m").describe("goal reached within this distance")
+      .bind("tolerance", &P::goal_tolerance).range(0.0, 1e3).in("m").describe("goal reached within this distance")
       .bind("sample_dt", &P::sample_dt).range(1e-4, 100.0).in("s").describe("trajectory sampling period")
-      .bind<double>("check_step", &P::check_step).range(0.0, 10.0).in("m")
+      .bind("check_step", &P::check_step).range(0.0, 10.0).in("m")
       .describe("collision checks along the curve every this; 0 = half the map resolution (0.05 m without a map)")
       .bind("goal", &P::goal).in("m").describe("the final goal (online mode with a goal sequence); default: the goal input")
       .bind("max_time", &P::max_time).range(1e-6, 1e9).in("s")

@@ -192,6 +192,47 @@ TEST_CASE("include() binds a shared group to a nested member, with the outer str
   CHECK_THROWS_WITH(camera.read(Params(v)), "must be <= 1 m");
 }
 
+TEST_CASE("a path of members binds a library's option struct held whole; scaled() converts units", "[param_set]") {
+  // A library's options in its own units (radians), nested two levels deep, and a stage that
+  // holds them whole with its own defaults - no copy of the fields, no conversion function.
+  struct LimitsOptions {
+    double v_max = 1.0;
+    Mode mode = Mode::Fast;
+  };
+  struct PlannerOptions {
+    double fov = 1.0;  // rad
+    LimitsOptions limits;
+  };
+  struct StageParams {
+    PlannerOptions planner{60.0 * 3.14159265358979323846 / 180.0, {2.5, Mode::Exact}};
+  };
+  constexpr double kPi = 3.14159265358979323846;
+  const ParamSet<StageParams> set = ParamSet<StageParams>()
+      .bind("fov_deg", &StageParams::planner, &PlannerOptions::fov).scaled(kPi, 180).range(1, 179).in("deg")
+      .bind("v_max", &StageParams::planner, &PlannerOptions::limits, &LimitsOptions::v_max).at_least(0.1)
+      .bind_choice("mode", {{"fast", Mode::Fast}, {"exact", Mode::Exact}}, &StageParams::planner,
+                   &PlannerOptions::limits, &LimitsOptions::mode);
+  const auto specs = set.specs();
+  REQUIRE(specs.size() == 3);
+  // Defaults in the parameter's units, from the stage's initialiser of the nested struct.
+  CHECK(std::get<double>(*spec_named(specs, "fov_deg").default_value) == 60.0);
+  CHECK(*spec_named(specs, "fov_deg").max == 179.0);
+  CHECK(std::get<double>(*spec_named(specs, "v_max").default_value) == 2.5);
+  CHECK(std::get<std::string>(*spec_named(specs, "mode").default_value) == "exact");
+  std::map<std::string, ParamValue, std::less<>> v = {{"fov_deg", 90.0}, {"v_max", 4.0}, {"mode", std::string("fast")}};
+  const StageParams p = set.read(Params(v));
+  CHECK(p.planner.fov == 90.0 * kPi / 180);  // bit for bit: multiplied, then divided
+  CHECK(p.planner.limits.v_max == 4.0);
+  CHECK(p.planner.limits.mode == Mode::Fast);
+  // Absent parameters keep the initialiser's bits (no round trip through degrees).
+  const StageParams q = set.read(Params(std::map<std::string, ParamValue, std::less<>>{}));
+  CHECK(q.planner.fov == 60.0 * kPi / 180.0);
+  CHECK(q.planner.limits.v_max == 2.5);
+  CHECK_THROWS_WITH(ParamSet<StageParams>().bind_choice("mode", {{"fast", Mode::Fast}}, &StageParams::planner,
+                                                        &PlannerOptions::limits, &LimitsOptions::mode),
+                    "ParamSet: the default of 'mode' has no name in its table");
+}
+
 TEST_CASE("a misuse of the builder is a programming error", "[param_set]") {
   struct P {
     int a = 0;
@@ -201,6 +242,8 @@ TEST_CASE("a misuse of the builder is a programming error", "[param_set]") {
   CHECK_THROWS_WITH(ParamSet<P>().bind("a", &P::a).as_path(), "ParamSet: 'a' is not a string member");
   CHECK_THROWS_WITH(ParamSet<P>().bind_choice("m", &P::m, {{"exact", Mode::Exact}}),
                     "ParamSet: the default of 'm' has no name in its table");
+  CHECK_THROWS_WITH(ParamSet<P>().bind("a", &P::a).scaled(2.0),
+                    "ParamSet: scaled() needs a floating-point member and non-zero factors ('a')");
 }
 
 TEST_CASE("a stage on typed ports and a bound struct runs in a graph", "[param_set]") {

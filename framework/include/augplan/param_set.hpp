@@ -34,6 +34,8 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <limits>
 #include <stdexcept>
@@ -114,6 +116,32 @@ T from_value(const ParamValue& v, const std::string& name) {
   }
 }
 
+/// The member at the end of a path of member pointers: member_at(p, &P::a, &A::b) is p.a.b.
+template <typename O, typename M, typename... Ms>
+decltype(auto) member_at(O& o, M member, Ms... path) {
+  if constexpr (sizeof...(Ms) == 0) return (o.*member);
+  else return member_at(o.*member, path...);
+}
+
+/// A member's value in its parameter's units (member * den / num), as the shortest decimal of
+/// 10-17 significant digits that reads back to the member's bits (60 deg, not 59.99999999999999).
+inline double in_parameter_units(double member, double num, double den) {
+  const double raw = member * den / num;
+  for (int digits = 10; digits <= 17; ++digits) {
+    char text[40];
+    std::snprintf(text, sizeof text, "%.*g", digits, raw);
+    const double d = std::strtod(text, nullptr);
+    if (d * num / den == member) return d;
+  }
+  return raw;
+}
+
+/// The YAML-name table of an enum member at a path (a non-deduced context: the member's type
+/// comes from the path).
+template <typename P, typename M, typename... Ms>
+using choice_table = std::vector<std::pair<
+    std::string, std::remove_cvref_t<decltype(member_at(std::declval<P&>(), std::declval<M>(), std::declval<Ms>()...))>>>;
+
 template <typename P, typename = void> struct has_validate : std::false_type {};
 template <typename P>
 struct has_validate<P, std::void_t<decltype(std::declval<const P&>().validate())>> : std::true_type {};
@@ -126,30 +154,36 @@ struct has_validate<P, std::void_t<decltype(std::declval<const P&>().validate())
 template <typename P>
 class ParamSet {
  public:
-  /// Binds `member` to the parameter `name`; its type and default come from the member.
-  template <typename T>
-  ParamSet& bind(std::string name, T P::*member) {
+  /// Binds `member` to the parameter `name`; its type and default come from the member. More
+  /// members after the first name a path into nested structs, e.g. a library's option struct
+  /// held whole: `bind("v_max", &P::planner, &PlannerOptions::loco, &LocoOptions::v_max)`.
+  template <typename M, typename... Ms>
+  ParamSet& bind(std::string name, M member, Ms... path) {
     namespace d = param_set_detail;
+    static_assert(std::is_member_object_pointer_v<M>, "ParamSet::bind: expected pointers to data members");
+    using T = std::remove_cvref_t<decltype(d::member_at(std::declval<P&>(), member, path...))>;
+    auto at = [member, path...](auto& p) -> auto& { return d::member_at(p, member, path...); };
     Field f;
     f.spec.name = name;
     if constexpr (d::is_optional<T>::value) {
       using V = typename d::is_optional<T>::value_type;
       f.spec.type = d::type_of<V>();
       f.spec.optional = true;
-      f.get = [member](const P& p) -> std::optional<ParamValue> {
-        if (!(p.*member).has_value()) return std::nullopt;
-        return d::to_value(*(p.*member));
+      f.get = [at](const P& p) -> std::optional<ParamValue> {
+        if (!at(p).has_value()) return std::nullopt;
+        return d::to_value(*at(p));
       };
-      f.set = [member, name](P& p, const ParamValue& v) { p.*member = d::from_value<V>(v, name); };
+      f.set = [at, name](P& p, const ParamValue& v) { at(p) = d::from_value<V>(v, name); };
     } else {
       f.spec.type = d::type_of<T>();
-      f.get = [member](const P& p) -> std::optional<ParamValue> { return d::to_value(p.*member); };
-      f.set = [member, name](P& p, const ParamValue& v) { p.*member = d::from_value<T>(v, name); };
+      f.get = [at](const P& p) -> std::optional<ParamValue> { return d::to_value(at(p)); };
+      f.set = [at, name](P& p, const ParamValue& v) { at(p) = d::from_value<T>(v, name); };
     }
     f.spec.default_value = f.get(P{});
     if constexpr (std::is_same_v<T, Eigen::Vector3d> || std::is_same_v<T, std::optional<Eigen::Vector3d>>)
       f.spec.length = 3;
     if constexpr (d::is_integer_v<T> && std::is_unsigned_v<T>) f.spec.min = 0.0;
+    f.floating = std::is_floating_point_v<T>;
     fields_.push_back(std::move(f));
     return *this;
   }
@@ -164,6 +198,7 @@ class ParamSet {
       g.spec = f.spec;
       g.get = [member, get = f.get](const P& p) { return get(p.*member); };
       g.set = [member, set = f.set](P& p, const ParamValue& v) { set(p.*member, v); };
+      g.floating = f.floating;
       if (g.spec.default_value) g.spec.default_value = g.get(P{});
       fields_.push_back(std::move(g));
     }
@@ -174,31 +209,38 @@ class ParamSet {
   }
 
   /// Binds an enum (or any comparable value) member through a table of YAML names: the spec
-  /// lists the names as its choices, and its default is the name of P{}'s value.
-  template <typename E>
-  ParamSet& bind_choice(std::string name, E P::*member, std::vector<std::pair<std::string, E>> table) {
+  /// lists the names as its choices, and its default is the name of P{}'s value. More members
+  /// after the first name a path into nested structs, as in bind().
+  template <typename M, typename... Ms>
+  ParamSet& bind_choice(std::string name, param_set_detail::choice_table<P, M, Ms...> table, M member, Ms... path) {
+    namespace d = param_set_detail;
+    auto at = [member, path...](auto& p) -> auto& { return d::member_at(p, member, path...); };
     const P defaults{};
     Field f;
     f.spec.name = name;
     f.spec.type = ParamType::String;
     for (const auto& [key, value] : table) {
       f.spec.choices.push_back(key);
-      if (value == defaults.*member) f.spec.default_value = ParamValue(key);
+      if (value == at(defaults)) f.spec.default_value = ParamValue(key);
     }
     if (!f.spec.default_value)
       throw std::logic_error("ParamSet: the default of '" + name + "' has no name in its table");
-    f.get = [member, table](const P& p) -> std::optional<ParamValue> {
+    f.get = [at, table](const P& p) -> std::optional<ParamValue> {
       for (const auto& [k, value] : table)
-        if (value == p.*member) return ParamValue(k);
+        if (value == at(p)) return ParamValue(k);
       return std::nullopt;
     };
-    f.set = [member, table = std::move(table)](P& p, const ParamValue& v) {
+    f.set = [at, table = std::move(table)](P& p, const ParamValue& v) {
       const auto& key = std::get<std::string>(v);
       for (const auto& [k, value] : table)
-        if (k == key) p.*member = value;
+        if (k == key) at(p) = value;
     };
     fields_.push_back(std::move(f));
     return *this;
+  }
+  template <typename E>
+  ParamSet& bind_choice(std::string name, E P::*member, std::vector<std::pair<std::string, E>> table) {
+    return bind_choice(std::move(name), std::move(table), member);
   }
 
   // Modifiers of the parameter bound last (see ParamSpec).
@@ -208,6 +250,30 @@ class ParamSet {
   ParamSet& with_length(std::size_t n) { return last(&ParamSpec::with_length, n); }
   ParamSet& in(std::string unit) { return last(&ParamSpec::in, std::move(unit)); }
   ParamSet& describe(std::string doc) { return last(&ParamSpec::describe, std::move(doc)); }
+  /// A floating-point member in other units than its parameter, e.g. radians under a name in
+  /// degrees: reading stores `value * num / den` (in that order, so `scaled(pi, 180)` and
+  /// `scaled(pi / 180)` are distinct roundings), and the spec's default and range stay in the
+  /// parameter's units (the member's default * den / num).
+  ParamSet& scaled(double num, double den = 1.0) {
+    Field& f = fields_.empty() ? throw std::logic_error("ParamSet: a modifier before the first bind()") : fields_.back();
+    if (!f.floating || num == 0.0 || den == 0.0)
+      throw std::logic_error("ParamSet: scaled() needs a floating-point member and non-zero factors ('" + f.spec.name + "')");
+    const auto raw = f.get;
+    f.get = [raw, num, den](const P& p) -> std::optional<ParamValue> {
+      auto v = raw(p);
+      if (v) v = ParamValue(param_set_detail::in_parameter_units(std::get<double>(*v), num, den));
+      return v;
+    };
+    f.set = [set = f.set, num, den](P& p, const ParamValue& v) { set(p, ParamValue(std::get<double>(v) * num / den)); };
+    if (f.spec.default_value) {
+      // The runtime reads an absent parameter as its default: that must give back the bits.
+      f.spec.default_value = f.get(P{});
+      if (std::get<double>(*f.spec.default_value) * num / den != std::get<double>(*raw(P{})))
+        throw std::logic_error("ParamSet: the default of '" + f.spec.name +
+                               "' is no value in its units times the scale; initialise the member as value * num / den");
+    }
+    return *this;
+  }
   /// A string member read as an input path (relative to the YAML file); an empty default
   /// makes it required (or absent, for a std::optional member).
   ParamSet& as_path() { return path_type(ParamType::Path); }
@@ -246,6 +312,7 @@ class ParamSet {
     ParamSpec spec;
     std::function<std::optional<ParamValue>(const P&)> get;  // the member as a value (none: absent)
     std::function<void(P&, const ParamValue&)> set;
+    bool floating = false;  // a float or double member (scaled() applies)
   };
 
   ParamSpec& current() {

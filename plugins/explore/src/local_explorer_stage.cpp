@@ -15,7 +15,8 @@
 namespace augplan::explore {
 namespace {
 
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDegToRad = kPi / 180.0;  // hfov, vfov, camera_pitch; scan_step is * pi / 180 (same bits as ever)
 
 constexpr Input<VehicleState> kState{"state"};
 constexpr Input<MapHandle> kMap{"map"};
@@ -24,95 +25,27 @@ constexpr Output<Trajectory> kTrajectory{"trajectory"};
 constexpr Output<HeadingCommand> kHeading{"heading"};
 constexpr Output<Metrics> kReport{"report"};
 
-/// The stage's parameters in its own units (degrees) and defaults; options() turns them into
-/// the planner's ExplorerOptions (radians, one collision radius).
+/// The planner's options with the stage's defaults where they differ from the library's.
+ExplorerOptions stage_defaults() {
+  ExplorerOptions o;
+  o.selection.max_climb = 0.3;
+  o.selection.hfov = 69.4 * kDegToRad;
+  o.selection.vfov = 54.8 * kDegToRad;
+  o.loco.collision_radius = 0.4;
+  o.scan_step = 57.3 * kPi / 180.0;
+  return o;
+}
+
+/// plan.local_explorer's parameters: the planner's options held whole (angles in radians,
+/// bound under names in degrees) and the stage's own.
 struct LocalExplorerParams {
   std::optional<Eigen::Vector3d> goal;
-  double horizon = 2.0;
-  double min_step = 0.5;
-  int n_candidates = 24;
-  int n_directions = 8;
-  double max_climb = 0.3;
-  double collision_radius = 0.4;
-  double v_max = 1.0;
-  double a_max = 1.0;
-  double w_progress = 1.0;
-  double w_gain = 1.0;
-  double w_clearance = 0.5;
-  double clearance_target = 1.0;
-  double sensor_range = 3.0;
-  double hfov_deg = 69.4;
-  double vfov_deg = 54.8;
-  double camera_pitch = 0.0;  // deg
-  int gain_rays_h = 7;
-  int gain_rays_v = 3;
-  double w_smooth = 0.1;
-  double w_collision = 10.0;
-  double potential_margin = 0.5;
-  int loco_iterations = 100;
-  int max_attempts = 4;
   std::int64_t replan_every = 1;
-  double goal_tolerance = 0.3;
-  double safety_margin = 0.0;
-  bool use_guidance = true;
-  double guidance_resolution = 0.2;
-  double guidance_margin = 3.0;
-  bool guidance_cover_map = true;
-  double guidance_max_extent = 60.0;
-  double heading_lookahead = 0.5;
-  double heading_min_speed = 0.25;
-  double scan_step_deg = 57.3;
-  double guidance_clearance = 1.0;
-  double guidance_clearance_weight = 2.0;
-  double stuck_time = 8.0;
-  double stuck_distance = 0.75;
-  double stuck_gain_scale = 3.0;
-  double w_visited = 1.0;
-  double visited_radius = 0.75;
+  ExplorerOptions explorer = stage_defaults();
 
+  /// The options the planner gets: loco's collision radius is the planner's one radius.
   ExplorerOptions options() const {
-    ExplorerOptions o;
-    GoalSelectionOptions& s = o.selection;
-    s.horizon = horizon;
-    s.min_step = min_step;
-    s.n_random = n_candidates;
-    s.n_directions = n_directions;
-    s.max_climb = max_climb;
-    s.w_progress = w_progress;
-    s.w_gain = w_gain;
-    s.w_clearance = w_clearance;
-    s.clearance_target = clearance_target;
-    s.sensor_range = sensor_range;
-    s.hfov = hfov_deg * kDegToRad;
-    s.vfov = vfov_deg * kDegToRad;
-    s.camera_pitch = camera_pitch * kDegToRad;
-    s.rays_h = gain_rays_h;
-    s.rays_v = gain_rays_v;
-    s.w_visited = w_visited;
-    s.visited_radius = visited_radius;
-    o.loco.collision_radius = collision_radius;
-    o.loco.v_max = v_max;
-    o.loco.a_max = a_max;
-    o.loco.w_smooth = w_smooth;
-    o.loco.w_collision = w_collision;
-    o.loco.potential_margin = potential_margin;
-    o.loco.max_iterations = loco_iterations;
-    o.max_attempts = max_attempts;
-    o.goal_tolerance = goal_tolerance;
-    o.safety_margin = safety_margin;
-    o.use_guidance = use_guidance;
-    o.guidance.resolution = guidance_resolution;
-    o.guidance.margin = guidance_margin;
-    o.guidance.cover_map = guidance_cover_map;
-    o.guidance.max_extent = guidance_max_extent;
-    o.guidance.clearance = guidance_clearance;
-    o.guidance.clearance_weight = guidance_clearance_weight;
-    o.heading_lookahead = heading_lookahead;
-    o.heading_min_speed = heading_min_speed;
-    o.scan_step = scan_step_deg * 3.14159265358979323846 / 180.0;  // not kDegToRad: same bits as ever
-    o.stuck_time = stuck_time;
-    o.stuck_distance = stuck_distance;
-    o.stuck_gain_scale = stuck_gain_scale;
+    ExplorerOptions o = explorer;
     o.selection.collision_radius = o.loco.collision_radius + o.safety_margin;
     o.guidance.radius = o.loco.collision_radius;
     return o;
@@ -132,49 +65,56 @@ struct LocalExplorerParams {
 
 const ParamSet<LocalExplorerParams>& local_explorer_params() {
   using P = LocalExplorerParams;
+  using E = ExplorerOptions;
+  using S = GoalSelectionOptions;
+  using L = trajectory::LocoOptions;
+  using G = CostToGoOptions;
+  constexpr auto sel = &E::selection;
+  constexpr auto loco = &E::loco;
+  constexpr auto guide = &E::guidance;
   static const ParamSet<P> set = ParamSet<P>()
       .bind("goal", &P::goal).in("m").describe("fixed goal [x, y, z] when no goal input is connected")
-      .bind("horizon", &P::horizon).range(0.1, 50).in("m").describe("farthest intermediate goal from the vehicle")
-      .bind("min_step", &P::min_step).range(0.01, 50).in("m").describe("nearest random / direction candidate")
-      .bind("n_candidates", &P::n_candidates).range(0, 10000).describe("random candidates per re-plan (seeded by the pipeline)")
-      .bind("n_directions", &P::n_directions).range(0, 360).describe("extra candidates at the horizon in evenly spaced horizontal directions")
-      .bind("max_climb", &P::max_climb).range(0, 10).in("m").describe("largest height change of a random candidate")
-      .bind("collision_radius", &P::collision_radius).range(0.01, 10).in("m").describe("robot radius: required map distance everywhere")
-      .bind("v_max", &P::v_max).range(0.01, 20).in("m/s").describe("speed limit for segment times")
-      .bind("a_max", &P::a_max).range(0.01, 50).in("m/s^2").describe("acceleration limit for segment times and braking")
-      .bind("w_progress", &P::w_progress).range(0, 1e6).in("1/m").describe("score per metre of progress toward the goal")
-      .bind("w_gain", &P::w_gain).range(0, 1e6).describe("score of a view that is entirely unobserved")
-      .bind("w_clearance", &P::w_clearance).range(0, 1e6).describe("score penalty at zero clearance (linear to clearance_target)")
-      .bind("clearance_target", &P::clearance_target).range(0, 100).in("m").describe("clearance from which no penalty applies")
-      .bind("sensor_range", &P::sensor_range).range(0.1, 100).in("m").describe("length of the information-gain rays")
-      .bind("hfov_deg", &P::hfov_deg).range(1, 359).in("deg").describe("horizontal field of view of the gain frustum")
-      .bind("vfov_deg", &P::vfov_deg).range(1, 179).in("deg").describe("vertical field of view of the gain frustum")
-      .bind("camera_pitch", &P::camera_pitch).range(-90, 90).in("deg").describe("camera pitch (positive = down), as sim.mav's")
-      .bind("gain_rays_h", &P::gain_rays_h).range(1, 1000).describe("gain rays across the horizontal field of view")
-      .bind("gain_rays_v", &P::gain_rays_v).range(1, 1000).describe("gain rays across the vertical field of view")
-      .bind("w_smooth", &P::w_smooth).range(0, 1e6).describe("loco smoothness weight w_d")
-      .bind("w_collision", &P::w_collision).range(0, 1e6).describe("loco collision weight w_c")
-      .bind("potential_margin", &P::potential_margin).range(0, 100).in("m").describe("loco potential epsilon = collision_radius + this")
-      .bind("loco_iterations", &P::loco_iterations).range(1, 100000).describe("loco solver iterations")
-      .bind("max_attempts", &P::max_attempts).range(1, 1000).describe("loco plans tried per re-plan, best candidates first")
+      .bind("horizon", &P::explorer, sel, &S::horizon).range(0.1, 50).in("m").describe("farthest intermediate goal from the vehicle")
+      .bind("min_step", &P::explorer, sel, &S::min_step).range(0.01, 50).in("m").describe("nearest random / direction candidate")
+      .bind("n_candidates", &P::explorer, sel, &S::n_random).range(0, 10000).describe("random candidates per re-plan (seeded by the pipeline)")
+      .bind("n_directions", &P::explorer, sel, &S::n_directions).range(0, 360).describe("extra candidates at the horizon in evenly spaced horizontal directions")
+      .bind("max_climb", &P::explorer, sel, &S::max_climb).range(0, 10).in("m").describe("largest height change of a random candidate")
+      .bind("collision_radius", &P::explorer, loco, &L::collision_radius).range(0.01, 10).in("m").describe("robot radius: required map distance everywhere")
+      .bind("v_max", &P::explorer, loco, &L::v_max).range(0.01, 20).in("m/s").describe("speed limit for segment times")
+      .bind("a_max", &P::explorer, loco, &L::a_max).range(0.01, 50).in("m/s^2").describe("acceleration limit for segment times and braking")
+      .bind("w_progress", &P::explorer, sel, &S::w_progress).range(0, 1e6).in("1/m").describe("score per metre of progress toward the goal")
+      .bind("w_gain", &P::explorer, sel, &S::w_gain).range(0, 1e6).describe("score of a view that is entirely unobserved")
+      .bind("w_clearance", &P::explorer, sel, &S::w_clearance).range(0, 1e6).describe("score penalty at zero clearance (linear to clearance_target)")
+      .bind("clearance_target", &P::explorer, sel, &S::clearance_target).range(0, 100).in("m").describe("clearance from which no penalty applies")
+      .bind("sensor_range", &P::explorer, sel, &S::sensor_range).range(0.1, 100).in("m").describe("length of the information-gain rays")
+      .bind("hfov_deg", &P::explorer, sel, &S::hfov).scaled(kDegToRad).range(1, 359).in("deg").describe("horizontal field of view of the gain frustum")
+      .bind("vfov_deg", &P::explorer, sel, &S::vfov).scaled(kDegToRad).range(1, 179).in("deg").describe("vertical field of view of the gain frustum")
+      .bind("camera_pitch", &P::explorer, sel, &S::camera_pitch).scaled(kDegToRad).range(-90, 90).in("deg").describe("camera pitch (positive = down), as sim.mav's")
+      .bind("gain_rays_h", &P::explorer, sel, &S::rays_h).range(1, 1000).describe("gain rays across the horizontal field of view")
+      .bind("gain_rays_v", &P::explorer, sel, &S::rays_v).range(1, 1000).describe("gain rays across the vertical field of view")
+      .bind("w_smooth", &P::explorer, loco, &L::w_smooth).range(0, 1e6).describe("loco smoothness weight w_d")
+      .bind("w_collision", &P::explorer, loco, &L::w_collision).range(0, 1e6).describe("loco collision weight w_c")
+      .bind("potential_margin", &P::explorer, loco, &L::potential_margin).range(0, 100).in("m").describe("loco potential epsilon = collision_radius + this")
+      .bind("loco_iterations", &P::explorer, loco, &L::max_iterations).range(1, 100000).describe("loco solver iterations")
+      .bind("max_attempts", &P::explorer, &E::max_attempts).range(1, 1000).describe("loco plans tried per re-plan, best candidates first")
       .bind("replan_every", &P::replan_every).range(1, 100000).describe("re-plan on every N-th call (calls follow the state input)")
-      .bind("goal_tolerance", &P::goal_tolerance).range(0, 100).in("m").describe("no planning within this distance of the goal")
-      .bind("safety_margin", &P::safety_margin).range(0, 10).in("m").describe("added to collision_radius in the hard checks (candidates, trajectories), e.g. half a voxel for the ESDF's discretisation error")
-      .bind("use_guidance", &P::use_guidance).describe("measure progress along the optimistic cost-to-go (unobserved = free, observed obstacles block) instead of the straight line; adds candidates down its path")
-      .bind("guidance_resolution", &P::guidance_resolution).range(0.02, 5).in("m").describe("cell size of the cost-to-go grid")
-      .bind("guidance_margin", &P::guidance_margin).range(0, 100).in("m").describe("the cost-to-go grid extends this far beyond the vehicle-goal box")
-      .bind("guidance_cover_map", &P::guidance_cover_map).describe("the cost-to-go grid also covers the map's bounds (detours beyond the vehicle-goal box)")
-      .bind("guidance_max_extent", &P::guidance_max_extent).range(1, 1000).in("m").describe("largest side of the cost-to-go grid")
-      .bind("heading_lookahead", &P::heading_lookahead).range(0, 10).in("s").describe("heading output: the planned velocity this far ahead")
-      .bind("heading_min_speed", &P::heading_min_speed).range(0, 10).in("m/s").describe("heading output: slower than this, look toward the chosen candidate (or scan when there is none)")
-      .bind("scan_step_deg", &P::scan_step_deg).range(0, 180).in("deg").describe("heading output: turn per re-plan while nothing in view is free to go to")
-      .bind("guidance_clearance", &P::guidance_clearance).range(0, 10).in("m").describe("cost-to-go steps closer than this to an observed obstacle cost more (the guide keeps to the middle of corridors and doors); 0 = plain shortest paths")
-      .bind("guidance_clearance_weight", &P::guidance_clearance_weight).range(0, 100).describe("extra cost factor of a step at an obstacle, falling linearly to 0 at guidance_clearance")
-      .bind("stuck_time", &P::stuck_time).range(0, 1e4).in("s").describe("stuck detector window (0 = off)")
-      .bind("stuck_distance", &P::stuck_distance).range(0, 100).in("m").describe("stuck when the vehicle stayed this close to where it was stuck_time ago")
-      .bind("stuck_gain_scale", &P::stuck_gain_scale).range(0, 1e6).describe("w_gain multiplier while stuck")
-      .bind("w_visited", &P::w_visited).range(0, 1e6).describe("score penalty, while stuck, for candidates on the recent trail")
-      .bind("visited_radius", &P::visited_radius).range(0.01, 100).in("m").describe("length scale of the visited penalty");
+      .bind("goal_tolerance", &P::explorer, &E::goal_tolerance).range(0, 100).in("m").describe("no planning within this distance of the goal")
+      .bind("safety_margin", &P::explorer, &E::safety_margin).range(0, 10).in("m").describe("added to collision_radius in the hard checks (candidates, trajectories), e.g. half a voxel for the ESDF's discretisation error")
+      .bind("use_guidance", &P::explorer, &E::use_guidance).describe("measure progress along the optimistic cost-to-go (unobserved = free, observed obstacles block) instead of the straight line; adds candidates down its path")
+      .bind("guidance_resolution", &P::explorer, guide, &G::resolution).range(0.02, 5).in("m").describe("cell size of the cost-to-go grid")
+      .bind("guidance_margin", &P::explorer, guide, &G::margin).range(0, 100).in("m").describe("the cost-to-go grid extends this far beyond the vehicle-goal box")
+      .bind("guidance_cover_map", &P::explorer, guide, &G::cover_map).describe("the cost-to-go grid also covers the map's bounds (detours beyond the vehicle-goal box)")
+      .bind("guidance_max_extent", &P::explorer, guide, &G::max_extent).range(1, 1000).in("m").describe("largest side of the cost-to-go grid")
+      .bind("heading_lookahead", &P::explorer, &E::heading_lookahead).range(0, 10).in("s").describe("heading output: the planned velocity this far ahead")
+      .bind("heading_min_speed", &P::explorer, &E::heading_min_speed).range(0, 10).in("m/s").describe("heading output: slower than this, look toward the chosen candidate (or scan when there is none)")
+      .bind("scan_step_deg", &P::explorer, &E::scan_step).scaled(kPi, 180.0).range(0, 180).in("deg").describe("heading output: turn per re-plan while nothing in view is free to go to")
+      .bind("guidance_clearance", &P::explorer, guide, &G::clearance).range(0, 10).in("m").describe("cost-to-go steps closer than this to an observed obstacle cost more (the guide keeps to the middle of corridors and doors); 0 = plain shortest paths")
+      .bind("guidance_clearance_weight", &P::explorer, guide, &G::clearance_weight).range(0, 100).describe("extra cost factor of a step at an obstacle, falling linearly to 0 at guidance_clearance")
+      .bind("stuck_time", &P::explorer, &E::stuck_time).range(0, 1e4).in("s").describe("stuck detector window (0 = off)")
+      .bind("stuck_distance", &P::explorer, &E::stuck_distance).range(0, 100).in("m").describe("stuck when the vehicle stayed this close to where it was stuck_time ago")
+      .bind("stuck_gain_scale", &P::explorer, &E::stuck_gain_scale).range(0, 1e6).describe("w_gain multiplier while stuck")
+      .bind("w_visited", &P::explorer, sel, &S::w_visited).range(0, 1e6).describe("score penalty, while stuck, for candidates on the recent trail")
+      .bind("visited_radius", &P::explorer, sel, &S::visited_radius).range(0.01, 100).in("m").describe("length scale of the visited penalty");
   return set;
 }
 
