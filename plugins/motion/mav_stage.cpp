@@ -18,46 +18,35 @@ constexpr Input<HeadingCommand> kHeading{"heading"};
 
 enum class YawMode { Velocity, Fixed, Command };
 
-/// The stage's parameters in the user's units (degrees); simulator() converts them.
+/// The stage's parameters: the simulator's options held whole (angles in radians, bound under
+/// names in degrees), the yaw mode that sets its two switches, and the camera mount.
 struct MavStageParams {
-  Eigen::Vector3d start_position{0.0, 0.0, 1.0};  // m
-  double start_yaw = 0.0;                         // deg
+  MavParams mav;
   YawMode yaw = YawMode::Velocity;
-  double max_yaw_rate = 90.0;                     // deg/s
-  double yaw_time_constant = 0.25;                // s
-  double min_speed_for_yaw = 0.2;                 // m/s
   CameraMountParams camera;
 
-  void validate() const {
-    if (!(max_yaw_rate > 0)) throw ParamError("max_yaw_rate", "must be > 0 deg/s");
-  }
-
   MavParams simulator() const {
-    MavParams m;
-    m.start_position = start_position;
-    m.start_yaw = start_yaw * kDegToRad;
+    MavParams m = mav;
     m.yaw_follows_velocity = yaw != YawMode::Fixed;
     m.yaw_commanded = yaw == YawMode::Command;
-    m.max_yaw_rate = max_yaw_rate * kDegToRad;
-    m.yaw_time_constant = yaw_time_constant;
-    m.min_speed_for_yaw = min_speed_for_yaw;
     return m;
   }
 };
 
 const ParamSet<MavStageParams>& mav_params() {
   using P = MavStageParams;
+  using M = MavParams;
   static const ParamSet<P> set = ParamSet<P>()
-      .bind("start_position", &P::start_position).range(-kMaxCoordinate, kMaxCoordinate).in("m")
+      .bind("start_position", &P::mav, &M::start_position).range(-kMaxCoordinate, kMaxCoordinate).in("m")
       .describe("hover position before the first trajectory")
-      .bind("start_yaw", &P::start_yaw).in("deg").describe("initial heading")
+      .bind("start_yaw", &P::mav, &M::start_yaw).scaled(kDegToRad).in("deg").describe("initial heading")
       .bind_choice("yaw", &P::yaw, {{"velocity", YawMode::Velocity}, {"fixed", YawMode::Fixed}, {"command", YawMode::Command}})
       .describe("velocity: turn towards the direction of travel; fixed: keep start_yaw; command: turn "
                 "towards the heading input at any speed (velocity until the first command)")
-      .bind("max_yaw_rate", &P::max_yaw_rate).at_least(1e-6).in("deg/s").describe("yaw rate limit")
-      .bind("yaw_time_constant", &P::yaw_time_constant).at_least(0.0).in("s")
+      .bind("max_yaw_rate", &P::mav, &M::max_yaw_rate).scaled(kDegToRad).at_least(1e-6).in("deg/s").describe("yaw rate limit")
+      .bind("yaw_time_constant", &P::mav, &M::yaw_time_constant).at_least(0.0).in("s")
       .describe("first-order smoothing of the heading (0: none)")
-      .bind("min_speed_for_yaw", &P::min_speed_for_yaw).at_least(0.0).in("m/s")
+      .bind("min_speed_for_yaw", &P::mav, &M::min_speed_for_yaw).at_least(0.0).in("m/s")
       .describe("below this horizontal speed the heading is kept")
       .include(&P::camera, camera_mount_params());
   return set;

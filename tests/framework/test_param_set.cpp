@@ -192,7 +192,7 @@ TEST_CASE("include() binds a shared group to a nested member, with the outer str
   CHECK_THROWS_WITH(camera.read(Params(v)), "must be <= 1 m");
 }
 
-TEST_CASE("a path of members binds a library's option struct held whole; scaled() converts units", "[param_set]") {
+TEST_CASE("a path of members binds a library's option struct held whole, and scaled() converts units", "[param_set]") {
   // A library's options in its own units (radians), nested two levels deep, and a stage that
   // holds them whole with its own defaults - no copy of the fields, no conversion function.
   struct LimitsOptions {

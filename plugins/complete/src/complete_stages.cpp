@@ -88,11 +88,8 @@ struct NetworkParams {
   std::string model;
   std::optional<std::string> card;  // default: the model path with extension .yaml
   SizeMismatch on_size_mismatch = SizeMismatch::Card;
-  bool keep_measured = true;
   ColourMode colour = ColourMode::Auto;
-  bool calibrated = true;  // calibration: card (else none)
-  double lower_bound_scales = 0.0;
-  int downscale = 1;
+  RunOptions run;  // use_colour is decided per frame (colour)
   ReportParams report;
 };
 
@@ -104,17 +101,17 @@ const ParamSet<NetworkParams>& network_params() {
       .bind_choice("on_size_mismatch", &P::on_size_mismatch,
                    {{"card", SizeMismatch::Card}, {"resize", SizeMismatch::Resize}, {"reject", SizeMismatch::Reject}})
       .describe("frames not at the model size: as the card says, resize (and resize the output back), or reject")
-      .bind("keep_measured", &P::keep_measured).describe("output = measured depth where the sparse input is valid")
+      .bind("keep_measured", &P::run, &RunOptions::keep_measured).describe("output = measured depth where the sparse input is valid")
       .bind_choice("colour", &P::colour, {{"auto", ColourMode::Auto}, {"use", ColourMode::Use}, {"ignore", ColourMode::Ignore}})
       .describe("auto: use the colour when it is registered to the depth (same frame_id), else feed the colour "
                 "channels at their mean if the card is colour_free; use: always; ignore: never (needs a "
                 "colour_free card; rgb may then be left unconnected)")
-      .bind_choice("calibration", &P::calibrated, {{"card", true}, {"none", false}})
+      .bind_choice("calibration", {{"card", true}, {"none", false}}, &P::run, &RunOptions::calibrate)
       .describe("card: apply the card's calibration block to b (when it has one); none: the raw b (for fitting it)")
-      .bind("lower_bound_scales", &P::lower_bound_scales).range(0.0, 10.0)
+      .bind("lower_bound_scales", &P::run, &RunOptions::lower_bound_scales).range(0.0, 10.0)
       .describe("k > 0: predicted pixels output z - k b, a lower bound of their depth (Laplace P = exp(-k)/2), and "
                 "invalid (0) where that is below z/2; measured pixels unchanged; 0 = off (needs a laplace_scale card)")
-      .bind("downscale", &P::downscale).range(1, 4)
+      .bind("downscale", &P::run, &RunOptions::downscale).range(1, 4)
       .describe("f > 1: run the model at 1/f of the frame (about 1/f^2 of the time; frames at the card's size): "
                 "nearest valid sparse sample per f x f cell, residual and b upsampled onto the full-size nearest fill")
       .include(&P::report, report_params());
@@ -227,7 +224,7 @@ void check_colour(const NetworkParams& o, const ModelCard& card, bool rgb_connec
 // What the card must offer for these params; ParamError otherwise.
 void check_card(const NetworkParams& o, const ModelCard& card, bool rgb_connected) {
   check_colour(o, card, rgb_connected);
-  if (o.lower_bound_scales > 0 && !card.has_laplace_scale)
+  if (o.run.lower_bound_scales > 0 && !card.has_laplace_scale)
     throw ParamError("lower_bound_scales",
                      "needs a model whose card has output.laplace_scale; '" + card.card_path.string() + "' has none");
 }
@@ -246,12 +243,8 @@ class Network final : public Stage {
     const std::optional<bool> use = use_colour(rgb.get(), *sparse);
     if (!use) return;  // the colour is needed and has not come
     const auto t0 = Clock::now();
-    RunOptions opt;
-    opt.keep_measured = params_.keep_measured;
+    RunOptions opt = params_.run;
     opt.use_colour = *use;
-    opt.calibrate = params_.calibrated;
-    opt.lower_bound_scales = params_.lower_bound_scales;
-    opt.downscale = params_.downscale;
     NetworkOutput r = net_->run(rgb ? &rgb->image : nullptr, sparse->depth, opt);
     const double non_finite = r.model_pixels ? static_cast<double>(r.non_finite) / r.model_pixels : 0.0;
     if (r.non_finite > 0 && !warned_) {  // once; the metrics carry it per frame

@@ -26,27 +26,13 @@ constexpr Input<PointCloud> kCloud{"cloud"};
 constexpr Output<MapHandle> kMap{"map"};  // map.tsdf and map.load
 constexpr Output<Metrics> kMetrics{"metrics"};
 
-/// map.tsdf's parameters: the mapper's options (with truncation 0 = 3 voxels) and the stage's.
+/// map.tsdf's parameters: the mapper's options held whole (truncation 0 = 3 voxels) and the stage's.
 struct TsdfParams {
-  double voxel_size = 0.10;
-  double truncation = 0.0;
-  double min_ray_length = 0.1;
-  double max_ray_length = 5.0;
-  double max_weight = 1e4;
-  double weight_floor = 1e-3;
-  bool use_weight_dropoff = true;
-  bool carving = true;
-  double clearing_distance = 0.0;
-  bool clear_invalid = false;
-  ConfidenceMode confidence_mode = ConfidenceMode::ScaleWeight;
-  double confidence_b0 = 0.05;
-  bool confidence_free_space = true;
-  double esdf_max_distance = 2.0;
-  double esdf_min_distance = 0.0;
-  double esdf_min_diff = 1e-3;
-  double min_weight = 1e-4;
-  double occupied_sphere_radius = 3.0;
-  double clear_sphere_radius = 0.0;
+  MapperConfig mapper = [] {
+    MapperConfig c;
+    c.truncation = 0.0;
+    return c;
+  }();
   std::int64_t update_esdf_every = 1;
   std::optional<std::string> save;
   std::optional<std::string> mesh_file;
@@ -54,26 +40,8 @@ struct TsdfParams {
   double slice_height = 1.0;
 
   MapperConfig mapper_config() const {
-    MapperConfig c;
-    c.voxel_size = voxel_size;
-    c.truncation = truncation > 0 ? truncation : 3.0 * voxel_size;
-    c.min_ray_length = min_ray_length;
-    c.max_ray_length = max_ray_length;
-    c.max_weight = max_weight;
-    c.weight_floor = weight_floor;
-    c.use_weight_dropoff = use_weight_dropoff;
-    c.carving = carving;
-    c.clearing_distance = clearing_distance;
-    c.clear_invalid = clear_invalid;
-    c.confidence_mode = confidence_mode;
-    c.confidence_b0 = confidence_b0;
-    c.confidence_free_space = confidence_free_space;
-    c.esdf_max_distance = esdf_max_distance;
-    c.esdf_min_distance = esdf_min_distance;
-    c.esdf_min_diff = esdf_min_diff;
-    c.min_weight = min_weight;
-    c.occupied_sphere_radius = occupied_sphere_radius;
-    c.clear_sphere_radius = clear_sphere_radius;
+    MapperConfig c = mapper;
+    if (!(c.truncation > 0)) c.truncation = 3.0 * c.voxel_size;
     return c;
   }
 
@@ -91,34 +59,35 @@ struct TsdfParams {
 
 const ParamSet<TsdfParams>& tsdf_params() {
   using P = TsdfParams;
+  using M = MapperConfig;
   static const ParamSet<P> set = ParamSet<P>()
-      .bind("voxel_size", &P::voxel_size).range(0.005, 5.0).in("m").describe("voxel edge length")
-      .bind("truncation", &P::truncation).at_least(0.0).in("m").describe("truncation distance; 0 = 3 voxels")
-      .bind("min_ray_length", &P::min_ray_length).at_least(0.0).in("m").describe("shorter returns are ignored")
-      .bind("max_ray_length", &P::max_ray_length).at_least(0.0).in("m").describe("longer returns do not add surface")
-      .bind("max_weight", &P::max_weight).at_least(1e-6).describe("cap of the accumulated TSDF weight")
-      .bind("weight_floor", &P::weight_floor).at_least(0.0).describe("minimum of the 1/z^2 measurement weight")
-      .bind("use_weight_dropoff", &P::use_weight_dropoff).describe("linear weight drop-off behind the surface (voxblox)")
-      .bind("carving", &P::carving).describe("update free space between sensor and surface")
-      .bind("clearing_distance", &P::clearing_distance).at_least(0.0).in("m")
+      .bind("voxel_size", &P::mapper, &M::voxel_size).range(0.005, 5.0).in("m").describe("voxel edge length")
+      .bind("truncation", &P::mapper, &M::truncation).at_least(0.0).in("m").describe("truncation distance; 0 = 3 voxels")
+      .bind("min_ray_length", &P::mapper, &M::min_ray_length).at_least(0.0).in("m").describe("shorter returns are ignored")
+      .bind("max_ray_length", &P::mapper, &M::max_ray_length).at_least(0.0).in("m").describe("longer returns do not add surface")
+      .bind("max_weight", &P::mapper, &M::max_weight).at_least(1e-6).describe("cap of the accumulated TSDF weight")
+      .bind("weight_floor", &P::mapper, &M::weight_floor).at_least(0.0).describe("minimum of the 1/z^2 measurement weight")
+      .bind("use_weight_dropoff", &P::mapper, &M::use_weight_dropoff).describe("linear weight drop-off behind the surface (voxblox)")
+      .bind("carving", &P::mapper, &M::carving).describe("update free space between sensor and surface")
+      .bind("clearing_distance", &P::mapper, &M::clearing_distance).at_least(0.0).in("m")
       .describe("> 0: returns beyond max_ray_length carve free space up to this range (0 = off)")
-      .bind("clear_invalid", &P::clear_invalid)
+      .bind("clear_invalid", &P::mapper, &M::clear_invalid)
       .describe("invalid (0) pixels also carve free space up to clearing_distance (0 can mean too close)")
-      .bind_choice("confidence_mode", &P::confidence_mode,
-                   {{"ignore", ConfidenceMode::Ignore}, {"scale_weight", ConfidenceMode::ScaleWeight}})
+      .bind_choice("confidence_mode", {{"ignore", ConfidenceMode::Ignore}, {"scale_weight", ConfidenceMode::ScaleWeight}},
+                   &P::mapper, &M::confidence_mode)
       .describe("use DepthImage::confidence: laplace_scale b -> w *= 1/(1+(b/b0)^2); weight c -> w *= c")
-      .bind("confidence_b0", &P::confidence_b0).at_least(1e-6).in("m").describe("Laplace scale that halves the weight")
-      .bind("confidence_free_space", &P::confidence_free_space)
+      .bind("confidence_b0", &P::mapper, &M::confidence_b0).at_least(1e-6).in("m").describe("Laplace scale that halves the weight")
+      .bind("confidence_free_space", &P::mapper, &M::confidence_free_space)
       .describe("laplace_scale on carving updates in front of the band: w *= max(1/(1+(b/b0)^2), "
                 "1 - exp(-margin/b)/2), the probability that the surface lies beyond the band")
-      .bind("esdf_max_distance", &P::esdf_max_distance).at_least(0.0).in("m").describe("ESDF saturation distance")
-      .bind("esdf_min_distance", &P::esdf_min_distance).at_least(0.0).in("m")
+      .bind("esdf_max_distance", &P::mapper, &M::esdf_max_distance).at_least(0.0).in("m").describe("ESDF saturation distance")
+      .bind("esdf_min_distance", &P::mapper, &M::esdf_min_distance).at_least(0.0).in("m")
       .describe("fixed band |tsdf| < this takes the TSDF value; 0 = truncation")
-      .bind("esdf_min_diff", &P::esdf_min_diff).at_least(0.0).in("m").describe("ignore smaller TSDF changes in the ESDF")
-      .bind("min_weight", &P::min_weight).at_least(1e-9).describe("TSDF weight from which a voxel counts as observed")
-      .bind("occupied_sphere_radius", &P::occupied_sphere_radius).at_least(0.0).in("m")
+      .bind("esdf_min_diff", &P::mapper, &M::esdf_min_diff).at_least(0.0).in("m").describe("ignore smaller TSDF changes in the ESDF")
+      .bind("min_weight", &P::mapper, &M::min_weight).at_least(1e-9).describe("TSDF weight from which a voxel counts as observed")
+      .bind("occupied_sphere_radius", &P::mapper, &M::occupied_sphere_radius).at_least(0.0).in("m")
       .describe("unknown voxels within this distance of the robot become obstacles (0 = off)")
-      .bind("clear_sphere_radius", &P::clear_sphere_radius).at_least(0.0).in("m")
+      .bind("clear_sphere_radius", &P::mapper, &M::clear_sphere_radius).at_least(0.0).in("m")
       .describe("unknown voxels within this distance of the robot become free (0 = off, as the paper)")
       .bind("update_esdf_every", &P::update_esdf_every).range(1, 1000000).describe("update the ESDF every N integrated frames")
       .bind("save", &P::save).as_output_path().describe("map file written at the end (atomically)")

@@ -25,68 +25,40 @@ constexpr Input<PointCloud> kCloud{"cloud"};
 constexpr Output<MapHandle> kMap{"map"};
 constexpr Output<Metrics> kMetrics{"metrics"};
 
-/// map.octomap's parameters: the mapper's (OctomapParams, with edt_bounds as a list) and the
-/// stage's own (pixel_stride, edt_every, snapshot_every, save_bt, save_ot).
+/// map.octomap's parameters: the mapper's options held whole (edt_bounds as a list for its
+/// edt_box) and the stage's own (pixel_stride, confidence, edt_every, snapshot_every, save_bt, save_ot).
 struct OctomapStageParams {
-  double resolution = 0.10;
-  double max_range = 5.0;
-  double prob_hit = 0.7;
-  double prob_miss = 0.4;
-  double clamping_min = 0.1192;
-  double clamping_max = 0.971;
-  double occupancy_threshold = 0.5;
-  bool discretize = true;
-  bool lazy_eval = false;
+  OctomapParams octomap;
   int pixel_stride = 1;
   enum class ConfidenceMode { Ignore, ScaleWeight };
   ConfidenceMode confidence_mode = ConfidenceMode::Ignore;  // default: insertPointCloud's plain hits
   double confidence_b0 = 0.05;
-  bool edt = true;
-  double max_distance = 2.0;
-  bool unknown_is_occupied = true;
-  bool distance_through_unknown = true;
   std::optional<std::vector<double>> edt_bounds;  // [xmin, ymin, zmin, xmax, ymax, zmax]
-  double clear_sphere_radius = 0.0;
-  double occupied_sphere_radius = 0.0;
   std::int64_t edt_every = 1;
   std::int64_t snapshot_every = 1;
   std::optional<std::string> save_bt;
   std::optional<std::string> save_ot;
 
   OctomapParams mapper() const {
-    OctomapParams o;
-    o.resolution = resolution;
-    o.max_range = max_range;
-    o.prob_hit = prob_hit;
-    o.prob_miss = prob_miss;
-    o.clamping_min = clamping_min;
-    o.clamping_max = clamping_max;
-    o.occupancy_threshold = occupancy_threshold;
-    o.discretize = discretize;
-    o.lazy_eval = lazy_eval;
-    o.edt = edt;
-    o.max_distance = max_distance;
-    o.unknown_is_occupied = unknown_is_occupied;
-    o.distance_through_unknown = distance_through_unknown;
+    OctomapParams o = octomap;
     if (const auto& v = edt_bounds) {
       o.edt_box = Eigen::AlignedBox3d(Eigen::Vector3d((*v)[0], (*v)[1], (*v)[2]),
                                       Eigen::Vector3d((*v)[3], (*v)[4], (*v)[5]));
     }
-    o.clear_sphere_radius = clear_sphere_radius;
-    o.occupied_sphere_radius = occupied_sphere_radius;
     return o;
   }
 
   void validate() const {
     if (const auto& v = edt_bounds; v && !((*v)[0] < (*v)[3] && (*v)[1] < (*v)[4] && (*v)[2] < (*v)[5]))
       throw ParamError("edt_bounds", "expected [xmin, ymin, zmin, xmax, ymax, zmax] with min < max on every axis");
-    if (!(prob_hit > 0.5)) throw ParamError("prob_hit", "must be above 0.5 (a hit must raise the occupancy)");
-    if (!(prob_miss < 0.5)) throw ParamError("prob_miss", "must be below 0.5 (a miss must lower the occupancy)");
-    if (!(clamping_min < occupancy_threshold))
-      throw ParamError("clamping_min", "must be below occupancy_threshold (" + std::to_string(occupancy_threshold) + ")");
-    if (!(clamping_max > occupancy_threshold))
-      throw ParamError("clamping_max", "must be above occupancy_threshold (" + std::to_string(occupancy_threshold) + ")");
-    if (occupied_sphere_radius > 0 && !edt)
+    const OctomapParams& o = octomap;
+    if (!(o.prob_hit > 0.5)) throw ParamError("prob_hit", "must be above 0.5 (a hit must raise the occupancy)");
+    if (!(o.prob_miss < 0.5)) throw ParamError("prob_miss", "must be below 0.5 (a miss must lower the occupancy)");
+    if (!(o.clamping_min < o.occupancy_threshold))
+      throw ParamError("clamping_min", "must be below occupancy_threshold (" + std::to_string(o.occupancy_threshold) + ")");
+    if (!(o.clamping_max > o.occupancy_threshold))
+      throw ParamError("clamping_max", "must be above occupancy_threshold (" + std::to_string(o.occupancy_threshold) + ")");
+    if (o.occupied_sphere_radius > 0 && !o.edt)
       throw ParamError("occupied_sphere_radius", "needs edt: true (the occupied sphere lives in the distance field)");
     try {
       mapper().validate();
@@ -98,19 +70,20 @@ struct OctomapStageParams {
 
 const ParamSet<OctomapStageParams>& octomap_stage_params() {
   using P = OctomapStageParams;
+  using O = OctomapParams;
   static const ParamSet<P> set = ParamSet<P>()
-      .bind("resolution", &P::resolution).range(0.005, 10.0).in("m").describe("leaf voxel edge")
-      .bind("max_range", &P::max_range).range(0.0, 1000.0).in("m")
+      .bind("resolution", &P::octomap, &O::resolution).range(0.005, 10.0).in("m").describe("leaf voxel edge")
+      .bind("max_range", &P::octomap, &O::max_range).range(0.0, 1000.0).in("m")
       .describe("rays longer than this clear space up to it and mark nothing occupied (0: unlimited)")
-      .bind("prob_hit", &P::prob_hit).range(0.5, 1.0).describe("occupancy probability of a hit (OctoMap default 0.7)")
-      .bind("prob_miss", &P::prob_miss).range(0.0, 0.5).describe("occupancy probability of a miss (OctoMap default 0.4)")
-      .bind("clamping_min", &P::clamping_min).range(0.0, 1.0).describe("lower clamping threshold (OctoMap default 0.1192)")
-      .bind("clamping_max", &P::clamping_max).range(0.0, 1.0).describe("upper clamping threshold (OctoMap default 0.971)")
-      .bind("occupancy_threshold", &P::occupancy_threshold).range(0.0, 1.0)
+      .bind("prob_hit", &P::octomap, &O::prob_hit).range(0.5, 1.0).describe("occupancy probability of a hit (OctoMap default 0.7)")
+      .bind("prob_miss", &P::octomap, &O::prob_miss).range(0.0, 0.5).describe("occupancy probability of a miss (OctoMap default 0.4)")
+      .bind("clamping_min", &P::octomap, &O::clamping_min).range(0.0, 1.0).describe("lower clamping threshold (OctoMap default 0.1192)")
+      .bind("clamping_max", &P::octomap, &O::clamping_max).range(0.0, 1.0).describe("upper clamping threshold (OctoMap default 0.971)")
+      .bind("occupancy_threshold", &P::octomap, &O::occupancy_threshold).range(0.0, 1.0)
       .describe("occupied when the probability exceeds this")
-      .bind("discretize", &P::discretize)
+      .bind("discretize", &P::octomap, &O::discretize)
       .describe("insertPointCloud 'discretize': one ray per endpoint voxel instead of per point (faster)")
-      .bind("lazy_eval", &P::lazy_eval)
+      .bind("lazy_eval", &P::octomap, &O::lazy_eval)
       .describe("skip inner-node updates while inserting; they are brought up to date before EDT updates and snapshots")
       .bind("pixel_stride", &P::pixel_stride).range(1, 64).describe("use every n-th depth row and column")
       .bind_choice("confidence_mode", &P::confidence_mode,
@@ -118,22 +91,22 @@ const ParamSet<OctomapStageParams>& octomap_stage_params() {
       .describe("scale_weight: weigh each hit by DepthImage::confidence as map.tsdf weighs its surface updates "
                 "(laplace_scale b: 1/(1+(b/b0)^2); weight c: c); misses count in full; ignore: OctoMap's plain hits")
       .bind("confidence_b0", &P::confidence_b0).at_least(1e-6).in("m").describe("Laplace scale that halves a hit's weight")
-      .bind("edt", &P::edt).describe("maintain the distance field (distance() queries; incremental, chunked)")
-      .bind("max_distance", &P::max_distance).range(1e-3, 100.0).in("m").describe("distance-field clamp")
-      .bind("unknown_is_occupied", &P::unknown_is_occupied)
+      .bind("edt", &P::octomap, &O::edt).describe("maintain the distance field (distance() queries; incremental, chunked)")
+      .bind("max_distance", &P::octomap, &O::max_distance).range(1e-3, 100.0).in("m").describe("distance-field clamp")
+      .bind("unknown_is_occupied", &P::octomap, &O::unknown_is_occupied)
       .describe("distance field treats unknown voxels as obstacles (free-space distances never exceed the distance "
                 "to unknown space)")
-      .bind("distance_through_unknown", &P::distance_through_unknown)
+      .bind("distance_through_unknown", &P::octomap, &O::distance_through_unknown)
       .describe("distance waves cross unknown voxels that are not obstacles (the exact transform of the whole grid); "
                 "false: unknown voxels hold no distance and distances travel along known voxels only, as map.tsdf's "
                 "ESDF (fewer voxels to update)")
       .bind("edt_bounds", &P::edt_bounds).with_length(6).in("m")
       .describe("answer distances only inside this box [xmin, ymin, zmin, xmax, ymax, zmax]; default: wherever "
                 "observed")
-      .bind("clear_sphere_radius", &P::clear_sphere_radius).range(0.0, 100.0).in("m")
+      .bind("clear_sphere_radius", &P::octomap, &O::clear_sphere_radius).range(0.0, 100.0).in("m")
       .describe("unknown voxels this close to the sensor are assumed free, sticky until observed (voxblox's clear sphere, "
                 "as map.tsdf's parameter); state() reports them Free, observed_state() Unknown; not saved (0: off)")
-      .bind("occupied_sphere_radius", &P::occupied_sphere_radius).range(0.0, 100.0).in("m")
+      .bind("occupied_sphere_radius", &P::octomap, &O::occupied_sphere_radius).range(0.0, 100.0).in("m")
       .describe("unknown voxels this close to the sensor are obstacles for state() and the distance field, sticky until "
                 "observed (map.tsdf's parameter, voxblox's planning map); observed_state() reports them Unknown; needs "
                 "edt (0: off)")

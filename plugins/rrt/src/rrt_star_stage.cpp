@@ -19,18 +19,12 @@ constexpr Input<MapHandle> kMap{"map"};
 constexpr Output<Path> kPath{"path"};
 constexpr Output<Metrics> kReport{"report"};
 
-/// The stage's parameters; options() gives the planner's settings (all but the seed).
+/// The stage's parameters: the planner's options held whole (bounds as a list; the seed is the
+/// stage's) and the start.
 struct RrtStarParams {
-  double collision_radius = 0.4;
+  RrtStarOptions rrt;
   std::optional<std::vector<double>> bounds;  // [xmin, ymin, zmin, xmax, ymax, zmax]
   std::optional<Eigen::Vector3d> start;
-  double time_limit = 5.0;
-  std::int64_t max_iterations = 0;
-  bool stop_at_first_solution = false;
-  bool simplify = true;
-  double range = 0.0;
-  double goal_bias = 0.05;
-  double check_step = 0.0;
 
   void validate() const {
     if (bounds) {
@@ -41,15 +35,7 @@ struct RrtStarParams {
   }
 
   RrtStarOptions options() const {
-    RrtStarOptions o;
-    o.collision_radius = collision_radius;
-    o.time_limit = time_limit;
-    o.max_iterations = max_iterations;
-    o.stop_at_first_solution = stop_at_first_solution;
-    o.simplify = simplify;
-    o.range = range;
-    o.goal_bias = goal_bias;
-    o.check_step = check_step;
+    RrtStarOptions o = rrt;
     if (bounds) {
       const auto& b = *bounds;
       o.bounds = Eigen::AlignedBox3d(Eigen::Vector3d(b[0], b[1], b[2]), Eigen::Vector3d(b[3], b[4], b[5]));
@@ -60,22 +46,23 @@ struct RrtStarParams {
 
 const ParamSet<RrtStarParams>& rrt_star_params() {
   using P = RrtStarParams;
+  using R = RrtStarOptions;
   static const ParamSet<P> set = ParamSet<P>()
-      .bind("collision_radius", &P::collision_radius).range(0.0, 100.0).in("m")
+      .bind("collision_radius", &P::rrt, &R::collision_radius).range(0.0, 100.0).in("m")
       .describe("a state is valid when its ESDF distance exceeds this")
       .bind("bounds", &P::bounds).with_length(6).in("m")
       .describe("planning box [xmin, ymin, zmin, xmax, ymax, zmax], intersected with the map's bounds")
       .bind("start", &P::start).in("m").describe("start position when no 'start' input is connected or has arrived")
-      .bind("time_limit", &P::time_limit).range(1e-3, 3600.0).in("s").describe("wall-clock budget per request (the paper: 5 s)")
-      .bind("max_iterations", &P::max_iterations).range(0, 1e9)
+      .bind("time_limit", &P::rrt, &R::time_limit).range(1e-3, 3600.0).in("s").describe("wall-clock budget per request (the paper: 5 s)")
+      .bind("max_iterations", &P::rrt, &R::max_iterations).range(0, 1e9)
       .describe("iteration budget per request (0 = none); when it ends the search first, results are "
                 "reproducible independently of CPU speed")
-      .bind("stop_at_first_solution", &P::stop_at_first_solution).describe("end at the first exact solution")
-      .bind("simplify", &P::simplify).describe("OMPL PathSimplifier: reduceVertices, shortcutPath")
-      .bind("range", &P::range).range(0.0, 1e3).in("m")
+      .bind("stop_at_first_solution", &P::rrt, &R::stop_at_first_solution).describe("end at the first exact solution")
+      .bind("simplify", &P::rrt, &R::simplify).describe("OMPL PathSimplifier: reduceVertices, shortcutPath")
+      .bind("range", &P::rrt, &R::range).range(0.0, 1e3).in("m")
       .describe("longest tree edge; 0 = OMPL's default (a fraction of the bounds' extent)")
-      .bind("goal_bias", &P::goal_bias).range(0.0, 1.0).describe("probability of sampling the goal")
-      .bind("check_step", &P::check_step).range(0.0, 10.0).in("m")
+      .bind("goal_bias", &P::rrt, &R::goal_bias).range(0.0, 1.0).describe("probability of sampling the goal")
+      .bind("check_step", &P::rrt, &R::check_step).range(0.0, 10.0).in("m")
       .describe("distance between checked points along segments; 0 = half the map resolution");
   return set;
 }

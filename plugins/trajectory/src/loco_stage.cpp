@@ -8,42 +8,27 @@ namespace augplan::trajectory {
 namespace {
 
 struct LocoParams {
-  SmootherParams smoother;
-  double w_smooth = 0.1;
-  double w_collision = 10.0;
-  double w_goal = 0.0;
-  double potential_margin = 0.5;  // m
-  double sample_dt = 0.1;         // s
-  int max_iterations = 100;
+  RichterOptions smoother;
+  LocoPathOptions loco;
 
   void validate() const {
-    if (w_smooth == 0.0 && w_collision == 0.0)
+    if (loco.w_smooth == 0.0 && loco.w_collision == 0.0)
       throw ParamError("w_smooth", "w_smooth and w_collision are both 0: nothing to optimise");
-  }
-
-  LocoPathOptions loco() const {
-    LocoPathOptions l;
-    l.w_smooth = w_smooth;
-    l.w_collision = w_collision;
-    l.w_goal = w_goal;
-    l.potential_margin = potential_margin;
-    l.sample_dt = sample_dt;
-    l.max_iterations = max_iterations;
-    return l;
   }
 };
 
 const ParamSet<LocoParams>& loco_params() {
   using P = LocoParams;
+  using L = LocoPathOptions;
   static const ParamSet<P> set = ParamSet<P>()
       .include(&P::smoother, smoother_params())
-      .bind("w_smooth", &P::w_smooth).range(0.0, 1e6).describe("w_d, weight of the smoothness cost (reference: 0.1)")
-      .bind("w_collision", &P::w_collision).range(0.0, 1e6).describe("w_c, weight of the collision cost (reference: 10)")
-      .bind("w_goal", &P::w_goal).range(0.0, 1e6).describe("w_g; > 0 frees the end position and pulls it to the last waypoint")
-      .bind("potential_margin", &P::potential_margin).range(1e-3, 10.0).in("m")
+      .bind("w_smooth", &P::loco, &L::w_smooth).range(0.0, 1e6).describe("w_d, weight of the smoothness cost (reference: 0.1)")
+      .bind("w_collision", &P::loco, &L::w_collision).range(0.0, 1e6).describe("w_c, weight of the collision cost (reference: 10)")
+      .bind("w_goal", &P::loco, &L::w_goal).range(0.0, 1e6).describe("w_g; > 0 frees the end position and pulls it to the last waypoint")
+      .bind("potential_margin", &P::loco, &L::potential_margin).range(1e-3, 10.0).in("m")
       .describe("potential epsilon = collision_radius + this (reference: + 0.5 m)")
-      .bind("sample_dt", &P::sample_dt).range(1e-3, 1.0).in("s").describe("collision-cost integration step")
-      .bind("max_iterations", &P::max_iterations).range(1, 100000).describe("L-BFGS cost evaluations at most");
+      .bind("sample_dt", &P::loco, &L::sample_dt).range(1e-3, 1.0).in("s").describe("collision-cost integration step")
+      .bind("max_iterations", &P::loco, &L::max_iterations).range(1, 100000).describe("L-BFGS cost evaluations at most");
   return set;
 }
 
@@ -68,7 +53,7 @@ class LocoStage final : public Stage {
   }
 
  private:
-  explicit LocoStage(const LocoParams& p) : options_(p.smoother.richter()), loco_(p.loco()) {}
+  explicit LocoStage(const LocoParams& p) : options_(p.smoother), loco_(p.loco) {}
 
   RichterOptions options_;
   LocoPathOptions loco_;

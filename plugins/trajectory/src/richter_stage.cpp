@@ -8,28 +8,21 @@ namespace augplan::trajectory {
 namespace {
 
 struct RichterParams {
-  SmootherParams smoother;
-  int max_insertions = 10;
-
-  RichterOptions options() const {
-    RichterOptions o = smoother.richter();
-    o.max_insertions = max_insertions;
-    return o;
-  }
+  RichterOptions richter;
 };
 
 const ParamSet<RichterParams>& richter_params() {
   using P = RichterParams;
   static const ParamSet<P> set = ParamSet<P>()
-      .include(&P::smoother, smoother_params())
-      .bind("max_insertions", &P::max_insertions).range(0, 1000)
+      .include(&P::richter, smoother_params())
+      .bind("max_insertions", &P::richter, &RichterOptions::max_insertions).range(0, 1000)
       .describe("midpoints inserted into colliding segments before giving up (in_collision)");
   return set;
 }
 
 class RichterStage final : public Stage {
  public:
-  explicit RichterStage(StageContext& ctx) : options_(richter_params().read(ctx.params()).options()) {}
+  explicit RichterStage(StageContext& ctx) : options_(richter_params().read(ctx.params()).richter) {}
 
   void process(Io& io) override {
     auto path = kPath(io);

@@ -6,21 +6,8 @@
 
 namespace augplan::trajectory {
 
-RichterOptions SmootherParams::richter() const {
-  RichterOptions o;
-  o.derivative = derivative;
-  o.v_max = v_max;
-  o.a_max = a_max;
-  o.time_heuristic = time_heuristic;
-  o.respect_limits = respect_limits;
-  o.collision_radius = collision_radius;
-  o.check_dt = check_dt;
-  o.unknown_is_occupied = unknown_is_occupied;
-  return o;
-}
-
-const ParamSet<SmootherParams>& smoother_params() {
-  using P = SmootherParams;
+const ParamSet<RichterOptions>& smoother_params() {
+  using P = RichterOptions;
   static const ParamSet<P> set = ParamSet<P>()
       .bind("derivative", &P::derivative).range(1, 6)
       .describe("derivative whose squared integral is minimised (4 = snap); polynomial degree 2 * derivative + 1")
