@@ -130,6 +130,37 @@ TEST_CASE("network: lower_bound_scales moves predicted pixels k scales toward th
   for (std::size_t i = 0; i < nn.size(); ++i) REQUIRE(plain.depth.data()[i] == Approx(nn.data()[i]).margin(1e-5));
 }
 
+TEST_CASE("network: near_surface_px grows near surfaces into far ones at depth edges", "[complete][network]") {
+  const fs::path model = prior_model(64, 48, "prior_ns", true);  // depth = nearest fill
+  write(default_card_path(model), card_text(64, 48, "  depth: {name: depth, mode: absolute}\n  laplace_scale: {name: b}\n"));
+  NetworkCompleter net(load_model_card(default_card_path(model)));
+  // A near wall (1 m, columns < 32) beside a far room (4 m), measured only at a few pixels.
+  test::Frame f = small_frame(64, 48);
+  f.depth = Image<float>(64, 48);
+  for (int v = 0; v < 48; v += 8) {
+    f.depth.at(4, v) = 1.0f;
+    f.depth.at(29, v) = 1.0f;
+    f.depth.at(36, v) = 4.0f;
+    f.depth.at(60, v) = 4.0f;
+  }
+  complete::RunOptions opt;
+  const NetworkOutput plain = net.run(&f.bgr, f.depth, opt);
+  opt.near_surface_px = 3;
+  const NetworkOutput grown = net.run(&f.bgr, f.depth, opt);
+  // The nearest fill splits 29..36 between 32 and 33; grown, the near depth reaches 3 columns further.
+  for (int v = 1; v < 47; ++v) {
+    if (v % 8 == 0) continue;
+    CAPTURE(v);
+    REQUIRE(plain.depth.at(32, v) == 1.0f);
+    REQUIRE(plain.depth.at(33, v) == 4.0f);
+    for (int u = 33; u <= 35; ++u) REQUIRE(grown.depth.at(u, v) == 1.0f);
+    REQUIRE(grown.depth.at(36, v) == 4.0f);
+    REQUIRE(grown.depth.at(45, v) == 4.0f);  // far from the edge: unchanged
+  }
+  // Measured far pixels stay what was measured, even next to the near wall.
+  for (int v = 0; v < 48; v += 8) REQUIRE(grown.depth.at(36, v) == 4.0f);
+}
+
 TEST_CASE("network: residual output adds to the prior, colour channels are normalised as the card says", "[complete][network]") {
   const test::Frame f = small_frame(32, 32);
   const Image<float> nn = nearest_fill(f.depth).depth;

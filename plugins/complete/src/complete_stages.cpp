@@ -114,6 +114,9 @@ const ParamSet<NetworkParams>& network_params() {
       .bind("downscale", &P::run, &RunOptions::downscale).range(1, 4)
       .describe("f > 1: run the model at 1/f of the frame (about 1/f^2 of the time; frames at the card's size): "
                 "nearest valid sparse sample per f x f cell, residual and b upsampled onto the full-size nearest fill")
+      .bind("near_surface_px", &P::run, &RunOptions::near_surface_px).range(0, 20).in("px")
+      .describe("r > 0: predicted pixels take the nearest depth within r pixels (measured ones included), so a "
+                "near surface grows r pixels into the far one at depth edges; 0 = off")
       .include(&P::report, report_params());
   return set;
 }

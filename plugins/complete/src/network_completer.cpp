@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <mutex>
 #include <opencv2/core/utils/logger.hpp>
 #include <opencv2/dnn.hpp>
@@ -355,6 +356,20 @@ NetworkOutput NetworkCompleter::run(const Image<std::uint8_t>* bgr_in, const Ima
     if (b && out[i] > 0.0f) {
       const float lower = out[i] - k * b[i];
       out[i] = lower >= 0.5f * out[i] ? lower : 0.0f;
+    }
+  }
+  if (opt.near_surface_px > 0) {
+    // Invalid (0) pixels must not win the minimum: they become +inf for the erosion.
+    cv::Mat z = as_mat(r.depth).clone();
+    z.setTo(std::numeric_limits<float>::infinity(), z <= 0.0f);
+    const int side = 2 * opt.near_surface_px + 1;
+    cv::Mat nearest;
+    cv::erode(z, nearest, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(side, side)), cv::Point(-1, -1), 1,
+              cv::BORDER_REPLICATE);
+    const float* zn = nearest.ptr<float>();
+    for (std::size_t i = 0; i < r.depth.size(); ++i) {
+      if (keep_measured && in[i] > 0.0f && std::isfinite(in[i])) continue;
+      if (out[i] > 0.0f && zn[i] < out[i]) out[i] = zn[i];
     }
   }
   return r;

@@ -42,6 +42,11 @@ struct RunOptions {
   /// predicts are upsampled bilinearly, and the residual is added to the nearest fill of the
   /// full-resolution sparse depth, so depth edges stay where they were measured.
   int downscale = 1;
+  /// r > 0: every predicted pixel takes the nearest depth within r pixels (a (2r+1)^2 minimum
+  /// over the completed frame, measured pixels included): at a depth edge the near surface
+  /// grows by r pixels into the far one, where completion is least sure which side a pixel is
+  /// on; a door jamb or a wall's end is then never thinner than measured. Measured pixels kept.
+  int near_surface_px = 0;
 };
 
 class NetworkCompleter {
