@@ -25,7 +25,9 @@
 // Eigen::Vector3d (list of 3 numbers); std::optional<T> of any of these (an optional parameter
 // without default: absent stays std::nullopt). An enum member binds with `bind_choice` and a
 // name table; a nested struct shared by several stages binds with
-// `include(&P::mount, mount_params())`. `read()` fills every bound member, then calls `validate()`
+// `include(&P::mount, mount_params())`; a library's option struct held whole in P binds member
+// by member through a path (`bind("v_max", &P::planner, &PlannerOptions::v_max)`), with
+// `scaled()` where its units differ from the parameter's (radians under a name in degrees). `read()` fills every bound member, then calls `validate()`
 // (of included structs, then of P) when the struct has one; the runtime reports a ParamError from it at the file, line and key it names.
 //
 // The runtime has already checked types, ranges, choices and lengths against the specs before
