@@ -106,7 +106,7 @@ StageSpec depth_eval_spec() {
               kSparse.optional("the sparse input of the completion (for the unobserved split)")};
   s.outputs = {kMetrics.declare("per-frame metrics")};
   add_params(s, depth_eval_params());
-  return s.checked_by([](const Params& p, PortTypes&) { depth_eval_params().read(p); });
+  return s;
 }
 
 }  // namespace augplan::eval_depth

@@ -99,7 +99,6 @@ StageSpec mav_spec() {
                kPose.declare("T_world_body (body x forward, y left, z up)"),
                kCameraPose.declare("T_world_camera of the camera optical frame")};
   add_params(s, mav_params());
-  s.checked_by([](const Params& p, PortTypes&) { mav_params().read(p); });
   return s;
 }
 

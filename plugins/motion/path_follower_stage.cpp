@@ -103,7 +103,6 @@ StageSpec path_follower_spec() {
                kPose.declare("T_world_body (body x forward, y left, z up)"),
                kCameraPose.declare("T_world_camera of the camera optical frame")};
   add_params(s, path_follower_params());
-  s.checked_by([](const Params& p, PortTypes&) { path_follower_params().read(p); });
   return s;
 }
 

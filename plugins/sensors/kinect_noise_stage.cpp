@@ -53,7 +53,6 @@ StageSpec kinect_noise_spec() {
   s.inputs = {kDepthIn.declare("z-depth (m, 0 = invalid)")};
   s.outputs = {kDepthOut.declare("noisy z-depth (m, 0 = invalid)")};
   add_params(s, kinect_params());
-  s.checked_by([](const Params& p, PortTypes&) { kinect_params().read(p); });
   return s;
 }
 

@@ -102,7 +102,6 @@ StageSpec lidar_spec() {
               kPose.declare("T_world_body of the carrier; the scanner sits at 'mount' in it")};
   s.outputs = {kCloud.declare("returns in the sensor frame, with T_world_sensor")};
   add_params(s, lidar_params());
-  s.checked_by([](const Params& p, PortTypes&) { lidar_params().read(p); });
   return s;
 }
 

@@ -106,7 +106,6 @@ StageSpec rgbd_raw_spec() {
               kRgb.optional("colour image of the same size, for the texture measure")};
   s.outputs = {kDepthOut.declare("sensor depth (m, 0 = no return)")};
   add_params(s, rgbd_params());
-  s.checked_by([](const Params& p, PortTypes&) { rgbd_params().read(p); });
   return s;
 }
 

@@ -233,6 +233,20 @@ TEST_CASE("a path of members binds a library's option struct held whole, and sca
                     "ParamSet: the default of 'mode' has no name in its table");
 }
 
+TEST_CASE("add_params() checks the struct at graph build, before a stage's own checks", "[param_set]") {
+  StageSpec spec = StageSpec::of<Gain>("demo.checked", "demo");
+  add_params(spec, demo_params());
+  std::vector<std::string> order;
+  spec.checked_by([&order](const Params&, PortTypes&) { order.push_back("own"); });
+  std::map<std::string, ParamValue, std::less<>> v = {{"kernel", std::int64_t{4}}, {"model", std::string("/m.onnx")}};
+  PortTypes types;
+  CHECK_THROWS_WITH(spec.check(Params(v), types), "must be odd, got 4");  // validate(), at its key
+  CHECK(order.empty());
+  v["kernel"] = std::int64_t{5};
+  spec.check(Params(v), types);
+  CHECK(order == std::vector<std::string>{"own"});
+}
+
 TEST_CASE("a misuse of the builder is a programming error", "[param_set]") {
   struct P {
     int a = 0;

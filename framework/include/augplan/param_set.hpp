@@ -338,11 +338,12 @@ class ParamSet {
   std::vector<std::function<void(const P&)>> checks_;  // validate() of included groups
 };
 
-/// Appends a ParamSet's parameters to a stage's spec.
+/// Appends a ParamSet's parameters to a stage's spec, and a check that reads them at graph
+/// build (so P::validate()'s errors come before anything runs, located at their key).
 template <typename P>
 StageSpec& add_params(StageSpec& spec, const ParamSet<P>& set) {
   for (ParamSpec& p : set.specs()) spec.params.push_back(std::move(p));
-  return spec;
+  return spec.checked_by([set](const Params& p, PortTypes&) { (void)set.read(p); });
 }
 
 }  // namespace augplan

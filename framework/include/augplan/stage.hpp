@@ -119,8 +119,16 @@ struct StageSpec {
     params.push_back(std::move(p));
     return *this;
   }
+  /// Adds a check; checks run in the order added (add_params() adds the parameter struct's).
   StageSpec& checked_by(std::function<void(const Params&, PortTypes&)> fn) {
-    check = std::move(fn);
+    if (check) {
+      check = [first = std::move(check), then = std::move(fn)](const Params& p, PortTypes& t) {
+        first(p, t);
+        then(p, t);
+      };
+    } else {
+      check = std::move(fn);
+    }
     return *this;
   }
   StageSpec& drives_the_run() {

@@ -313,7 +313,6 @@ StageSpec ip_basic_spec() {
   s.inputs = {kRgb.optional(kUnusedRgb), kSparse.declare(kSparseDoc)};
   s.outputs = {kDense.declare("dense z-depth (m)"), kMetrics.declare(kMetricsDoc)};
   add_params(s, ip_basic_stage_params());
-  s.checked_by([](const Params& p, PortTypes&) { ip_basic_stage_params().read(p); });
   return s;
 }
 

@@ -225,7 +225,6 @@ StageSpec local_explorer_spec() {
                kHeading.declare("heading to turn to (connect to sim.mav with yaw: command): along the plan when moving, toward the candidate, or turning to look around when nothing in view is free to go to"),
                kReport.declare("per re-plan: status, candidate, n_candidates, attempts, stuck, escape, score, progress, gain, distance_to_goal, replan_ms, planning_ms (total for the goal)")};
   add_params(s, local_explorer_params());
-  s.checked_by([](const Params& p, PortTypes&) { local_explorer_params().read(p); });
   return s;
 }
 

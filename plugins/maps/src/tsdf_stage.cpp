@@ -259,7 +259,6 @@ StageSpec tsdf_stage_spec() {
   s.outputs = {kMap.declare("TSDF + ESDF snapshot (backend \"tsdf\")"),
                kMetrics.declare("integration_ms, esdf_ms, snapshot_ms, blocks, voxels_observed")};
   add_params(s, tsdf_params());
-  s.checked_by([](const Params& p, PortTypes&) { tsdf_params().read(p); });
   return s;
 }
 

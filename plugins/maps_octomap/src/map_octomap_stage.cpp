@@ -227,8 +227,7 @@ StageSpec map_octomap_spec() {
   s.outputs = {kMap.declare("immutable snapshot (MapQuery backend 'octomap')"),
                kMetrics.declare("insert_ms, edt_ms, snapshot_ms, points, nodes per frame")};
   add_params(s, octomap_stage_params());
-  s.checked_by([](const Params& p, PortTypes& types) {
-    octomap_stage_params().read(p);
+  s.checked_by([](const Params&, PortTypes& types) {
     auto connected = [&](auto port) { return types.inputs.count(port.name()) > 0; };
     const bool depth = connected(kDepth), cloud = connected(kCloud);
     if (!depth && !cloud)

@@ -172,7 +172,6 @@ StageSpec rgbd_camera_spec() {
                kPoseOut.declare("T_world_camera (optical frame) at capture"),
                kMaterial.declare("augplan::Material per pixel (meaning = \"material\")")};
   add_params(s, rgbd_camera_params());
-  s.checked_by([](const Params& p, PortTypes&) { rgbd_camera_params().read(p); });
   return s;
 }
 

@@ -75,9 +75,7 @@ template <typename P>
 StageSpec& with(StageSpec& spec, const ParamSet<P>& params, std::string depth_doc, std::string metrics_doc) {
   spec.outputs.push_back(kDepthOut.declare(std::move(depth_doc)));
   spec.outputs.push_back(kMetrics.declare(std::move(metrics_doc)));
-  add_params(spec, params);
-  spec.checked_by([&params](const Params& p, PortTypes&) { params.read(p); });
-  return spec;
+  return add_params(spec, params);
 }
 
 std::shared_ptr<DepthImage> like(Io& io, const DepthImage& in, Image<float> depth) {

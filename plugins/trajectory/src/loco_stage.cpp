@@ -77,7 +77,6 @@ StageSpec loco_spec() {
                   kReport.declare("status, segments, duration, length, max_speed, max_acceleration, cost_before, "
                                   "cost_after, iterations, solve_ms")};
   add_params(spec, loco_params());
-  spec.checked_by([](const Params& p, PortTypes&) { loco_params().read(p); });
   return spec;
 }
 
