@@ -234,6 +234,11 @@ class EvalPlanningStage final : public Stage {
     if (r.min_clearance_map && std::isfinite(*r.min_clearance_map)) rec.set("min_clearance_map", *r.min_clearance_map);
     if (r.collision_world) rec.set("collision_world", *r.collision_world ? 1.0 : 0.0);
     if (r.min_clearance_world) rec.set("min_clearance_world", *r.min_clearance_world);
+    if (const auto& c = r.closest_world) {
+      rec.set("closest_x", c->point.x()).set("closest_y", c->point.y()).set("closest_z", c->point.z())
+          .set("closest_t", c->t).label("closest_material", to_string(c->material));
+      if (c->map_distance) rec.set("closest_map_distance", *c->map_distance);
+    }
     rec.set("path_length", r.path_length).set("straight_line", r.straight_line).set("relative_length", r.relative_length);
     rec.label("failure", failure);
   }
@@ -314,7 +319,10 @@ StageSpec eval_planning_spec() {
               kState.optional("online mode: the flown vehicle state"),
               kMap.latched("the current map (collision_map)", false),
               kWorld.latched("ground truth (collision_world, min_clearance_world)", false)};
-  s.outputs = {kMetrics.declare("success, reached, collisions, clearances, path_length, relative_length, time_s")};
+  s.outputs = {kMetrics.declare(
+      "success, reached, collisions, clearances, path_length, relative_length, time_s; closest_x/y/z, closest_t, "
+      "closest_material (label), closest_map_distance: where the curve came nearest the world, the material of that "
+      "surface and the map's distance there")};
   add_params(s, eval_planning_params());
   return s.checked_by([](const Params& params, PortTypes& t) {
     const EvalPlanningStageParams p = eval_planning_params().read(params);

@@ -53,6 +53,21 @@ bool map_collides(const MapQuery& map, const Eigen::Vector3d& p, double radius, 
   return !(d->distance > radius);
 }
 
+/// The material of the surface nearest to p (at distance d > 0): the ray from p down the
+/// signed distance's gradient (central differences) meets it within d, up to the gradient's error.
+Material nearest_material(const WorldModel& world, const Eigen::Vector3d& p, double d) {
+  constexpr double h = 1e-3;  // m
+  Eigen::Vector3d g;
+  for (int i = 0; i < 3; ++i) {
+    Eigen::Vector3d e = Eigen::Vector3d::Zero();
+    e[i] = h;
+    g[i] = (world.signed_distance(p + e) - world.signed_distance(p - e)) / (2 * h);
+  }
+  if (!(g.norm() > 1e-6) || !(d > 0)) return Material::None;
+  const auto hit = world.raycast(p, -g.normalized(), d + 0.05);
+  return hit ? hit->material : Material::None;
+}
+
 }  // namespace
 
 PlanningEvalResult evaluate_curve(const TimedPoints& curve, const Eigen::Vector3d& start,
@@ -72,21 +87,34 @@ PlanningEvalResult evaluate_curve(const TimedPoints& curve, const Eigen::Vector3
   constexpr double kInf = std::numeric_limits<double>::infinity();
   bool hit_map = false, hit_world = false;
   double clear_map = kInf, clear_world = kInf;
-  auto check = [&](const Eigen::Vector3d& p) {
+  PlanningEvalResult::Closest closest;
+  auto check = [&](const Eigen::Vector3d& p, double t) {
     if (map && map_collides(*map, p, o.collision_radius, clear_map)) hit_map = true;
     if (world) {
       const double d = world->signed_distance(p);
+      if (d < clear_world) closest.point = p, closest.t = t;
       clear_world = std::min(clear_world, d);
       if (!(d > o.collision_radius)) hit_world = true;
     }
   };
   if (map || world) {
-    check(curve.p.front());
+    check(curve.p.front(), curve.t.front());
     for (std::size_t i = 1; i < curve.p.size(); ++i) {
       const Eigen::Vector3d a = curve.p[i - 1], b = curve.p[i];
       const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / step)));
-      for (int k = 1; k <= n; ++k) check(a + (b - a) * (static_cast<double>(k) / n));
+      for (int k = 1; k <= n; ++k) {
+        const double f = static_cast<double>(k) / n;
+        check(a + (b - a) * f, curve.t[i - 1] + (curve.t[i] - curve.t[i - 1]) * f);
+      }
     }
+  }
+  if (world && std::isfinite(clear_world)) {
+    closest.material = nearest_material(*world, closest.point, clear_world);
+    if (map) {
+      const auto d = map->distance(closest.point);
+      if (d && map->state(closest.point) != VoxelState::Unknown) closest.map_distance = d->distance;
+    }
+    r.closest_world = closest;
   }
   if (map) {
     r.collision_map = hit_map;

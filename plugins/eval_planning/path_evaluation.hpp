@@ -47,6 +47,17 @@ struct PlanningEvalResult {
   std::optional<double> min_clearance_map;  // m, smallest known map distance along the curve
   std::optional<bool> collision_world;      // signed distance <= radius somewhere
   std::optional<double> min_clearance_world;
+  /// With a world: where the curve came closest to it, the evidence behind a collision - which
+  /// kind of surface it was, and whether the map knew it there.
+  struct Closest {
+    Eigen::Vector3d point = Eigen::Vector3d::Zero();  // the curve's point (world frame, m)
+    double t = 0.0;                                   // its time on the curve
+    /// The nearest surface's material, found by a ray down the distance gradient (None when the
+    /// ray found nothing, e.g. at a ridge of the distance field).
+    Material material = Material::None;
+    std::optional<double> map_distance;  // m, the map's known distance there (nullopt: unknown / no map)
+  };
+  std::optional<Closest> closest_world;
   /// Paper (Sec. V-B): a trial succeeds when the goal is reached without collision in the map
   /// or the ground truth (the collision checks that were available). `map_collision_fails`
   /// false: only the ground truth counts (the map's collisions are reported, not failed).

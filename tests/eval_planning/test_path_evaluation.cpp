@@ -135,3 +135,32 @@ TEST_CASE("goal tolerance boundary and relative length", "[eval_planning]") {
   CHECK(rel.relative_length == Approx(7.0 / 4.0));
   CHECK_THROWS(evaluate_curve(TimedPoints{}, {0, 0, 0}, {1, 0, 0}, nullptr, nullptr, o));
 }
+
+TEST_CASE("the closest approach names the surface's material and the map's distance there", "[eval_planning]") {
+  augplan::testing::BoxRoom world(augplan::testing::box(0, 0, 0, 6, 4, 3));  // textured walls
+  world.add_box({3.0, 1.0, 0.0}, {3.2, 1.5, 3.0}, Material::Textureless);   // a pillar 0.5 m off the path
+  const augplan::testing::AnalyticMap map = augplan::testing::AnalyticMap::of(world).with_backend("box_room");
+  PlanningEvalParams o;
+  o.collision_radius = 0.3;
+  const TimedPoints c = sample_trajectory(line({1, 2, 1}, {5, 2, 1}, 4.0), 0.05);
+  const PlanningEvalResult r = evaluate_curve(c, {1, 2, 1}, {5, 2, 1}, &map, &world, o);
+  REQUIRE(r.closest_world);
+  CHECK(*r.min_clearance_world == Approx(0.5));
+  CHECK(r.closest_world->point.x() >= 3.0 - 1e-9);
+  CHECK(r.closest_world->point.x() <= 3.2 + 1e-9);
+  CHECK(r.closest_world->t == Approx(r.closest_world->point.x() - 1.0));  // 1 m/s from x = 1
+  CHECK(r.closest_world->material == Material::Textureless);
+  REQUIRE(r.closest_world->map_distance);
+  CHECK(*r.closest_world->map_distance == Approx(0.5).margin(0.1));
+  // Without a map: the material still, no map distance; without a world: nothing.
+  const PlanningEvalResult no_map = evaluate_curve(c, {1, 2, 1}, {5, 2, 1}, nullptr, &world, o);
+  CHECK(no_map.closest_world->material == Material::Textureless);
+  CHECK_FALSE(no_map.closest_world->map_distance);
+  CHECK_FALSE(evaluate_curve(c, {1, 2, 1}, {5, 2, 1}, &map, nullptr, o).closest_world);
+  // Nearer the textured wall at y = 4 than the pillar: that wall's material.
+  const PlanningEvalResult wall =
+      evaluate_curve(sample_trajectory(line({1, 3.7, 1}, {2, 3.7, 1}, 1.0), 0.05), {1, 3.7, 1}, {2, 3.7, 1}, &map,
+                     &world, o);
+  CHECK(wall.closest_world->material == Material::Textured);
+  CHECK(*wall.min_clearance_world == Approx(0.3));
+}

@@ -122,6 +122,34 @@ TEST_CASE("online layout: success n/N, path and time over the commonly successfu
   CHECK_THROWS_WITH(layout_table(collect(d, false), "table4", {}), Contains("unknown layout 'table4'"));
 }
 
+TEST_CASE("online layout: world collisions by the nearest surface's material and the map there", "[sweep][collect]") {
+  const fs::path d = test::temp_dir("layout_online_surfaces") / "s";
+  const auto cells = make_sweep(d, {{"vars.sensor", {"ground_truth", "augmented"}}, {"vars.pair", {"0", "1", "2", "3"}}}, 1);
+  REQUIRE(cells.size() == 8);
+  const auto collision = [](const std::string& material, std::optional<double> map_distance) {
+    json j = planning(0, 30, 3, 90);
+    j["labels"]["failure"] = "collision_world";
+    j["labels"]["closest_material"] = material;
+    j["values"]["min_clearance_world"] = 0.2;
+    if (map_distance) j["values"]["closest_map_distance"] = *map_distance;
+    return j;
+  };
+  const auto ok = planning(1, 10, 1.2, 20);
+  for (int i = 0; i < 4; ++i) write_cell(d, i, {ok});
+  write_cell(d, 4, {collision("textureless", 0.45)});  // the map said 0.45 m where the truth was 0.2
+  write_cell(d, 5, {collision("textureless", 0.22)});  // the map knew (within 5 cm)
+  write_cell(d, 6, {collision("textured", std::nullopt)});
+  write_cell(d, 7, {ok});
+  const std::string md = layout_table(collect(d, false), "online", {});
+  INFO(md);
+  const auto at = md.find("\n## Collisions by surface\n");
+  REQUIRE(at != std::string::npos);
+  const std::string t = md.substr(at);
+  CHECK(table_line(t, "| sensor") == "| sensor | textured | textureless | map known there | map > true + 5 cm |");
+  CHECK(table_line(t, "| augmented") == "| augmented | 1 | 2 | 2 | 1 |");
+  CHECK(table_line(t, "| ground_truth") == "| ground_truth | 0 | 0 | 0 | 0 |");
+}
+
 TEST_CASE("online layout: Wilson intervals, pairing with ground_truth, failure causes, per family", "[sweep][collect]") {
   const fs::path d = test::temp_dir("layout_online_stats") / "s";
   const auto cells = make_sweep(

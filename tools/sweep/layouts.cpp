@@ -96,6 +96,9 @@ std::vector<Trial> planning_trials(const Collected& c, const std::string& stage,
     t.relative_length = value(r, "relative_length");
     t.time_s = value(r, "time_s");
     t.collision_world = value(r, "collision_world");
+    t.closest_material = label(r, "closest_material").value_or("");
+    t.closest_map_distance = value(r, "closest_map_distance");
+    t.min_clearance_world = value(r, "min_clearance_world");
     // A judge without the world checks against the ground-truth map (the paper's LiDAR map).
     if (!t.collision_world) t.collision_world = value(r, "collision_map");
     out.push_back(t);

@@ -45,6 +45,10 @@ struct Trial {
   bool success = false;
   std::string failure;  // the record's `failure` label ("" when it has none); "run_failed" for a failed cell without a record
   std::optional<double> path_length, relative_length, time_s, collision_world;
+  /// eval.planning's closest approach to the world: the nearest surface's material ("" when not
+  /// recorded) and the map's distance there.
+  std::string closest_material;
+  std::optional<double> closest_map_distance, min_clearance_world;
 };
 
 /// Records of the stage, plus one unsuccessful trial per failed cell that wrote none of them

@@ -146,6 +146,39 @@ std::string online_table(const Collected& c, const LayoutOptions& o) {
       out << "status_not_set: the planner emitted a Path/Trajectory without setting its status (PlanStatus::Unknown).\n";
   }
 
+  // Where the world collisions were: the material of the surface the vehicle came nearest, and
+  // whether the map knew that surface there (its distance at that point above the radius = the
+  // map said the way was clear).
+  std::set<std::string> materials;
+  std::map<std::string, std::map<std::string, int>> by_material;  // row -> material -> collisions
+  std::map<std::string, int> map_clear, map_known;                 // row -> collisions
+  for (const auto& t : trials) {
+    if (t.failure != "collision_world" || t.closest_material.empty()) continue;
+    const std::string row = key_of(c, *t.cell, rk);
+    materials.insert(t.closest_material);
+    ++by_material[row][t.closest_material];
+    if (t.closest_map_distance) {
+      ++map_known[row];
+      map_clear[row] += *t.closest_map_distance > t.min_clearance_world.value_or(0.0) + 0.05;
+    }
+  }
+  if (!materials.empty()) {
+    out << "\n## Collisions by surface\n\n";
+    std::vector<std::string> cols(materials.begin(), materials.end());
+    cols.push_back("map known there");
+    cols.push_back("map > true + 5 cm");
+    out << table_head(rk, cols);
+    for (const auto& row : rows) {
+      out << row_cells(row);
+      for (const auto& m : materials) out << " " << by_material[row][m] << " |";
+      out << " " << map_known[row] << " | " << map_clear[row] << " |\n";
+    }
+    out << "\nWorld collisions by the material of the surface nearest to the closest approach (eval.planning's "
+           "`closest_material`); map known there: the judged map had a distance at that point; map > true + 5 cm: "
+           "the map's distance there exceeded the true clearance by more than 5 cm (the map placed that surface "
+           "too far or missed it).\n";
+  }
+
   // Per family of generated worlds, when the sweep varies it (and it is not a row key).
   const auto family = std::find_if(c.spec.grid.axes.begin(), c.spec.grid.axes.end(),
                                    [](const Axis& a) { return normalised(a.key) == "family"; });
