@@ -162,6 +162,7 @@ class EvalPlanningStage final : public Stage {
     if (flown_.p.empty()) t0_ = s->stamp;
     flown_.t.push_back(s->stamp - t0_);
     flown_.p.push_back(s->position);
+    track_closest(s->position);
     const auto goal = goal_of(newest_goal_);
     if (params_.time_budget && !max_time_ && goal) set_budget(s->position, *goal);
     if (goal && (s->position - *goal).norm() <= params_.goal_tolerance) {
@@ -171,6 +172,18 @@ class EvalPlanningStage final : public Stage {
       finish_online(&io, "timeout");
       io.request_stop("planning trial timed out");
     }
+  }
+
+  /// The flown state nearest the world so far, with what the map of that tick said there: was a
+  /// surface the vehicle came close to in the map when it passed (not only in the final map)?
+  void track_closest(const Eigen::Vector3d& p) {
+    const WorldModel* w = world();
+    if (!w) return;
+    const double d = w->signed_distance(p);
+    if (passing_ && !(d < passing_->clearance)) return;
+    passing_ = Passing{d, std::nullopt};
+    if (const MapQuery* m = map(); m && m->state(p) != VoxelState::Unknown)
+      if (const auto md = m->distance(p)) passing_->map_distance = md->distance;
   }
 
   /// max_time = base + per_metre * (shortest collision-free path start -> goal on the ground
@@ -207,6 +220,10 @@ class EvalPlanningStage final : public Stage {
           evaluate_curve(flown_, start_.value_or(flown_.p.front()), *goal, map(), world(), params_);
       fill(*rec, r, failure, failure == "none");
       rec->set("time_s", r.duration);
+      if (passing_) {
+        rec->set("passing_clearance", passing_->clearance);
+        if (passing_->map_distance) rec->set("passing_map_distance", *passing_->map_distance);
+      }
       rec->label("mode", "online");
       append_csv(newest_goal_, flown_);
     }
@@ -292,6 +309,11 @@ class EvalPlanningStage final : public Stage {
   // online
   std::shared_ptr<const VehicleState> last_state_;
   TimedPoints flown_;
+  struct Passing {
+    double clearance;                   // m, true clearance of the flown state nearest the world
+    std::optional<double> map_distance;  // m, the distance the map of that tick had there
+  };
+  std::optional<Passing> passing_;
   double t0_ = 0.0;
   bool done_ = false;
   std::ostringstream csv_;
@@ -322,7 +344,8 @@ StageSpec eval_planning_spec() {
   s.outputs = {kMetrics.declare(
       "success, reached, collisions, clearances, path_length, relative_length, time_s; closest_x/y/z, closest_t, "
       "closest_material (label), closest_map_distance: where the curve came nearest the world, the material of that "
-      "surface and the map's distance there")};
+      "surface and the final map's distance there; online: passing_clearance, passing_map_distance: the flown state "
+      "(a tick) nearest the world and the distance the map had there at that tick")};
   add_params(s, eval_planning_params());
   return s.checked_by([](const Params& params, PortTypes& t) {
     const EvalPlanningStageParams p = eval_planning_params().read(params);

@@ -53,9 +53,11 @@ bool map_collides(const MapQuery& map, const Eigen::Vector3d& p, double radius, 
   return !(d->distance > radius);
 }
 
-/// The material of the surface nearest to p (at distance d > 0): the ray from p down the
-/// signed distance's gradient (central differences) meets it within d, up to the gradient's error.
+/// The material of the surface nearest to p (at distance d > 0): the nearest hit of rays down
+/// the signed distance's gradient (central differences) and toward the 26 neighbours of a voxel
+/// (where the gradient vanishes, e.g. midway between two door jambs).
 Material nearest_material(const WorldModel& world, const Eigen::Vector3d& p, double d) {
+  if (!(d > 0)) return Material::None;
   constexpr double h = 1e-3;  // m
   Eigen::Vector3d g;
   for (int i = 0; i < 3; ++i) {
@@ -63,9 +65,18 @@ Material nearest_material(const WorldModel& world, const Eigen::Vector3d& p, dou
     e[i] = h;
     g[i] = (world.signed_distance(p + e) - world.signed_distance(p - e)) / (2 * h);
   }
-  if (!(g.norm() > 1e-6) || !(d > 0)) return Material::None;
-  const auto hit = world.raycast(p, -g.normalized(), d + 0.05);
-  return hit ? hit->material : Material::None;
+  std::vector<Eigen::Vector3d> directions;
+  if (g.norm() > 1e-6) directions.push_back(-g.normalized());
+  for (int x = -1; x <= 1; ++x)
+    for (int y = -1; y <= 1; ++y)
+      for (int z = -1; z <= 1; ++z)
+        if (x || y || z) directions.push_back(Eigen::Vector3d(x, y, z).normalized());
+  std::optional<RayHit> nearest;
+  for (const auto& dir : directions) {
+    const auto hit = world.raycast(p, dir, 2 * d + 0.05);
+    if (hit && (!nearest || hit->distance < nearest->distance - 1e-9)) nearest = hit;
+  }
+  return nearest ? nearest->material : Material::None;
 }
 
 }  // namespace

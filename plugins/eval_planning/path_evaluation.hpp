@@ -52,8 +52,8 @@ struct PlanningEvalResult {
   struct Closest {
     Eigen::Vector3d point = Eigen::Vector3d::Zero();  // the curve's point (world frame, m)
     double t = 0.0;                                   // its time on the curve
-    /// The nearest surface's material, found by a ray down the distance gradient (None when the
-    /// ray found nothing, e.g. at a ridge of the distance field).
+    /// The nearest surface's material: the nearest hit of rays down the distance gradient and
+    /// toward the 26 voxel neighbours (None when none hit within twice the clearance).
     Material material = Material::None;
     std::optional<double> map_distance;  // m, the map's known distance there (nullopt: unknown / no map)
   };

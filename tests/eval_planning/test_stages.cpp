@@ -221,6 +221,14 @@ TEST_CASE("eval.planning online: success stops the run, collisions and max_time 
   CHECK(*m.value("relative_length") == Approx(0.75));
   CHECK(*m.value("collision_world") == 0.0);
   CHECK(*m.value("min_clearance_world") == Approx(0.5));  // the door jambs
+  // The closest approach: in the door (x in [2.9, 3.1]), a textured jamb; the nearest flown
+  // state is the tick at x = 3 (t = 2 s). No map connected: no map distances.
+  CHECK(*m.value("closest_x") >= 2.9 - 1e-9);
+  CHECK(*m.value("closest_x") <= 3.1 + 1e-9);
+  CHECK(label(m, "closest_material") == "textured");
+  CHECK(*m.value("passing_clearance") == Approx(0.5));
+  CHECK_FALSE(m.value("passing_map_distance").has_value());
+  CHECK_FALSE(m.value("closest_map_distance").has_value());
   CHECK(label(m, "mode") == "online");
   CHECK(label(m, "failure") == "none");
 
@@ -231,6 +239,7 @@ TEST_CASE("eval.planning online: success stops the run, collisions and max_time 
   CHECK(*wall.records[0].metrics->value("reached") == 1.0);
   CHECK(*wall.records[0].metrics->value("collision_world") == 1.0);
   CHECK(label(*wall.records[0].metrics, "failure") == "collision_world");
+  CHECK(*wall.records[0].metrics->value("passing_clearance") < 0.0);  // a tick inside the wall
 
   // max_time 1 s: failure "timeout" at t = 1 s and the run stops.
   const RunResult slow = run_graph(build(kOnline, {"++eval.params.max_time=1.0"}));

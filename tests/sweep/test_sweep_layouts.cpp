@@ -132,6 +132,8 @@ TEST_CASE("online layout: world collisions by the nearest surface's material and
     j["labels"]["closest_material"] = material;
     j["values"]["min_clearance_world"] = 0.2;
     if (map_distance) j["values"]["closest_map_distance"] = *map_distance;
+    j["values"]["passing_clearance"] = 0.25;
+    j["values"]["passing_map_distance"] = 0.4;  // the map flown on was wrong by 15 cm every time
     return j;
   };
   const auto ok = planning(1, 10, 1.2, 20);
@@ -145,9 +147,10 @@ TEST_CASE("online layout: world collisions by the nearest surface's material and
   const auto at = md.find("\n## Collisions by surface\n");
   REQUIRE(at != std::string::npos);
   const std::string t = md.substr(at);
-  CHECK(table_line(t, "| sensor") == "| sensor | textured | textureless | map known there | map > true + 5 cm |");
-  CHECK(table_line(t, "| augmented") == "| augmented | 1 | 2 | 2 | 1 |");
-  CHECK(table_line(t, "| ground_truth") == "| ground_truth | 0 | 0 | 0 | 0 |");
+  CHECK(table_line(t, "| sensor") ==
+        "| sensor | textured | textureless | map known there | map > true + 5 cm | passing: map > true + 5 cm |");
+  CHECK(table_line(t, "| augmented") == "| augmented | 1 | 2 | 2 | 1 | 3 |");
+  CHECK(table_line(t, "| ground_truth") == "| ground_truth | 0 | 0 | 0 | 0 | 0 |");
 }
 
 TEST_CASE("online layout: Wilson intervals, pairing with ground_truth, failure causes, per family", "[sweep][collect]") {

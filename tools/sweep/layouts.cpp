@@ -99,6 +99,8 @@ std::vector<Trial> planning_trials(const Collected& c, const std::string& stage,
     t.closest_material = label(r, "closest_material").value_or("");
     t.closest_map_distance = value(r, "closest_map_distance");
     t.min_clearance_world = value(r, "min_clearance_world");
+    t.passing_clearance = value(r, "passing_clearance");
+    t.passing_map_distance = value(r, "passing_map_distance");
     // A judge without the world checks against the ground-truth map (the paper's LiDAR map).
     if (!t.collision_world) t.collision_world = value(r, "collision_map");
     out.push_back(t);

@@ -49,6 +49,7 @@ struct Trial {
   /// recorded) and the map's distance there.
   std::string closest_material;
   std::optional<double> closest_map_distance, min_clearance_world;
+  std::optional<double> passing_clearance, passing_map_distance;  // online: at the nearest tick, that tick's map
 };
 
 /// Records of the stage, plus one unsuccessful trial per failed cell that wrote none of them

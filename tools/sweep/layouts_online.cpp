@@ -151,7 +151,8 @@ std::string online_table(const Collected& c, const LayoutOptions& o) {
   // map said the way was clear).
   std::set<std::string> materials;
   std::map<std::string, std::map<std::string, int>> by_material;  // row -> material -> collisions
-  std::map<std::string, int> map_clear, map_known;                 // row -> collisions
+  std::map<std::string, int> map_clear, map_known, passing_clear;  // row -> collisions
+  bool with_passing = false;
   for (const auto& t : trials) {
     if (t.failure != "collision_world" || t.closest_material.empty()) continue;
     const std::string row = key_of(c, *t.cell, rk);
@@ -161,22 +162,30 @@ std::string online_table(const Collected& c, const LayoutOptions& o) {
       ++map_known[row];
       map_clear[row] += *t.closest_map_distance > t.min_clearance_world.value_or(0.0) + 0.05;
     }
+    if (t.passing_clearance) {
+      with_passing = true;
+      passing_clear[row] += t.passing_map_distance && *t.passing_map_distance > *t.passing_clearance + 0.05;
+    }
   }
   if (!materials.empty()) {
     out << "\n## Collisions by surface\n\n";
     std::vector<std::string> cols(materials.begin(), materials.end());
     cols.push_back("map known there");
     cols.push_back("map > true + 5 cm");
+    if (with_passing) cols.push_back("passing: map > true + 5 cm");
     out << table_head(rk, cols);
     for (const auto& row : rows) {
       out << row_cells(row);
       for (const auto& m : materials) out << " " << by_material[row][m] << " |";
-      out << " " << map_known[row] << " | " << map_clear[row] << " |\n";
+      out << " " << map_known[row] << " | " << map_clear[row] << " |";
+      if (with_passing) out << " " << passing_clear[row] << " |";
+      out << "\n";
     }
     out << "\nWorld collisions by the material of the surface nearest to the closest approach (eval.planning's "
            "`closest_material`); map known there: the judged map had a distance at that point; map > true + 5 cm: "
-           "the map's distance there exceeded the true clearance by more than 5 cm (the map placed that surface "
-           "too far or missed it).\n";
+           "the final map's distance there exceeded the true clearance by more than 5 cm (the map placed that surface "
+           "too far or missed it); passing (online trials): the same for the flown state nearest the world and the "
+           "map of that tick (the map the vehicle flew on).\n";
   }
 
   // Per family of generated worlds, when the sweep varies it (and it is not a row key).
