@@ -257,7 +257,7 @@ TEST_CASE("a misuse of the builder is a programming error", "[param_set]") {
   CHECK_THROWS_WITH(ParamSet<P>().bind_choice("m", &P::m, {{"exact", Mode::Exact}}),
                     "ParamSet: the default of 'm' has no name in its table");
   CHECK_THROWS_WITH(ParamSet<P>().bind("a", &P::a).scaled(2.0),
-                    "ParamSet: scaled() needs a floating-point member and non-zero factors ('a')");
+                    "ParamSet: scaled() needs a double member and non-zero factors ('a')");
 }
 
 TEST_CASE("a stage on typed ports and a bound struct runs in a graph", "[param_set]") {

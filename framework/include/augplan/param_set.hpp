@@ -27,8 +27,10 @@
 // name table; a nested struct shared by several stages binds with
 // `include(&P::mount, mount_params())`; a library's option struct held whole in P binds member
 // by member through a path (`bind("v_max", &P::planner, &PlannerOptions::v_max)`), with
-// `scaled()` where its units differ from the parameter's (radians under a name in degrees). `read()` fills every bound member, then calls `validate()`
-// (of included structs, then of P) when the struct has one; the runtime reports a ParamError from it at the file, line and key it names.
+// `scaled()` where its units differ from the parameter's (radians under a name in degrees).
+// `read()` fills every bound member, then calls `validate()` (of included structs, then of P)
+// when the struct has one; the runtime reports a ParamError from it at the file, line and key it
+// names. `add_params()` runs read() in the spec's check, at graph build.
 //
 // The runtime has already checked types, ranges, choices and lengths against the specs before
 // read() runs (graph build), so read() converts and never re-validates single fields.
@@ -185,7 +187,7 @@ class ParamSet {
     if constexpr (std::is_same_v<T, Eigen::Vector3d> || std::is_same_v<T, std::optional<Eigen::Vector3d>>)
       f.spec.length = 3;
     if constexpr (d::is_integer_v<T> && std::is_unsigned_v<T>) f.spec.min = 0.0;
-    f.floating = std::is_floating_point_v<T>;
+    f.is_double = std::is_same_v<T, double>;
     fields_.push_back(std::move(f));
     return *this;
   }
@@ -200,7 +202,7 @@ class ParamSet {
       g.spec = f.spec;
       g.get = [member, get = f.get](const P& p) { return get(p.*member); };
       g.set = [member, set = f.set](P& p, const ParamValue& v) { set(p.*member, v); };
-      g.floating = f.floating;
+      g.is_double = f.is_double;
       if (g.spec.default_value) g.spec.default_value = g.get(P{});
       fields_.push_back(std::move(g));
     }
@@ -240,6 +242,7 @@ class ParamSet {
     fields_.push_back(std::move(f));
     return *this;
   }
+  /// The same for a member of P itself, table last.
   template <typename E>
   ParamSet& bind_choice(std::string name, E P::*member, std::vector<std::pair<std::string, E>> table) {
     return bind_choice(std::move(name), std::move(table), member);
@@ -252,14 +255,15 @@ class ParamSet {
   ParamSet& with_length(std::size_t n) { return last(&ParamSpec::with_length, n); }
   ParamSet& in(std::string unit) { return last(&ParamSpec::in, std::move(unit)); }
   ParamSet& describe(std::string doc) { return last(&ParamSpec::describe, std::move(doc)); }
-  /// A floating-point member in other units than its parameter, e.g. radians under a name in
+  /// A double member in other units than its parameter, e.g. radians under a name in
   /// degrees: reading stores `value * num / den` (in that order, so `scaled(pi, 180)` and
   /// `scaled(pi / 180)` are distinct roundings), and the spec's default and range stay in the
   /// parameter's units (the member's default * den / num).
   ParamSet& scaled(double num, double den = 1.0) {
-    Field& f = fields_.empty() ? throw std::logic_error("ParamSet: a modifier before the first bind()") : fields_.back();
-    if (!f.floating || num == 0.0 || den == 0.0)
-      throw std::logic_error("ParamSet: scaled() needs a floating-point member and non-zero factors ('" + f.spec.name + "')");
+    current();  // throws before the first bind()
+    Field& f = fields_.back();
+    if (!f.is_double || num == 0.0 || den == 0.0)
+      throw std::logic_error("ParamSet: scaled() needs a double member and non-zero factors ('" + f.spec.name + "')");
     const auto raw = f.get;
     f.get = [raw, num, den](const P& p) -> std::optional<ParamValue> {
       auto v = raw(p);
@@ -314,7 +318,7 @@ class ParamSet {
     ParamSpec spec;
     std::function<std::optional<ParamValue>(const P&)> get;  // the member as a value (none: absent)
     std::function<void(P&, const ParamValue&)> set;
-    bool floating = false;  // a float or double member (scaled() applies)
+    bool is_double = false;  // a double member (scaled() applies)
   };
 
   ParamSpec& current() {
