@@ -181,9 +181,8 @@ class EvalPlanningStage final : public Stage {
     if (!w) return;
     const double d = w->signed_distance(p);
     if (passing_ && !(d < passing_->clearance)) return;
-    passing_ = Passing{d, std::nullopt};
-    if (const MapQuery* m = map(); m && m->state(p) != VoxelState::Unknown)
-      if (const auto md = m->distance(p)) passing_->map_distance = md->distance;
+    const MapQuery* m = map();
+    passing_ = Passing{d, m ? known_map_distance(*m, p) : std::nullopt};
   }
 
   /// max_time = base + per_metre * (shortest collision-free path start -> goal on the ground

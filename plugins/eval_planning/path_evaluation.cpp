@@ -42,6 +42,12 @@ double polyline_length(const std::vector<Eigen::Vector3d>& p) {
   return l;
 }
 
+std::optional<double> known_map_distance(const MapQuery& map, const Eigen::Vector3d& p) {
+  if (map.state(p) == VoxelState::Unknown) return std::nullopt;
+  const auto d = map.distance(p);
+  return d ? std::optional<double>(d->distance) : std::nullopt;
+}
+
 namespace {
 
 /// Collision state of one point against the map, with the planner's rules.
@@ -121,10 +127,7 @@ PlanningEvalResult evaluate_curve(const TimedPoints& curve, const Eigen::Vector3
   }
   if (world && std::isfinite(clear_world)) {
     closest.material = nearest_material(*world, closest.point, clear_world);
-    if (map) {
-      const auto d = map->distance(closest.point);
-      if (d && map->state(closest.point) != VoxelState::Unknown) closest.map_distance = d->distance;
-    }
+    if (map) closest.map_distance = known_map_distance(*map, closest.point);
     r.closest_world = closest;
   }
   if (map) {

@@ -26,6 +26,9 @@ TimedPoints from_path(const std::vector<Eigen::Vector3d>& waypoints);
 
 double polyline_length(const std::vector<Eigen::Vector3d>& p);
 
+/// The map's distance at p where the map has a state there (nullopt: unknown or no distance).
+std::optional<double> known_map_distance(const MapQuery& map, const Eigen::Vector3d& p);
+
 struct PlanningEvalParams {
   double collision_radius = 0.4;  // m; in collision when the distance is <= this
   double goal_tolerance = 1.0;    // m; reached when the last point is within this of the goal

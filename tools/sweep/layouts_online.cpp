@@ -147,8 +147,8 @@ std::string online_table(const Collected& c, const LayoutOptions& o) {
   }
 
   // Where the world collisions were: the material of the surface the vehicle came nearest, and
-  // whether the map knew that surface there (its distance at that point above the radius = the
-  // map said the way was clear).
+  // whether the map knew that surface there (its distance more than 5 cm above the true
+  // clearance = the map placed the surface too far or missed it).
   std::set<std::string> materials;
   std::map<std::string, std::map<std::string, int>> by_material;  // row -> material -> collisions
   std::map<std::string, int> map_clear, map_known, passing_clear;  // row -> collisions
