@@ -14,3 +14,8 @@ add_test(NAME test_train_real_data
           ${CMAKE_CURRENT_BINARY_DIR}/real_data
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(test_train_real_data PROPERTIES LABELS train SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+# The asymmetric near-range loss of train.py --far-penalty (issue 12), on hand-made pixels.
+add_test(NAME test_train_far_penalty
+  COMMAND sh -c "/usr/bin/python3 -c 'import torch, numpy' 2>/dev/null || exit 77; /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_far_penalty.py ${PROJECT_SOURCE_DIR}")
+set_tests_properties(test_train_far_penalty PROPERTIES LABELS train SKIP_RETURN_CODE 77 TIMEOUT 120)

@@ -13,6 +13,12 @@ rm -rf "$DATA"
 # Two built-in layouts and two generated worlds (train-split seeds 1000 and 1001).
 "$PY" tools/train/make_dataset.py --binary "$BIN" --out "$DATA" --seeds 1 --views 4 --no-val \
   --layouts four_rooms office_corridor --generated 2 --generated-views 2
+# A fresh set starts later in the train split (--generated-first) and never runs past its end.
+if "$PY" tools/train/make_dataset.py --binary "$BIN" --out "$DATA/past_end" --seeds 0 --no-val \
+    --generated 2 --generated-first 999 > "$DATA/past_end.log" 2>&1; then
+  echo "FAIL: --generated-first 999 --generated 2 ran past the train split"; exit 1
+fi
+grep -q "train split has only 1000 seeds" "$DATA/past_end.log" || { cat "$DATA/past_end.log"; exit 1; }
 for f in four_rooms_0001 office_corridor_0001 gen_apartment_1000 gen_office_1001; do
   test -f "$DATA/train/$f.npz" || { echo "FAIL: $DATA/train/$f.npz missing"; exit 1; }
 done

@@ -111,6 +111,9 @@ def main():
     ap.add_argument("--no-val", action="store_true")
     ap.add_argument("--generated", type=int, default=0,
                     help="generated training worlds (train-split seeds, families in turn)")
+    ap.add_argument("--generated-first", type=int, default=0,
+                    help="index of the first generated world in the train split (a fresh set: "
+                         "skip the worlds an earlier training used)")
     ap.add_argument("--generated-views", type=int, default=8, help="views per generated world")
     ap.add_argument("--generated-val", type=int, default=2, help="validation seeds per family")
     ap.add_argument("--threads", type=int, default=2)
@@ -130,13 +133,13 @@ def main():
         jobs = []
     jobs += [("train", l, s, args.views) for s in range(1, args.seeds + 1) for l in args.layouts]
     train_first, train_last = split_range("train")
-    if args.generated > train_last - train_first + 1:
-        raise SystemExit(f"--generated {args.generated}: the train split has only "
-                         f"{train_last - train_first + 1} seeds")
+    if args.generated_first < 0 or args.generated_first + args.generated > train_last - train_first + 1:
+        raise SystemExit(f"--generated-first {args.generated_first} --generated {args.generated}: the "
+                         f"train split has only {train_last - train_first + 1} seeds")
     # World i gets family i mod 4 and seed first + i: every seed is used once, every family gets
     # a quarter of the worlds.
     jobs += [("train", "gen:" + FAMILIES[i % len(FAMILIES)], train_first + i, args.generated_views)
-             for i in range(args.generated)]
+             for i in range(args.generated_first, args.generated_first + args.generated)]
     if not args.no_val:
         jobs += [("val", l, s, args.val_views) for s in VAL_SEEDS for l in args.layouts]
         val_first, _ = split_range("validation")

@@ -44,6 +44,13 @@ TRUTH_MAX = 30.0  # m: farther truth is not trained on
 # the first model learned "beyond the 6 m cut is far" (it pushed a NYU room seen through a door
 # from 6-8 m to > 8 m). The weight does not move the NLL's optimum b for a pixel (still E|e|).
 NEAR_WEIGHT_RANGE = 3.0
+# --far-penalty W: within FAR_PENALTY_RANGE of the camera an over-estimate (the surface predicted
+# farther than it is) counts W times in the L1 term. Why: the online study's collisions at
+# textureless surfaces (docs/results.md) are surfaces the completion placed too far - free space
+# where there is a wall - while one placed too near costs only a detour. Alone, that L1 has its
+# optimum at the 1/(1+W) quantile; with the symmetric Laplace NLL beside it, between that and the
+# median.
+FAR_PENALTY_RANGE = 3.0
 # Where tensors live: the CPU (always works), or a CUDA GPU when one is lent (--device). Set once in
 # main(); the data stays in numpy on the host, each batch is copied over.
 DEVICE = torch.device("cpu")
@@ -172,15 +179,19 @@ def forward(model, x, prior_m):
     return torch.from_numpy(np.ascontiguousarray(prior_m)).to(DEVICE)[:, None] + residual * Z_MAX, b
 
 
-def loss_fn(pred, b, gt_m, weighting="relative"):
+def loss_fn(pred, b, gt_m, weighting="relative", far_penalty=1.0):
     gt = torch.from_numpy(gt_m).to(DEVICE)[:, None]
     valid = (gt > 0) & (gt <= TRUTH_MAX)
-    e = (pred - gt).abs()[valid]
+    signed = (pred - gt)[valid]
+    e = signed.abs()
     bb = b[valid]
     z = gt[valid]
     w = (NEAR_WEIGHT_RANGE / z.clamp(min=NEAR_WEIGHT_RANGE)) if weighting == "relative" else torch.ones_like(z)
     w = w / w.mean()
-    l1 = (w * e).mean()
+    l1_terms = e
+    if far_penalty != 1.0:
+        l1_terms = e + (far_penalty - 1.0) * (signed.clamp(min=0) * (z <= FAR_PENALTY_RANGE))
+    l1 = (w * l1_terms).mean()
     nll = (w * (e / bb + torch.log(bb))).mean()
     return l1 + nll, e.mean().item()
 
@@ -203,6 +214,7 @@ def evaluate(model, data, max_frames=96, freeze_bn=False, colour=True):
     se = ae = cnt = rel = 0.0
     se_prior = ae_prior = rel_prior = 0.0
     se_near = cnt_near = se_prior_near = 0.0
+    bias_hidden = cnt_hidden = far_hidden = 0.0  # unobserved pixels with truth <= FAR_PENALTY_RANGE
     n = len(data["truth"])
     frames = np.unique(np.linspace(0, n - 1, min(max_frames, n)).round().astype(int))  # spread over all worlds
     with torch.no_grad():
@@ -223,9 +235,15 @@ def evaluate(model, data, max_frames=96, freeze_bn=False, colour=True):
             near = (gt > 0) & (gt <= 6.0)
             se_near += float(((pred - gt)[near] ** 2).sum()); cnt_near += int(near.sum())
             se_prior_near += float(((pr - gt)[near] ** 2).sum())
+            hidden = (gt > 0) & (gt <= FAR_PENALTY_RANGE) & (sp <= 0)
+            d = (pred - gt)[hidden]
+            bias_hidden += float(d.sum()); cnt_hidden += d.size; far_hidden += float((d > 0.1).sum())
     train_mode(model, freeze_bn)
     return {"rmse": (se / cnt) ** 0.5, "mae": ae / cnt, "rel": rel / cnt,
             "near_rmse": (se_near / cnt_near) ** 0.5,
+            # near (<= 3 m) pixels without input: mean signed error and share placed > 10 cm too far
+            "hidden_near_bias": bias_hidden / max(cnt_hidden, 1),
+            "hidden_near_too_far": far_hidden / max(cnt_hidden, 1),
             "nearest_rmse": (se_prior / cnt) ** 0.5, "nearest_mae": ae_prior / cnt,
             "nearest_rel": rel_prior / cnt, "nearest_near_rmse": (se_prior_near / cnt_near) ** 0.5}
 
@@ -260,6 +278,8 @@ def main():
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--weighting", choices=["relative", "metres"], default="relative",
                     help="per-pixel loss weight: min(1, 3 m / z) (default) or 1 (the first model)")
+    ap.add_argument("--far-penalty", type=float, default=1.0,
+                    help="L1 weight of an over-estimate at truth <= 3 m (1 = symmetric; see FAR_PENALTY_RANGE)")
     ap.add_argument("--smoke", action="store_true", help="CI check: assert the loss decreases, export nothing")
     ap.add_argument("--checkpoint", default=None,
                     help="file the training state is saved to every 500 steps (atomically) and at the end")
@@ -371,7 +391,7 @@ def main():
         bgr, sp, pr, gt, kept = fixed if args.smoke else sample_batch(data, rng, args.batch, *args.crop, **mix)
         x = make_input(bgr, sp, pr, kept)
         pred, b = forward(model, x, pr)
-        loss, l1 = loss_fn(pred, b, gt, args.weighting)
+        loss, l1 = loss_fn(pred, b, gt, args.weighting, args.far_penalty)
         opt.zero_grad()
         loss.backward()
         opt.step()
@@ -401,6 +421,7 @@ def main():
     summary = {"device": str(DEVICE), "steps": step, "seconds": round(elapsed, 1), "samples": step * args.batch,
                "frames": int(len(data["truth"])), "worlds": len(files), "batch": args.batch,
                "crop": args.crop, "lr": args.lr, "threads": args.threads, "weighting": args.weighting,
+               "far_penalty": args.far_penalty,
                "parameters": count_params(model), "init_onnx": args.init_onnx, "freeze_bn": freeze_bn,
                "real": args.real and {"frames": int(len(real["truth"])), "fraction": args.real_fraction},
                "colour_dropout": args.colour_dropout, "colour_shift": args.colour_shift,

@@ -1,6 +1,7 @@
 #include "augplan/complete/nearest_fill.hpp"
 
 #include <cmath>
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -18,24 +19,28 @@ NearestFillResult nearest_fill(const Image<float>& sparse, bool with_distance) {
     return z > 0.0f && std::isfinite(z);
   };
 
-  // Pass 1, per column: nearest valid row (-1 = none in this column).
+  // Pass 1, per column: nearest valid row (-1 = none in this column). Swept row by row over all
+  // columns at once, so that memory is read in order (a column walk strides a whole row).
   std::vector<int> near_row(static_cast<std::size_t>(w) * h, -1);
-  std::vector<char> column_has(w, 0);
-  for (int x = 0; x < w; ++x) {
-    int last = -1;
-    for (int y = 0; y < h; ++y) {
+  std::vector<int> last(w, -1);
+  for (int y = 0; y < h; ++y) {
+    int* nr = &near_row[static_cast<std::size_t>(y) * w];
+    for (int x = 0; x < w; ++x) {
       if (valid(x, y)) {
-        last = y;
+        last[x] = y;
         ++r.valid;
       }
-      near_row[static_cast<std::size_t>(y) * w + x] = last;
+      nr[x] = last[x];
     }
-    column_has[x] = last >= 0;
-    last = -1;
-    for (int y = h - 1; y >= 0; --y) {
-      if (valid(x, y)) last = y;
-      int& nr = near_row[static_cast<std::size_t>(y) * w + x];
-      if (last >= 0 && (nr < 0 || last - y < y - nr)) nr = last;
+  }
+  std::vector<char> column_has(w, 0);
+  for (int x = 0; x < w; ++x) column_has[x] = last[x] >= 0;
+  std::fill(last.begin(), last.end(), -1);
+  for (int y = h - 1; y >= 0; --y) {
+    int* nr = &near_row[static_cast<std::size_t>(y) * w];
+    for (int x = 0; x < w; ++x) {
+      if (valid(x, y)) last[x] = y;
+      if (last[x] >= 0 && (nr[x] < 0 || last[x] - y < y - nr[x])) nr[x] = last[x];
     }
   }
   if (r.valid == 0) return r;
@@ -44,26 +49,27 @@ NearestFillResult nearest_fill(const Image<float>& sparse, bool with_distance) {
   // (every column with one has a finite g in every row).
   std::vector<int> v(w);         // parabola apexes of the lower envelope
   std::vector<double> z(w + 1);  // boundaries between them
+  std::vector<double> g(w);      // f(q) + q^2 of the row's columns with a valid pixel
   for (int y = 0; y < h; ++y) {
     const int* nr = &near_row[static_cast<std::size_t>(y) * w];
-    auto f = [&](int x) {
-      const double d = nr[x] - y;
-      return d * d;
-    };
+    for (int q = 0; q < w; ++q) {
+      if (!column_has[q]) continue;
+      const double d = nr[q] - y;
+      g[q] = d * d + static_cast<double>(q) * q;
+    }
     int k = -1;
     for (int q = 0; q < w; ++q) {
       if (!column_has[q]) continue;
-      const double fq = f(q) + static_cast<double>(q) * q;
+      const double fq = g[q];
       while (k >= 0) {
         const int p = v[k];
-        const double s = (fq - (f(p) + static_cast<double>(p) * p)) / (2.0 * (q - p));
+        const double s = (fq - g[p]) / (2.0 * (q - p));
         if (s <= z[k]) --k;
         else break;
       }
       ++k;
       v[k] = q;
-      z[k] = k == 0 ? -std::numeric_limits<double>::infinity()
-                    : (fq - (f(v[k - 1]) + static_cast<double>(v[k - 1]) * v[k - 1])) / (2.0 * (q - v[k - 1]));
+      z[k] = k == 0 ? -std::numeric_limits<double>::infinity() : (fq - g[v[k - 1]]) / (2.0 * (q - v[k - 1]));
       z[k + 1] = std::numeric_limits<double>::infinity();
     }
     int j = 0;
