@@ -25,6 +25,9 @@ void ErrorSums::add(float pred, float truth) {
   sq += e * e;
   abs += std::abs(e);
   rel += std::abs(e) / truth;
+  signed_sum += e;
+  too_far += e > kTooFar;
+  too_near += e < -kTooFar;
   const double ratio = std::max(static_cast<double>(pred) / truth, static_cast<double>(truth) / pred);
   d1 += ratio < 1.25;
   d2 += ratio < 1.25 * 1.25;
@@ -38,6 +41,9 @@ void ErrorSums::merge(const ErrorSums& o) {
   sq += o.sq;
   abs += o.abs;
   rel += o.rel;
+  signed_sum += o.signed_sum;
+  too_far += o.too_far;
+  too_near += o.too_near;
   d1 += o.d1;
   d2 += o.d2;
   d3 += o.d3;
@@ -46,6 +52,9 @@ void ErrorSums::merge(const ErrorSums& o) {
 double ErrorSums::rmse() const { return n ? std::sqrt(sq / n) : kNaN; }
 double ErrorSums::mae() const { return n ? abs / n : kNaN; }
 double ErrorSums::rel_mean() const { return n ? rel / n : kNaN; }
+double ErrorSums::bias() const { return n ? signed_sum / n : kNaN; }
+double ErrorSums::too_far_fraction() const { return n ? static_cast<double>(too_far) / n : kNaN; }
+double ErrorSums::too_near_fraction() const { return n ? static_cast<double>(too_near) / n : kNaN; }
 double ErrorSums::delta(int k) const {
   if (!n) return kNaN;
   return static_cast<double>(k == 1 ? d1 : k == 2 ? d2 : d3) / n;
@@ -60,7 +69,10 @@ void ErrorSums::write(Metrics& m, const std::string& p) const {
       .set(p + "rel", rel_mean())
       .set(p + "delta1", delta(1))
       .set(p + "delta2", delta(2))
-      .set(p + "delta3", delta(3));
+      .set(p + "delta3", delta(3))
+      .set(p + "bias", bias())
+      .set(p + "too_far_10cm", too_far_fraction())
+      .set(p + "too_near_10cm", too_near_fraction());
 }
 
 CalibrationSums::CalibrationSums(int bins_, double lo, double hi)

@@ -27,17 +27,26 @@ struct ErrorSums {
   std::int64_t missing = 0;  // of which the prediction is invalid
   std::int64_t n = 0;        // pixels with both
   double sq = 0, abs = 0, rel = 0;
+  double signed_sum = 0;        // sum of d - d* (m): > 0 = placed too far
+  std::int64_t too_far = 0;     // pixels with d - d* > kTooFar
+  std::int64_t too_near = 0;    // pixels with d* - d > kTooFar
   std::int64_t d1 = 0, d2 = 0, d3 = 0;
+  /// A surface placed this much farther than it is (m): free space inside a 0.3 m robot radius
+  /// where there is an obstacle, what a planner on the completed depth flies into.
+  static constexpr double kTooFar = 0.1;
 
   void add(float pred, float truth);
   void merge(const ErrorSums& o);
   double rmse() const;
   double mae() const;
   double rel_mean() const;
+  double bias() const;               // mean d - d* (m)
+  double too_far_fraction() const;   // share of the pixels with d - d* > kTooFar
+  double too_near_fraction() const;  // share of the pixels with d* - d > kTooFar
   double delta(int k) const;  // k = 1, 2, 3
   double missing_fraction() const;
-  /// Writes prefix + {pixels, missing_fraction, rmse, mae, rel, delta1, delta2, delta3}
-  /// (errors NaN when n == 0).
+  /// Writes prefix + {pixels, missing_fraction, rmse, mae, rel, delta1, delta2, delta3, bias,
+  /// too_far_10cm, too_near_10cm} (errors NaN when n == 0).
   void write(Metrics& m, const std::string& prefix) const;
 };
 

@@ -91,7 +91,8 @@ class DepthEval final : public Stage {
 StageSpec depth_eval_spec() {
   StageSpec s = StageSpec::of<DepthEval>(
       "eval.depth",
-      "Per-frame depth errors on valid ground-truth pixels: rmse, mae, rel, delta1-3 over "
+      "Per-frame depth errors on valid ground-truth pixels: rmse, mae, rel, delta1-3, bias (mean "
+      "prediction - truth, m; > 0 = too far) and too_far_10cm / too_near_10cm (share placed > 0.1 m too far / too near) over "
       "pixels with both a prediction and truth, missing_fraction = truth pixels without a "
       "prediction; the same for near (truth <= z_max), far (> z_max) and, with a sparse input, "
       "unobserved pixels (not in the sparse input). With a 'laplace_scale' confidence: binned "

@@ -26,6 +26,8 @@ TEST_CASE("metrics: hand-computed values, misses, near/far and unobserved splits
   CHECK(f.all.rel_mean() == Approx((0.1 / 1 + 2.0 / 8) / 2).epsilon(1e-6));
   CHECK(f.all.delta(1) == 0.5);   // 1.1 ok; 8/6 = 1.33 > 1.25
   CHECK(f.all.delta(2) == 1.0);   // 1.33 < 1.5625
+  CHECK(f.all.bias() == Approx((0.1 - 2.0) / 2).epsilon(1e-6));  // signed: +0.1 and -2
+  CHECK(f.far.bias() == Approx(-2.0));
   CHECK(f.near.gt == 2);
   CHECK(f.near.n == 1);
   CHECK(f.far.gt == 1);
@@ -36,10 +38,34 @@ TEST_CASE("metrics: hand-computed values, misses, near/far and unobserved splits
   f.write(m, "");
   CHECK(*m.value("rmse") == Approx(f.all.rmse()));
   CHECK(*m.value("unobserved.missing_fraction") == Approx(0.5));
+  CHECK(*m.value("unobserved.bias") == Approx(-2.0));
   CHECK(std::isnan(*m.value("unobserved_near.rmse")));  // no pixel with both
   CHECK(!m.value("calib.nll"));
   CHECK_THROWS_WITH(evaluate_frame(Image<float>(3, 1), truth, nullptr, nullptr, opt),
                     "eval.depth: prediction is 3x1, truth is 4x1");
+}
+
+TEST_CASE("metrics: bias and too_far_10cm say which way a surface was misplaced", "[eval_depth]") {
+  // truth 2 m everywhere; predictions 2.3 (30 cm too far), 1.5 (too near), 2.05 (5 cm far),
+  // 2.5 (too far), 0 (miss).
+  Image<float> truth(5, 1, 1, 2.0f), pred(5, 1);
+  const float p[] = {2.3f, 1.5f, 2.05f, 2.5f, 0.0f};
+  for (int x = 0; x < 5; ++x) pred.at(x, 0) = p[x];
+  const FrameEval f = evaluate_frame(pred, truth, nullptr, nullptr, EvalOptions{});
+  CHECK(f.all.n == 4);
+  CHECK(f.all.bias() == Approx((0.3 - 0.5 + 0.05 + 0.5) / 4).epsilon(1e-5));
+  CHECK(f.all.too_far_fraction() == 0.5);  // 2.3 and 2.5; too near never counts
+  CHECK(f.all.too_near_fraction() == 0.25);  // 1.5
+  FrameEval twice = f;
+  twice.merge(f);
+  CHECK(twice.all.too_far == 4);
+  CHECK(twice.all.bias() == Approx(f.all.bias()));
+  Metrics m;
+  f.write(m, "");
+  CHECK(*m.value("too_far_10cm") == 0.5);
+  CHECK(*m.value("too_near_10cm") == 0.25);
+  CHECK(*m.value("near.bias") == Approx(f.all.bias()));
+  CHECK(std::isnan(*m.value("far.bias")));  // no far pixel
 }
 
 TEST_CASE("metrics: a calibrated Laplace scale gives mean |e| = mean b per bin and the Laplace NLL", "[eval_depth][calibration]") {

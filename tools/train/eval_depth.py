@@ -24,7 +24,7 @@ FAMILIES = ["apartment", "office", "house", "hall"]
 LAYOUTS = ["four_rooms", "industrial_hall", "office_corridor"]
 TEST_SEEDS = [901, 902, 903]
 METHODS = ["network", "nearest", "ip_basic"]
-SETS = ["", "near.", "unobserved."]
+SETS = ["", "near.", "unobserved.", "unobserved_near."]
 
 
 def run(binary, pipeline, out, overrides):
@@ -51,15 +51,23 @@ class Pool:
             n = v.get(f"pixel.{s}pixels", 0.0)
             if not n:
                 continue
-            a = self.acc.setdefault(s, [0.0, 0.0, 0.0, 0.0])
+            a = self.acc.setdefault(s, [0.0] * 7)
             a[0] += n
             a[1] += n * v[f"pixel.{s}rmse"] ** 2
             a[2] += n * v[f"pixel.{s}rel"]
             a[3] += n * v[f"pixel.{s}delta1"]
+            a[4] += n * v.get(f"pixel.{s}bias", float("nan"))
+            a[5] += n * v.get(f"pixel.{s}too_far_10cm", float("nan"))
+            a[6] += n * v.get(f"pixel.{s}too_near_10cm", float("nan"))
 
     def get(self, s):
-        n, se, rel, d1 = self.acc.get(s, [0, 0, 0, 0])
+        n, se, rel, d1 = self.acc.get(s, [0] * 7)[:4]
         return None if not n else ((se / n) ** 0.5, rel / n, 100 * d1 / n)
+
+    def placement(self, s):
+        """(mean signed error m, % placed > 10 cm too far, % > 10 cm too near) of a set, or None."""
+        a = self.acc.get(s)
+        return None if not a else (a[4] / a[0], 100 * a[5] / a[0], 100 * a[6] / a[0])
 
 
 class Calibration:
@@ -182,6 +190,13 @@ def main():
     for m, name, p in rows:
         print(f"| complete.{m} | {name} | {fmt(p.get(''))} | {fmt(p.get('near.'))} | {fmt(p.get('unobserved.'))} |")
         result.append({"method": m, "data": name, **{(k or "all."): p.get(k) for k in SETS}})
+    # Which way the predicted surfaces are wrong where the input had nothing, within 6 m: the
+    # surfaces a planner flies past (placed too far = free space where there is an obstacle).
+    print("\n| method | data | unobserved ≤ 6 m: bias (m) / > 10 cm too far (%) / > 10 cm too near (%) |")
+    print("|---|---|---|")
+    for m, name, p in rows:
+        b = p.placement("unobserved_near.")
+        print(f"| complete.{m} | {name} | {'—' if b is None else f'{b[0]:+.3f} / {b[1]:.1f} / {b[2]:.1f}'} |")
     if targets:
         print("\ntarget (network RMSE >= 10 % below nearest, REL and delta1 not worse), per real source:")
         for t in targets:
