@@ -17,6 +17,12 @@ stage applies it) has mean |e| = mean b in each bin, as a Laplace should. Only t
 file stays as it was; the write is atomic (temporary file + rename). --dry-run prints the block
 instead. Unobserved pixels (not in the sparse input) by default: at measured pixels the output is
 the measurement, whose error against the same sensor's depth is 0 whatever b says.
+
+For a network of SIMULATED sensors, `--generated FIRST LAST` fits on generated worlds instead:
+pipelines/depth_eval_synthetic.yaml on the train-split seeds FIRST..LAST (families in turn, as
+make_dataset.py; `--views` each), pooled. Give seeds the network was not trained on (the split's
+seeds are used in order by make_dataset.py, so the last ones are free); validation and test seeds
+are refused.
 """
 import argparse
 import datetime
@@ -91,6 +97,21 @@ def pooled_bins(records, prefix):
     if len(sizes) != 1:
         sys.exit(f"the eval stages use different bin counts ({sorted(sizes)}); give them the same bins")
     return sum(stages.values()), sorted(stages)
+
+
+FAMILIES = ["apartment", "office", "house", "hall"]
+SYNTHETIC_PIPELINE = os.path.join(REPO, "pipelines", "depth_eval_synthetic.yaml")
+
+
+def generated_runs(first, last, views):
+    """[(description, overrides)] of the synthetic calibration runs; seeds must be train seeds."""
+    from make_dataset import split_range  # noqa: E402
+    lo, hi = split_range("train")
+    if not lo <= first <= last <= hi:
+        sys.exit(f"--generated {first} {last}: expected train-split seeds within {lo}-{hi} (configs/splits.yaml)")
+    return [(f"gen {FAMILIES[(s - lo) % 4]} {s}",
+             [f"+views.params.generator={FAMILIES[(s - lo) % 4]}", f"vars.world_seed={s}", f"vars.views={views}"])
+            for s in range(first, last + 1)]
 
 
 def gaps(sums, scale=None):
@@ -186,6 +207,9 @@ def main():
                     help="pixels to fit on: unobserved (not in the sparse input; default) or all")
     ap.add_argument("--min-fraction", type=float, default=0.005, help="bins with fewer pixels are not fitted")
     ap.add_argument("--fitted-on", help="text for calibration.fitted_on (default: the segments and the date)")
+    ap.add_argument("--generated", type=int, nargs=2, metavar=("FIRST", "LAST"),
+                    help="fit on generated train-split worlds FIRST..LAST (simulated sensors) instead of the real segments")
+    ap.add_argument("--views", type=int, default=10, help="views per generated world (--generated)")
     ap.add_argument("--dry-run", action="store_true", help="print the block, leave the card alone")
     ap.add_argument("--check", action="store_true", help="after writing, run again with the calibration applied")
     a = ap.parse_args()
@@ -199,21 +223,44 @@ def main():
     with open(a.pipeline) as f:
         pipeline_text = f.read()
 
-    segments = split_segments("calibration", a.splits)
-    if not segments:
-        sys.exit(f"{a.splits}: no calibration segments")
-    overrides = [f"vars.model={model}", f"vars.card={card}"]
-    described = []
-    for source, (first, last) in sorted(segments.items()):
-        var = SEGMENT_VARS.get(source)
-        if var and f"${{{var}_start}}" in pipeline_text:  # the pipeline plays this source
-            overrides += [f"vars.{var}_start={first}", f"vars.{var}_frames={last - first + 1}"]
-            described.append(f"{source} frames {first}-{last}")
     prefix = "calib_unobserved." if a.pixels == "unobserved" else "calib."
+    described = []
+    if a.generated:
+        # One run per world; the network stage of depth_eval_synthetic.yaml is told the card and
+        # the calibration mode directly.
+        a.pipeline = SYNTHETIC_PIPELINE
+        runs = generated_runs(a.generated[0], a.generated[1], a.views)
+        overrides = [f"vars.model={model}", f"network.params.card={card}"]
+        mode = lambda m: [f"network.params.calibration={m}"]  # noqa: E731
+        described.append(f"generated train-split worlds {a.generated[0]}-{a.generated[1]} x {a.views} views")
+    else:
+        segments = split_segments("calibration", a.splits)
+        if not segments:
+            sys.exit(f"{a.splits}: no calibration segments")
+        overrides = [f"vars.model={model}", f"vars.card={card}"]
+        for source, (first, last) in sorted(segments.items()):
+            var = SEGMENT_VARS.get(source)
+            if var and f"${{{var}_start}}" in pipeline_text:  # the pipeline plays this source
+                overrides += [f"vars.{var}_start={first}", f"vars.{var}_frames={last - first + 1}"]
+                described.append(f"{source} frames {first}-{last}")
+        runs = [("", [])]
+        mode = lambda m: [f"vars.calibration={m}"]  # noqa: E731
 
-    raw_dir = os.path.join(a.output_dir, "raw")
-    records = run_pipeline(a.binary, a.pipeline, raw_dir, overrides + ["vars.calibration=none"])
-    sums, stages = pooled_bins(records, prefix)
+    def run_all(folder, m):
+        """Records of every run, and the pooled bins."""
+        all_records, total, stages = [], None, []
+        for k, (name, extra) in enumerate(runs):
+            out = os.path.join(a.output_dir, folder, str(k)) if len(runs) > 1 else os.path.join(a.output_dir, folder)
+            records = run_pipeline(a.binary, a.pipeline, out, overrides + extra + mode(m))
+            if a.generated:  # only the network's evaluation (the others have no Laplace scale)
+                records = [r for r in records if r["stage"] == "eval_network"]
+            sums_k, stages_k = pooled_bins(records, prefix)
+            total = sums_k if total is None else total + sums_k
+            stages = sorted(set(stages) | set(stages_k))
+            all_records += records
+        return all_records, total, stages
+
+    records, sums, stages = run_all("raw", "none")
     centre, factor, used = fit(sums, a.min_fraction)
     if not used.any():
         sys.exit("no bin holds enough pixels to fit")
@@ -236,12 +283,10 @@ def main():
     print(f"wrote the calibration block of {os.path.relpath(card, REPO) if card.startswith(REPO) else card}")
 
     if a.check:
-        checked = run_pipeline(a.binary, a.pipeline, os.path.join(a.output_dir, "calibrated"),
-                               overrides + ["vars.calibration=card"])
-        after, _ = pooled_bins(checked, prefix)
+        checked, after, _ = run_all("calibrated", "card")
         ece2, ratio2 = gaps(after)
         print(f"calibrated b: ece {ece2:.4f} m, ratio_max {ratio2:.3f} (raw: {ece:.4f} m, {ratio:.3f})")
-        for r in checked:
+        for r in [] if a.generated else checked:
             if r.get("summary") and f"pixel.{prefix}interval_ece" in r["values"]:
                 before = next(x for x in records if x.get("summary") and x["stage"] == r["stage"])
                 print(f"  {r['stage']}: interval_ece {before['values'][f'pixel.{prefix}interval_ece']:.4f} -> "
