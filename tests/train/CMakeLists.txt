@@ -19,3 +19,10 @@ set_tests_properties(test_train_real_data PROPERTIES LABELS train SKIP_RETURN_CO
 add_test(NAME test_train_far_penalty
   COMMAND sh -c "/usr/bin/python3 -c 'import torch, numpy' 2>/dev/null || exit 77; /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_far_penalty.py ${PROJECT_SOURCE_DIR}")
 set_tests_properties(test_train_far_penalty PROPERTIES LABELS train SKIP_RETURN_CODE 77 TIMEOUT 120)
+
+# Calibration of the Laplace scale on generated train-split worlds (tools/train/calibrate.py --generated).
+add_test(NAME test_train_calibrate_generated
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/calibrate_check.sh $<TARGET_FILE:augplan_cli>
+          ${CMAKE_CURRENT_BINARY_DIR}/calibrate_generated
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(test_train_calibrate_generated PROPERTIES LABELS train SKIP_RETURN_CODE 77 TIMEOUT 300)
