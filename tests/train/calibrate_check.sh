@@ -40,4 +40,10 @@ if "$PY" tools/train/calibrate.py --binary "$BIN" --card "$D/card.yaml" --genera
   echo "FAIL: validation seeds 2000-2001 were accepted"; exit 1
 fi
 grep -q "expected train-split seeds within 1000-1999" "$D/refused.log" || { cat "$D/refused.log"; exit 1; }
+# --generated runs the synthetic evaluation pipeline; another one given with it is an error.
+if "$PY" tools/train/calibrate.py --binary "$BIN" --card "$D/card.yaml" --generated 1999 1999 \
+    --pipeline pipelines/depth_calibration_real.yaml --output-dir "$D/out4" > "$D/pipeline.log" 2>&1; then
+  echo "FAIL: --generated with --pipeline was accepted"; exit 1
+fi
+grep -q "give no --pipeline with it" "$D/pipeline.log" || { cat "$D/pipeline.log"; exit 1; }
 echo "PASS: calibrate.py --generated fits, writes and replaces the block; validation seeds refused"

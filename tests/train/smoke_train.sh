@@ -23,6 +23,12 @@ for f in four_rooms_0001 office_corridor_0001 gen_apartment_1000 gen_office_1001
   test -f "$DATA/train/$f.npz" || { echo "FAIL: $DATA/train/$f.npz missing"; exit 1; }
 done
 "$PY" tools/train/train.py --data "$DATA" --smoke --steps 20 --batch 4 --crop 64 96
+# The far penalty: a few steps with it; a weight that would make the loss unbounded is refused.
+"$PY" tools/train/train.py --data "$DATA" --smoke --steps 20 --batch 4 --crop 64 96 --far-penalty 2 > "$DATA/far.log"
+if "$PY" tools/train/train.py --data "$DATA" --smoke --steps 5 --far-penalty 0 > "$DATA/far0.log" 2>&1; then
+  echo "FAIL: --far-penalty 0 was accepted"; exit 1
+fi
+grep -q "expected > 0" "$DATA/far0.log" || { cat "$DATA/far0.log"; exit 1; }
 # Checkpoint and resume: 10 steps, then 5 more from the checkpoint.
 "$PY" tools/train/train.py --data "$DATA" --steps 10 --batch 2 --crop 64 96 --threads 1 \
   --checkpoint "$DATA/ck.pt" --out "$DATA/model" > "$DATA/run1.log"

@@ -104,13 +104,14 @@ SYNTHETIC_PIPELINE = os.path.join(REPO, "pipelines", "depth_eval_synthetic.yaml"
 
 
 def generated_runs(first, last, views):
-    """[(description, overrides)] of the synthetic calibration runs; seeds must be train seeds."""
+    """The overrides of each synthetic calibration run (one world); seeds must be train seeds."""
     from make_dataset import split_range  # noqa: E402
     lo, hi = split_range("train")
     if not lo <= first <= last <= hi:
         sys.exit(f"--generated {first} {last}: expected train-split seeds within {lo}-{hi} (configs/splits.yaml)")
-    return [(f"gen {FAMILIES[(s - lo) % 4]} {s}",
-             [f"+views.params.generator={FAMILIES[(s - lo) % 4]}", f"vars.world_seed={s}", f"vars.views={views}"])
+    if views < 1:
+        sys.exit(f"--views {views}: expected at least 1")
+    return [[f"+views.params.generator={FAMILIES[(s - lo) % 4]}", f"vars.world_seed={s}", f"vars.views={views}"]
             for s in range(first, last + 1)]
 
 
@@ -198,8 +199,9 @@ def main():
                     help="model card to calibrate (its calibration block is rewritten)")
     ap.add_argument("--model", help="ONNX model (default: the one the card names)")
     ap.add_argument("--binary", default=os.path.join(REPO, "build", "bin", "augplan"), help="augplan executable")
-    ap.add_argument("--pipeline", default=DEFAULT_PIPELINE,
-                    help="pipeline to run; it must take vars model, card and calibration (none / card)")
+    ap.add_argument("--pipeline", default=None,
+                    help="pipeline to run; it must take vars model, card and calibration (none / card) "
+                         "(default: pipelines/depth_calibration_real.yaml)")
     ap.add_argument("--splits", default=SPLITS,
                     help="real_splits.yaml whose calibration segments set the default pipeline's frames")
     ap.add_argument("--output-dir", default=os.path.join(REPO, "out", "calibration"), help="run folder")
@@ -220,20 +222,22 @@ def main():
     if not os.access(a.binary, os.X_OK):
         sys.exit(f"augplan binary '{a.binary}' not found (build it, or give --binary)")
     model = os.path.abspath(a.model) if a.model else card_model(card)
-    with open(a.pipeline) as f:
-        pipeline_text = f.read()
-
     prefix = "calib_unobserved." if a.pixels == "unobserved" else "calib."
     described = []
     if a.generated:
         # One run per world; the network stage of depth_eval_synthetic.yaml is told the card and
         # the calibration mode directly.
+        if a.pipeline is not None:
+            sys.exit("--generated runs pipelines/depth_eval_synthetic.yaml; give no --pipeline with it")
         a.pipeline = SYNTHETIC_PIPELINE
         runs = generated_runs(a.generated[0], a.generated[1], a.views)
         overrides = [f"vars.model={model}", f"network.params.card={card}"]
         mode = lambda m: [f"network.params.calibration={m}"]  # noqa: E731
         described.append(f"generated train-split worlds {a.generated[0]}-{a.generated[1]} x {a.views} views")
     else:
+        a.pipeline = a.pipeline or DEFAULT_PIPELINE
+        with open(a.pipeline) as f:
+            pipeline_text = f.read()
         segments = split_segments("calibration", a.splits)
         if not segments:
             sys.exit(f"{a.splits}: no calibration segments")
@@ -243,13 +247,13 @@ def main():
             if var and f"${{{var}_start}}" in pipeline_text:  # the pipeline plays this source
                 overrides += [f"vars.{var}_start={first}", f"vars.{var}_frames={last - first + 1}"]
                 described.append(f"{source} frames {first}-{last}")
-        runs = [("", [])]
+        runs = [[]]
         mode = lambda m: [f"vars.calibration={m}"]  # noqa: E731
 
     def run_all(folder, m):
         """Records of every run, and the pooled bins."""
         all_records, total, stages = [], None, []
-        for k, (name, extra) in enumerate(runs):
+        for k, extra in enumerate(runs):
             out = os.path.join(a.output_dir, folder, str(k)) if len(runs) > 1 else os.path.join(a.output_dir, folder)
             records = run_pipeline(a.binary, a.pipeline, out, overrides + extra + mode(m))
             if a.generated:  # only the network's evaluation (the others have no Laplace scale)

@@ -302,6 +302,8 @@ def main():
                     help="where to train: cpu (default, what CI and the 2-core machine use), cuda, or auto "
                          "(cuda when torch sees a GPU); checkpoints move between devices")
     args = ap.parse_args()
+    if not args.far_penalty > 0:
+        raise SystemExit(f"--far-penalty {args.far_penalty}: expected > 0 (1 = symmetric)")
     global DEVICE
     if args.device == "cuda" and not torch.cuda.is_available():
         raise SystemExit("--device cuda: torch sees no CUDA GPU (use --device cpu or auto)")
