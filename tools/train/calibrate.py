@@ -99,20 +99,21 @@ def pooled_bins(records, prefix):
     return sum(stages.values()), sorted(stages)
 
 
-FAMILIES = ["apartment", "office", "house", "hall"]
 SYNTHETIC_PIPELINE = os.path.join(REPO, "pipelines", "depth_eval_synthetic.yaml")
 
 
 def generated_runs(first, last, views):
-    """The overrides of each synthetic calibration run (one world); seeds must be train seeds."""
-    from make_dataset import split_range  # noqa: E402
+    """The overrides of each synthetic calibration run (one world); seeds must be train seeds, and
+    get their family as in make_dataset.py."""
+    from make_dataset import split_range, train_world  # noqa: E402
     lo, hi = split_range("train")
     if not lo <= first <= last <= hi:
         sys.exit(f"--generated {first} {last}: expected train-split seeds within {lo}-{hi} (configs/splits.yaml)")
     if views < 1:
         sys.exit(f"--views {views}: expected at least 1")
-    return [[f"+views.params.generator={FAMILIES[(s - lo) % 4]}", f"vars.world_seed={s}", f"vars.views={views}"]
-            for s in range(first, last + 1)]
+    worlds = [train_world(s - lo) for s in range(first, last + 1)]
+    return [[f"+views.params.generator={family}", f"vars.world_seed={seed}", f"vars.views={views}"]
+            for family, seed in worlds]
 
 
 def gaps(sums, scale=None):

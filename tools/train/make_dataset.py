@@ -51,6 +51,13 @@ def split_range(name):
     raise RuntimeError(f"configs/splits.yaml has no '{name}' split")
 
 
+def train_world(i):
+    """(family, seed) of the i-th generated world of the train split: seed first + i, families in
+    turn, so every seed is used once and every family gets a quarter of the worlds."""
+    first, _ = split_range("train")
+    return FAMILIES[i % len(FAMILIES)], first + i
+
+
 def to_mm(depth):
     """float metres -> uint16 millimetres (0 = invalid; beyond 65.5 m is invalid too)."""
     d = np.nan_to_num(depth, nan=0.0, posinf=0.0, neginf=0.0)
@@ -136,10 +143,8 @@ def main():
     if args.generated_first < 0 or args.generated_first + args.generated > train_last - train_first + 1:
         raise SystemExit(f"--generated-first {args.generated_first} --generated {args.generated}: the "
                          f"train split has only {train_last - train_first + 1} seeds")
-    # World i gets family i mod 4 and seed first + i: every seed is used once, every family gets
-    # a quarter of the worlds.
-    jobs += [("train", "gen:" + FAMILIES[i % len(FAMILIES)], train_first + i, args.generated_views)
-             for i in range(args.generated_first, args.generated_first + args.generated)]
+    jobs += [("train", "gen:" + family, seed, args.generated_views)
+             for family, seed in map(train_world, range(args.generated_first, args.generated_first + args.generated))]
     if not args.no_val:
         jobs += [("val", l, s, args.val_views) for s in VAL_SEEDS for l in args.layouts]
         val_first, _ = split_range("validation")
