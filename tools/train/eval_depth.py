@@ -205,6 +205,8 @@ def main():
     calibration = {}
     for name, c in calib.items():
         bins, gap = c.rows()
+        if not bins:  # e.g. --no-real: no pixels, so nothing to judge (not "met")
+            continue
         calibration[name] = {"bins": bins, "mean_gap": gap}
         total = sum(r[1] for r in bins)
         big = [e / b for k, n, e, b in bins if total and n >= 0.01 * total]
