@@ -47,4 +47,15 @@ cmp models/augplan_completion.onnx "$DATA/init0/augplan_completion.onnx" ||
   --init-onnx models/augplan_completion.onnx --out "$DATA/init5" > "$DATA/init5.log"
 grep -q "initialised 25 convolutions" "$DATA/init5.log" || { echo "FAIL: no init"; cat "$DATA/init5.log"; exit 1; }
 "$PY" -c "import json,sys; s=json.load(open(sys.argv[1])); assert s['freeze_bn'] and s['steps'] == 5, s" "$DATA/init5/train_log.json"
-echo "PASS: dataset with generated worlds, smoke training, checkpoint/resume, fine-tuning from ONNX"
+# The draft card next to the fine-tuned model: the start card's contract, the new file, no calibration.
+"$PY" - "$DATA/init5/augplan_completion.yaml" models/augplan_completion.yaml <<'PYEOF'
+import sys, yaml
+new, old = (yaml.safe_load(open(p)) for p in sys.argv[1:3])
+assert new["model"] == "augplan_completion.onnx", new["model"]
+assert new["description"].startswith("DRAFT written by train.py"), new["description"]
+assert "calibration" in old and "calibration" not in new, sorted(new)
+del old["calibration"]
+for k in old:
+    assert k == "description" or new[k] == old[k], k
+PYEOF
+echo "PASS: dataset with generated worlds, smoke training, checkpoint/resume, fine-tuning from ONNX, draft card"
