@@ -148,11 +148,11 @@ def calibration_block(fitted_on, centres, factors, newline):
     return newline.join(lines) + newline
 
 
-def replace_block(text, block):
-    """`text` with its top-level `calibration:` block (that line and the indented lines after it)
-    replaced by `block`, or with `block` appended when it has none."""
+def replace_block(text, block, key="calibration"):
+    """`text` with its top-level `key:` block (that line and the indented lines after it)
+    replaced by `block` ("" removes it), or with `block` appended when it has none."""
     lines = text.splitlines(keepends=True)
-    start = next((i for i, l in enumerate(lines) if re.match(r"calibration\s*:", l)), None)
+    start = next((i for i, l in enumerate(lines) if re.match(rf"{key}\s*:", l)), None)
     if start is None:
         newline = "\r\n" if "\r\n" in text else "\n"
         return text + ("" if text == "" or text.endswith("\n") else newline) + block
@@ -172,7 +172,7 @@ def write_atomic(path, text):
             f.write(text)
             f.flush()
             os.fsync(f.fileno())
-        os.chmod(tmp, os.stat(path).st_mode & 0o7777)
+        os.chmod(tmp, os.stat(path).st_mode & 0o7777 if os.path.exists(path) else 0o644)
         os.replace(tmp, path)
     except BaseException:
         if os.path.exists(tmp):

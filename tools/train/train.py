@@ -248,31 +248,22 @@ def evaluate(model, data, max_frames=96, freeze_bn=False, colour=True):
             "nearest_rel": rel_prior / cnt, "nearest_near_rmse": (se_prior_near / cnt_near) ** 0.5}
 
 
-def draft_card(init_onnx, steps, args):
-    """The card of a fine-tuned model, drafted from the card next to --init-onnx: the same input and
-    output contract, `model:` naming the new file, a DRAFT description (to be replaced with the
-    data, steps and choice), and no `calibration:` block (it was fitted to the old weights).
-    None when the start model has no card."""
-    src = os.path.splitext(init_onnx)[0] + ".yaml"
+def draft_card(args, steps):
+    """The card of a model fine-tuned from args.init_onnx, drafted from the card next to it: the same
+    input and output contract, `model:` naming the new file, a DRAFT description (to be replaced
+    with the data, steps and choice), and no `calibration:` block (it was fitted to the old
+    weights). None when the start model has no card."""
+    from calibrate import replace_block  # noqa: E402 (the card-block editor calibrate.py writes with)
+    src = os.path.splitext(args.init_onnx)[0] + ".yaml"
     if not os.path.exists(src):
         return None
-    out, skipping = [], False
-    for line in open(src).read().splitlines():
-        top = line[:1] not in ("", " ", "#")
-        if top:
-            skipping = line.startswith(("description:", "calibration:"))
-            if line.startswith("description:"):
-                out += ["description: >-",
-                        f"  DRAFT written by train.py: fine-tuned from {os.path.basename(init_onnx)} for {steps} steps",
-                        f"  (lr {args.lr}, far penalty {args.far_penalty}, seed {args.seed}, data {args.data}).",
-                        "  Replace with the data, steps and choice of this model."]
-            elif line.startswith("model:"):
-                out.append("model: augplan_completion.onnx")
-            elif not skipping:
-                out.append(line)
-        elif not skipping:
-            out.append(line)
-    return "\n".join(out) + "\n"
+    description = ("description: >-\n"
+                   f"  DRAFT written by train.py: fine-tuned from {os.path.basename(args.init_onnx)} for {steps} steps\n"
+                   f"  (lr {args.lr}, far penalty {args.far_penalty}, seed {args.seed}, data {args.data}).\n"
+                   "  Replace with the data, steps and choice of this model.\n")
+    text = replace_block(open(src).read(), "model: augplan_completion.onnx\n", key="model")
+    text = replace_block(text, description, key="description")
+    return replace_block(text, "", key="calibration")
 
 
 def export_onnx(model, path, width=320, height=240):
@@ -467,10 +458,10 @@ def main():
     export_onnx(model, os.path.join(out, "augplan_completion.onnx"))
     with open(os.path.join(out, "train_log.json"), "w") as f:
         json.dump(summary, f, indent=1)
-    card = draft_card(args.init_onnx, step, args) if args.init_onnx else None
+    card = draft_card(args, step) if args.init_onnx else None
     if card is not None:
-        with open(os.path.join(out, "augplan_completion.yaml"), "w") as f:
-            f.write(card)
+        from calibrate import write_atomic  # noqa: E402
+        write_atomic(os.path.join(out, "augplan_completion.yaml"), card)
     print(f"trained {step} steps in {elapsed / 60:.1f} min; wrote {out}/augplan_completion.onnx" +
           (" and a draft card augplan_completion.yaml" if card is not None else
            " (no card: copy one from models/ next to it, see tools/train/README.md)"))
