@@ -256,8 +256,19 @@ TEST_CASE("network: downscale runs the model at 1/f, keeps the nearest sample pe
   CHECK_THROWS_WITH(res.run(&big.bgr, big.depth, opt),
                     "complete.network: input is rgb 128x96, depth 128x96; the model takes 64x48, and downscale 2 "
                     "needs frames at the model's size");
+  opt.downscale = -1;
+  CHECK_THROWS_WITH(res.run(&g.bgr, g.depth, opt), "complete.network: downscale -1: expected >= 1 (0 = the card's)");
+  // 0 (the stage's default) takes the card's input.downscale: 1 without one, else the card's factor.
   opt.downscale = 0;
-  CHECK_THROWS_WITH(res.run(&g.bgr, g.depth, opt), "complete.network: downscale 0: expected >= 1");
+  CHECK(net.run(&f.bgr, f.depth, opt).model_pixels == 64 * 48);
+  write(default_card_path(model), card_text(64, 48, "  depth: {name: depth, mode: absolute}\n  laplace_scale: {name: b}\n",
+                                            "  downscale: 2\n"));
+  NetworkCompleter half(load_model_card(default_card_path(model)));
+  const NetworkOutput by_card = half.run(&f.bgr, f.depth, opt);
+  CHECK(by_card.model_pixels == 32 * 24);
+  for (std::size_t i = 0; i < out.depth.size(); ++i) REQUIRE(by_card.depth.data()[i] == out.depth.data()[i]);
+  write(default_card_path(model), card_text(64, 48, "  depth: {}\n", "  downscale: 5\n"));
+  CHECK_THROWS_WITH(load_model_card(default_card_path(model)), Catch::Contains("input.downscale") && Catch::Contains("must be in [1, 4], got 5"));
 }
 
 TEST_CASE("network: bad model files and card mismatches give the documented errors", "[complete][network]") {
@@ -310,8 +321,8 @@ TEST_CASE("network: bad model files and card mismatches give the documented erro
         c + "output.depth.mode: 'residual' needs a prior_nearest input channel (the residual is added to it)");
   CHECK(card_error("format: other/2\n") == c + "format: unsupported format 'other/2' (expected 'augplan.depth_completion/1')");
   CHECK(card_error(card_text(32, 32, "  depth: {}\n", "  colour: bgr\n")) ==
-        c + "input.colour: unknown key (expected one of name, width, height, multiple_of, on_size_mismatch, colour_free, "
-            "channels)");
+        c + "input.colour: unknown key (expected one of name, width, height, multiple_of, downscale, on_size_mismatch, "
+            "colour_free, channels)");
 }
 
 TEST_CASE("network: the stage's check hook reports model errors as ParamError on 'model'", "[complete][network]") {

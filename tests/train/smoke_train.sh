@@ -58,4 +58,23 @@ del old["calibration"]
 for k in old:
     assert k == "description" or new[k] == old[k], k
 PYEOF
-echo "PASS: dataset with generated worlds, smoke training, checkpoint/resume, fine-tuning from ONNX, draft card"
+# Training for complete.network's downscale 2: the numpy nearest fill equals the C++ one (the
+# *_nearest streams), a smoke run's loss falls, the draft card says input.downscale 2, and a crop
+# that does not halve into multiples of 16 is refused.
+"$PY" tools/train/downscale.py --check "$DATA/train/four_rooms_0001.npz"
+"$PY" tools/train/downscale.py --check "$DATA/train/gen_office_1001.npz"
+"$PY" tools/train/train.py --data "$DATA" --smoke --steps 20 --batch 4 --crop 64 96 --downscale 2 > "$DATA/ds2.log"
+grep -q "PASS" "$DATA/ds2.log" || { cat "$DATA/ds2.log"; exit 1; }
+"$PY" tools/train/train.py --data "$DATA" --steps 3 --batch 2 --crop 64 96 --threads 1 --downscale 2 \
+  --init-onnx models/augplan_completion.onnx --out "$DATA/init_ds2" > "$DATA/init_ds2.log"
+"$PY" - "$DATA/init_ds2/augplan_completion.yaml" "$DATA/init_ds2/train_log.json" <<'PYEOF'
+import json, sys, yaml
+card, log = yaml.safe_load(open(sys.argv[1])), json.load(open(sys.argv[2]))
+assert card["input"]["downscale"] == 2, card["input"]
+assert log["downscale"] == 2 and log["steps"] == 3, log
+PYEOF
+if "$PY" tools/train/train.py --data "$DATA" --smoke --steps 2 --crop 48 96 --downscale 2 > "$DATA/ds_crop.log" 2>&1; then
+  echo "FAIL: --crop 48 96 --downscale 2 was accepted"; exit 1
+fi
+grep -q "expected multiples of 32" "$DATA/ds_crop.log" || { cat "$DATA/ds_crop.log"; exit 1; }
+echo "PASS: dataset with generated worlds, smoke training, checkpoint/resume, fine-tuning from ONNX, draft card, downscale 2"

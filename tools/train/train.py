@@ -21,9 +21,11 @@ import time
 
 import numpy as np
 import torch
+import torch.nn.functional as F
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from model import CompletionNet, count_params  # noqa: E402
+import downscale as ds  # noqa: E402
 import onnx_weights  # noqa: E402
 
 Z_MAX = 10.0  # m, scale of the depth channels (card z_max)
@@ -81,6 +83,18 @@ def load_split(folder, inputs=INPUTS):
                 out[k][at:at + n] = z[k]
         at += n
     return out, files
+
+
+def add_downscaled(data, inputs, f):
+    """For --downscale f: each input stream at 1/f as complete.network builds it from the whole
+    frame (`<s>_small`: each f x f cell's nearest valid sample; `<s>_small_nearest`: its nearest
+    fill). The full-resolution `<s>_nearest` stays: the upsampled residual is added to it."""
+    t0 = time.time()
+    for s in inputs:
+        data[s + "_small"] = ds.pool_nearest_valid(data[s], f)
+        data[s + "_small_nearest"] = ds.nearest_fill(data[s + "_small"])
+    print(f"downscale {f}: {len(inputs)} input streams of {len(data['truth'])} frames in {time.time() - t0:.0f} s",
+          flush=True)
 
 
 def make_input(bgr, sparse_m, prior_m, colour_kept=None):
@@ -143,39 +157,56 @@ def photometric(bgr, rng):
 
 
 def sample_batch(data, rng, batch, crop_h, crop_w, real=None, real_fraction=0.0,
-                 colour_dropout=0.0, colour_shift=0.0):
+                 colour_dropout=0.0, colour_shift=0.0, downscale=1):
     """A batch of random crops: each sample from the real frames with probability real_fraction
     (else synthetic), its input stream drawn by INPUTS / REAL_INPUTS; with colour_shift its colour
-    crop is offset by up to COLOUR_SHIFT_PX, with colour_dropout its colour is dropped."""
-    bgr = np.empty((batch, crop_h, crop_w, 3), np.float32)
-    sp = np.empty((batch, crop_h, crop_w), np.float32)
+    crop is offset by up to COLOUR_SHIFT_PX, with colour_dropout its colour is dropped.
+    Returns the model's inputs (colour, sparse, prior: at 1/downscale of the crop), the truth, the
+    colour-kept flags and the full-resolution prior the residual is added to."""
+    f = downscale
+    hs, ws = crop_h // f, crop_w // f
+    bgr = np.empty((batch, hs, ws, 3), np.float32)
+    sp = np.empty((batch, hs, ws), np.float32)
     pr = np.empty_like(sp)
-    gt = np.empty_like(sp)
+    gt = np.empty((batch, crop_h, crop_w), np.float32)
+    pr_full = np.empty_like(gt)
     kept = np.ones(batch, bool)
     streams = {False: (data, list(INPUTS), np.array(list(INPUTS.values()))),
                True: (real, list(REAL_INPUTS), np.array(list(REAL_INPUTS.values())))}
     for i in range(batch):
         d, names, probs = streams[real is not None and rng.random() < real_fraction]
         n, H, W = d["truth"].shape
-        f = rng.integers(n)
+        fr = rng.integers(n)
         src = names[rng.choice(len(names), p=probs)]
-        y0, x0 = rng.integers(H - crop_h + 1), rng.integers(W - crop_w + 1)
-        win = (f, slice(y0, y0 + crop_h), slice(x0, x0 + crop_w))
+        # At 1/f the crop starts on a cell boundary, so its cells are the whole frame's cells.
+        y0, x0 = f * rng.integers((H - crop_h) // f + 1), f * rng.integers((W - crop_w) // f + 1)
+        win = (fr, slice(y0, y0 + crop_h), slice(x0, x0 + crop_w))
+        small = (fr, slice(y0 // f, y0 // f + hs), slice(x0 // f, x0 // f + ws))
         cy, cx = y0, x0
         if colour_shift > 0 and rng.random() < colour_shift:  # misregistered colour
             cy = int(np.clip(y0 + rng.integers(-COLOUR_SHIFT_PX, COLOUR_SHIFT_PX + 1), 0, H - crop_h))
             cx = int(np.clip(x0 + rng.integers(-COLOUR_SHIFT_PX, COLOUR_SHIFT_PX + 1), 0, W - crop_w))
-        colour = d["rgb"][f, cy:cy + crop_h, cx:cx + crop_w]
-        b, s, p, t = photometric(colour, rng), d[src][win], d[src + "_nearest"][win], d["truth"][win]
+        colour = d["rgb"][fr, cy:cy + crop_h, cx:cx + crop_w]
+        b, t, pf = photometric(colour, rng), d["truth"][win], d[src + "_nearest"][win]
+        if f > 1:  # the stage area-averages the 8-bit image: the mean, rounded
+            b = np.floor(ds.area_mean(b[None], f)[0] + 0.5)
+            s, p = d[src + "_small"][small], d[src + "_small_nearest"][small]
+        else:
+            s, p = d[src][win], pf
         if rng.random() < 0.5:  # horizontal flip (the nearest fill commutes with it)
-            b, s, p, t = b[:, ::-1], s[:, ::-1], p[:, ::-1], t[:, ::-1]
-        bgr[i], sp[i], pr[i], gt[i] = b, s * 1e-3, p * 1e-3, t * 1e-3
+            b, s, p, t, pf = b[:, ::-1], s[:, ::-1], p[:, ::-1], t[:, ::-1], pf[:, ::-1]
+        bgr[i], sp[i], pr[i], gt[i], pr_full[i] = b, s * 1e-3, p * 1e-3, t * 1e-3, pf * 1e-3
         kept[i] = not (colour_dropout > 0 and rng.random() < colour_dropout)
-    return bgr, sp, pr, gt, kept
+    return bgr, sp, pr, gt, kept, pr_full
 
 
-def forward(model, x, prior_m):
+def forward(model, x, prior_m, downscale=1):
+    """Depth (m) and b at the resolution of prior_m: with downscale f the model ran at 1/f and its
+    residual and b are upsampled bilinearly (cv::INTER_LINEAR's half-pixel centres, as the stage)."""
     residual, b = model(x)
+    if downscale > 1:
+        residual = F.interpolate(residual, scale_factor=downscale, mode="bilinear", align_corners=False)
+        b = F.interpolate(b, scale_factor=downscale, mode="bilinear", align_corners=False)
     return torch.from_numpy(np.ascontiguousarray(prior_m)).to(DEVICE)[:, None] + residual * Z_MAX, b
 
 
@@ -207,7 +238,25 @@ def train_mode(model, freeze_bn):
                 m.eval()
 
 
-def evaluate(model, data, max_frames=96, freeze_bn=False, colour=True):
+def predict_frames(model, bgr, sp_small, pr_small, pr_full, colour_kept, downscale):
+    """Depth (m) of whole frames as complete.network computes it: the model's input at 1/downscale
+    (sp_small, pr_small: the `*_small` streams; the frames themselves at 1), padded to a multiple of
+    16 by repeating the first and last rows and columns, centred; the residual upsampled
+    bilinearly and added to the full-resolution prior pr_full."""
+    f = downscale
+    colour = np.floor(ds.area_mean(bgr, f) + 0.5) if f > 1 else bgr
+    x = make_input(colour, sp_small, pr_small, colour_kept)
+    h, w = x.shape[2:]
+    ph, pw = -h % 16, -w % 16
+    x = F.pad(x, (pw // 2, pw - pw // 2, ph // 2, ph - ph // 2), mode="replicate")
+    residual, _ = model(x)
+    residual = residual[:, :, ph // 2:ph // 2 + h, pw // 2:pw // 2 + w]
+    if f > 1:
+        residual = F.interpolate(residual, scale_factor=f, mode="bilinear", align_corners=False)
+    return (torch.from_numpy(pr_full.astype(np.float32)).to(DEVICE)[:, None] + residual * Z_MAX)[:, 0].cpu().numpy()
+
+
+def evaluate(model, data, max_frames=96, freeze_bn=False, colour=True, downscale=1):
     """Pixel-weighted RMSE / MAE (m) over valid truth <= TRUTH_MAX, full frames, gradient input;
     colour=False evaluates the colour-free mode (normalised colour 0)."""
     model.eval()
@@ -222,9 +271,12 @@ def evaluate(model, data, max_frames=96, freeze_bn=False, colour=True):
             sl = frames[i:i + 8]
             sp, pr = data["gradient"][sl] * 1e-3, data["gradient_nearest"][sl] * 1e-3
             gt = data["truth"][sl] * 1e-3
-            x = make_input(data["rgb"][sl], sp, pr, None if colour else np.zeros(len(sl), bool))
-            pred, _ = forward(model, x, pr.astype(np.float32))
-            pred = pred[:, 0].cpu().numpy()
+            kept = None if colour else np.zeros(len(sl), bool)
+            if downscale > 1:
+                sp_in, pr_in = data["gradient_small"][sl] * 1e-3, data["gradient_small_nearest"][sl] * 1e-3
+            else:
+                sp_in, pr_in = sp, pr
+            pred = predict_frames(model, data["rgb"][sl], sp_in, pr_in, pr, kept, downscale)
             pred = np.where(sp > 0, sp, pred)  # keep_measured, as complete.network
             v = (gt > 0) & (gt <= TRUTH_MAX)
             e, ep = (pred - gt)[v], (pr - gt)[v]
@@ -259,11 +311,22 @@ def draft_card(args, steps):
         return None
     description = ("description: >-\n"
                    f"  DRAFT written by train.py: fine-tuned from {os.path.basename(args.init_onnx)} for {steps} steps\n"
-                   f"  (lr {args.lr}, far penalty {args.far_penalty}, seed {args.seed}, data {args.data}).\n"
+                   f"  (lr {args.lr}, far penalty {args.far_penalty}, downscale {args.downscale}, seed {args.seed},\n"
+                   f"  data {args.data}).\n"
                    "  Replace with the data, steps and choice of this model.\n")
     text = replace_block(open(src).read(), "model: augplan_completion.onnx\n", key="model")
     text = replace_block(text, description, key="description")
-    return replace_block(text, "", key="calibration")
+    return set_input_downscale(replace_block(text, "", key="calibration"), args.downscale)
+
+
+def set_input_downscale(card, f):
+    """The card text with `input.downscale: f` (the factor the model was trained at), or without
+    the key at f = 1 (the default)."""
+    lines = [l for l in card.splitlines(keepends=True) if not l.startswith("  downscale:")]
+    if f > 1:
+        at = next(i for i, l in enumerate(lines) if l.startswith("input:")) + 1
+        lines.insert(at, f"  downscale: {f}\n")
+    return "".join(lines)
 
 
 def export_onnx(model, path, width=320, height=240):
@@ -316,12 +379,19 @@ def main():
                     help="probability that a sample's colour is dropped (colour-free mode, card input.colour_free)")
     ap.add_argument("--colour-shift", type=float, default=0.0,
                     help=f"probability that a sample's colour is offset by up to {COLOUR_SHIFT_PX} px (misregistration)")
+    ap.add_argument("--downscale", type=int, choices=[1, 2, 4], default=1,
+                    help="train for complete.network's `downscale: f` (the model at 1/f of the frame, its residual "
+                         "upsampled onto the full-resolution prior; the loss at full resolution); the card gets "
+                         "input.downscale")
     ap.add_argument("--device", choices=["cpu", "cuda", "auto"], default="cpu",
                     help="where to train: cpu (default, what CI and the 2-core machine use), cuda, or auto "
                          "(cuda when torch sees a GPU); checkpoints move between devices")
     args = ap.parse_args()
     if not args.far_penalty > 0:
         raise SystemExit(f"--far-penalty {args.far_penalty}: expected > 0 (1 = symmetric)")
+    if any(c % (16 * args.downscale) for c in args.crop):
+        raise SystemExit(f"--crop {args.crop[0]} {args.crop[1]}: expected multiples of {16 * args.downscale} "
+                         f"(16 at the model's input, --downscale {args.downscale})")
     global DEVICE
     if args.device == "cuda" and not torch.cuda.is_available():
         raise SystemExit("--device cuda: torch sees no CUDA GPU (use --device cpu or auto)")
@@ -340,17 +410,26 @@ def main():
         print(f"real: {len(real_files)} segments, {len(real['truth'])} frames", flush=True)
         mon = os.path.join(args.real, "calibration")
         real_monitor = load_split(mon, REAL_INPUTS)[0] if os.path.isdir(mon) and not args.smoke else None
+    if args.downscale > 1:
+        add_downscaled(data, INPUTS, args.downscale)
+        if val is not None:
+            add_downscaled(val, ["gradient"], args.downscale)
+        if real is not None:
+            add_downscaled(real, REAL_INPUTS, args.downscale)
+        if real_monitor is not None:
+            add_downscaled(real_monitor, ["gradient"], args.downscale)
     mix = {"real": real, "real_fraction": args.real_fraction if real is not None else 0.0,
-           "colour_dropout": args.colour_dropout, "colour_shift": args.colour_shift}
+           "colour_dropout": args.colour_dropout, "colour_shift": args.colour_shift, "downscale": args.downscale}
 
     def monitor():  # validation worlds (synthetic) and the real calibration segment, colour and colour-free
         rec = {}
         if val is not None:
-            rec["val"] = evaluate(model, val, freeze_bn=freeze_bn)
+            rec["val"] = evaluate(model, val, freeze_bn=freeze_bn, downscale=args.downscale)
         if real_monitor is not None:
-            rec["real_calibration"] = evaluate(model, real_monitor, freeze_bn=freeze_bn)
+            rec["real_calibration"] = evaluate(model, real_monitor, freeze_bn=freeze_bn, downscale=args.downscale)
             if args.colour_dropout > 0:
-                rec["real_calibration_colour_free"] = evaluate(model, real_monitor, freeze_bn=freeze_bn, colour=False)
+                rec["real_calibration_colour_free"] = evaluate(model, real_monitor, freeze_bn=freeze_bn, colour=False,
+                                                               downscale=args.downscale)
         return rec
     model = CompletionNet()
     freeze_bn = args.freeze_bn or args.init_onnx is not None
@@ -369,7 +448,7 @@ def main():
 
         def fixed_loss():  # batch-statistics BN, as in the training steps
             with torch.no_grad():
-                p, b = forward(model, make_input(*fixed[:3], fixed[4]), fixed[2])
+                p, b = forward(model, make_input(*fixed[:3], fixed[4]), fixed[5], args.downscale)
                 return loss_fn(p, b, fixed[3])[0].item()
 
         before = fixed_loss()
@@ -408,9 +487,9 @@ def main():
             lr_stage = want
             for g in opt.param_groups:
                 g["lr"] = args.lr * 0.3 ** lr_stage
-        bgr, sp, pr, gt, kept = fixed if args.smoke else sample_batch(data, rng, args.batch, *args.crop, **mix)
+        bgr, sp, pr, gt, kept, pr_full = fixed if args.smoke else sample_batch(data, rng, args.batch, *args.crop, **mix)
         x = make_input(bgr, sp, pr, kept)
-        pred, b = forward(model, x, pr)
+        pred, b = forward(model, x, pr_full, args.downscale)
         loss, l1 = loss_fn(pred, b, gt, args.weighting, args.far_penalty)
         opt.zero_grad()
         loss.backward()
@@ -441,16 +520,17 @@ def main():
     summary = {"device": str(DEVICE), "steps": step, "seconds": round(elapsed, 1), "samples": step * args.batch,
                "frames": int(len(data["truth"])), "worlds": len(files), "batch": args.batch,
                "crop": args.crop, "lr": args.lr, "threads": args.threads, "weighting": args.weighting,
-               "far_penalty": args.far_penalty,
+               "far_penalty": args.far_penalty, "downscale": args.downscale,
                "parameters": count_params(model), "init_onnx": args.init_onnx, "freeze_bn": freeze_bn,
                "real": args.real and {"frames": int(len(real["truth"])), "fraction": args.real_fraction},
                "colour_dropout": args.colour_dropout, "colour_shift": args.colour_shift,
                "log": log}
     if val is not None:
-        summary["val"] = evaluate(model, val, max_frames=len(val["truth"]), freeze_bn=freeze_bn)
+        summary["val"] = evaluate(model, val, max_frames=len(val["truth"]), freeze_bn=freeze_bn, downscale=args.downscale)
         print("val", json.dumps(summary["val"]))
     if real_monitor is not None:
-        summary["real_calibration"] = evaluate(model, real_monitor, max_frames=len(real_monitor["truth"]), freeze_bn=freeze_bn)
+        summary["real_calibration"] = evaluate(model, real_monitor, max_frames=len(real_monitor["truth"]), freeze_bn=freeze_bn,
+                                               downscale=args.downscale)
         print("real calibration segment", json.dumps(summary["real_calibration"]))
     out = args.out or os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "models")
     os.makedirs(out, exist_ok=True)

@@ -111,8 +111,8 @@ const ParamSet<NetworkParams>& network_params() {
       .bind("lower_bound_scales", &P::run, &RunOptions::lower_bound_scales).range(0.0, 10.0)
       .describe("k > 0: predicted pixels output z - k b, a lower bound of their depth (Laplace P = exp(-k)/2), and "
                 "invalid (0) where that is below z/2; measured pixels unchanged; 0 = off (needs a laplace_scale card)")
-      .bind("downscale", &P::run, &RunOptions::downscale).range(1, 4)
-      .describe("f > 1: run the model at 1/f of the frame (about 1/f^2 of the time; frames at the card's size): "
+      .bind("downscale", &P::run, &RunOptions::downscale).range(0, 4)
+      .describe("0: the card's input.downscale (1 when it has none); f > 1: run the model at 1/f of the frame (about 1/f^2 of the time; frames at the card's size): "
                 "nearest valid sparse sample per f x f cell, residual and b upsampled onto the full-size nearest fill")
       .bind("near_surface_px", &P::run, &RunOptions::near_surface_px).range(0, 20).in("px")
       .describe("r > 0: predicted pixels take the nearest depth within r pixels (measured ones included), so a "

@@ -175,10 +175,13 @@ ModelCard load_model_card(const fs::path& card_path, const fs::path& model_overr
   if (c.z_max > kMaxGain) rd.fail("z_max", "must be at most " + num(kMaxGain) + " m, got " + num(c.z_max));
 
   const ConfigNode& in = *rd.map(root, "input", "input", true);
-  rd.only_keys(in, "input", {"name", "width", "height", "multiple_of", "on_size_mismatch", "colour_free", "channels"});
+  rd.only_keys(in, "input", {"name", "width", "height", "multiple_of", "downscale", "on_size_mismatch", "colour_free",
+                           "channels"});
   c.input_name = rd.text(in, "name", "input.name", std::string());
   c.multiple_of = rd.integer(in, "multiple_of", "input.multiple_of", 16);
   if (c.multiple_of < 1) rd.fail("input.multiple_of", "must be >= 1");
+  c.downscale = rd.integer(in, "downscale", "input.downscale", 1);
+  if (c.downscale < 1 || c.downscale > 4) rd.fail("input.downscale", "must be in [1, 4], got " + std::to_string(c.downscale));
   c.width = rd.integer(in, "width", "input.width", std::nullopt);
   c.height = rd.integer(in, "height", "input.height", std::nullopt);
   for (auto [v, key] : {std::pair{c.width, "input.width"}, std::pair{c.height, "input.height"}}) {

@@ -176,9 +176,9 @@ NetworkOutput NetworkCompleter::run(const Image<std::uint8_t>& bgr, const Image<
 
 NetworkOutput NetworkCompleter::run(const Image<std::uint8_t>* bgr_in, const Image<float>& sparse, const RunOptions& opt) {
   const int W = card_.width, H = card_.height;
-  const int f = opt.downscale;
+  const int f = opt.downscale == 0 ? card_.downscale : opt.downscale;
   const bool keep_measured = opt.keep_measured;
-  if (f < 1) throw std::invalid_argument("complete.network: downscale " + std::to_string(f) + ": expected >= 1");
+  if (f < 1) throw std::invalid_argument("complete.network: downscale " + std::to_string(f) + ": expected >= 1 (0 = the card's)");
   // Without colour the image is never read, so neither its size nor its presence matters.
   const bool needs_colour = opt.use_colour && card_.has_colour_channels();
   const Image<std::uint8_t>* bgr = needs_colour ? bgr_in : nullptr;

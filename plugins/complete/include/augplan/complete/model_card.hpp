@@ -43,6 +43,9 @@ struct ModelCard {
   double z_max = 10.0;               // m
   int width = 0, height = 0;         // model input size (px), fixed (no dynamic axes)
   int multiple_of = 16;
+  /// input.downscale f: the model was trained to run at 1/f of width x height (complete.network
+  /// `downscale`, which takes this value unless set); 1 = at full size.
+  int downscale = 1;
   bool resize_on_mismatch = true;    // else frames of another size are rejected
   std::string input_name;            // empty: the model's only input
   std::vector<ChannelSpec> channels;

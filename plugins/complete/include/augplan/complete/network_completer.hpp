@@ -35,13 +35,14 @@ struct RunOptions {
   /// that a surface the network is unsure of is placed no farther than it may be; a pixel whose
   /// bound falls below half its depth is left invalid (0). Measured pixels kept as they are.
   double lower_bound_scales = 0.0;
+  /// 0: the card's `input.downscale` (1 when it has none: the model was trained at full size).
   /// f > 1: the model runs at 1/f of the frame (which must have the card's size), padded to the
   /// card's multiple_of, for about 1/f^2 of the cost. Colour is area-averaged; each f x f cell
   /// of the sparse depth keeps its nearest valid sample (no measurement is dropped, nearer
   /// surfaces win); the model's prior is the nearest fill of that. The residual and b it
   /// predicts are upsampled bilinearly, and the residual is added to the nearest fill of the
   /// full-resolution sparse depth, so depth edges stay where they were measured.
-  int downscale = 1;
+  int downscale = 0;
   /// r > 0: every predicted pixel takes the nearest depth within r pixels (a (2r+1)^2 minimum
   /// over the completed frame, measured pixels included): at a depth edge the near surface
   /// grows by r pixels into the far one, where completion is least sure which side a pixel is
