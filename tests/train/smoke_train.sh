@@ -73,6 +73,11 @@ card, log = yaml.safe_load(open(sys.argv[1])), json.load(open(sys.argv[2]))
 assert card["input"]["downscale"] == 2, card["input"]
 assert log["downscale"] == 2 and log["steps"] == 3, log
 PYEOF
+# complete.network runs that model at the card's downscale, and composes its output as train.py does.
+MODEL_DS2="$(cd "$DATA/init_ds2" && pwd)/augplan_completion.onnx"
+"$BIN" run tests/train/completion_consistency.yaml "vars.model=$MODEL_DS2" --output-dir "$DATA/consistency" \
+  --quiet --log-level warn
+"$PY" tests/train/check_completion.py "$DATA/consistency" "$MODEL_DS2" 2
 if "$PY" tools/train/train.py --data "$DATA" --smoke --steps 2 --crop 48 96 --downscale 2 > "$DATA/ds_crop.log" 2>&1; then
   echo "FAIL: --crop 48 96 --downscale 2 was accepted"; exit 1
 fi
