@@ -26,9 +26,10 @@ def pool_nearest_valid(depth, f):
 
 
 def area_mean(image, f):
-    """(N, H, W, C) image -> (N, H/f, W/f, C) float32 cell means (cv::INTER_AREA at an integer factor)."""
+    """(N, H, W, C) image -> (N, H/f, W/f, C) float32 cell means rounded to integers, as
+    cv::INTER_AREA at an integer factor gives them for the stage's 8-bit colour image."""
     n, h, w, c = image.shape
-    return image.reshape(n, h // f, f, w // f, f, c).astype(np.float32).mean((2, 4))
+    return np.floor(image.reshape(n, h // f, f, w // f, f, c).astype(np.float32).mean((2, 4)) + 0.5)
 
 
 def nearest_fill(depth):

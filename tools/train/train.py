@@ -188,8 +188,8 @@ def sample_batch(data, rng, batch, crop_h, crop_w, real=None, real_fraction=0.0,
             cx = int(np.clip(x0 + rng.integers(-COLOUR_SHIFT_PX, COLOUR_SHIFT_PX + 1), 0, W - crop_w))
         colour = d["rgb"][fr, cy:cy + crop_h, cx:cx + crop_w]
         b, t, pf = photometric(colour, rng), d["truth"][win], d[src + "_nearest"][win]
-        if f > 1:  # the stage area-averages the 8-bit image: the mean, rounded
-            b = np.floor(ds.area_mean(b[None], f)[0] + 0.5)
+        if f > 1:
+            b = ds.area_mean(b[None], f)[0]
             s, p = d[src + "_small"][small], d[src + "_small_nearest"][small]
         else:
             s, p = d[src][win], pf
@@ -200,14 +200,21 @@ def sample_batch(data, rng, batch, crop_h, crop_w, real=None, real_fraction=0.0,
     return bgr, sp, pr, gt, kept, pr_full
 
 
+def upsampled(t, f):
+    """An (N, C, h, w) model output at f times its size, bilinear with cv::INTER_LINEAR's half-pixel
+    centres, as complete.network resizes it (f = 1: unchanged)."""
+    return t if f == 1 else F.interpolate(t, scale_factor=f, mode="bilinear", align_corners=False)
+
+
+def with_prior(prior_m, residual, f):
+    """Depth (m): the model's residual (units of Z_MAX, at 1/f) upsampled onto the prior (m)."""
+    return torch.from_numpy(np.ascontiguousarray(prior_m, dtype=np.float32)).to(DEVICE)[:, None] + upsampled(residual, f) * Z_MAX
+
+
 def forward(model, x, prior_m, downscale=1):
-    """Depth (m) and b at the resolution of prior_m: with downscale f the model ran at 1/f and its
-    residual and b are upsampled bilinearly (cv::INTER_LINEAR's half-pixel centres, as the stage)."""
+    """Depth (m) and b at the resolution of prior_m: with downscale f the model ran at 1/f."""
     residual, b = model(x)
-    if downscale > 1:
-        residual = F.interpolate(residual, scale_factor=downscale, mode="bilinear", align_corners=False)
-        b = F.interpolate(b, scale_factor=downscale, mode="bilinear", align_corners=False)
-    return torch.from_numpy(np.ascontiguousarray(prior_m)).to(DEVICE)[:, None] + residual * Z_MAX, b
+    return with_prior(prior_m, residual, downscale), upsampled(b, downscale)
 
 
 def loss_fn(pred, b, gt_m, weighting="relative", far_penalty=1.0):
@@ -244,16 +251,13 @@ def predict_frames(model, bgr, sp_small, pr_small, pr_full, colour_kept, downsca
     16 by repeating the first and last rows and columns, centred; the residual upsampled
     bilinearly and added to the full-resolution prior pr_full."""
     f = downscale
-    colour = np.floor(ds.area_mean(bgr, f) + 0.5) if f > 1 else bgr
-    x = make_input(colour, sp_small, pr_small, colour_kept)
+    x = make_input(ds.area_mean(bgr, f) if f > 1 else bgr, sp_small, pr_small, colour_kept)
     h, w = x.shape[2:]
     ph, pw = -h % 16, -w % 16
     x = F.pad(x, (pw // 2, pw - pw // 2, ph // 2, ph - ph // 2), mode="replicate")
     residual, _ = model(x)
     residual = residual[:, :, ph // 2:ph // 2 + h, pw // 2:pw // 2 + w]
-    if f > 1:
-        residual = F.interpolate(residual, scale_factor=f, mode="bilinear", align_corners=False)
-    return (torch.from_numpy(pr_full.astype(np.float32)).to(DEVICE)[:, None] + residual * Z_MAX)[:, 0].cpu().numpy()
+    return with_prior(pr_full, residual, f)[:, 0].cpu().numpy()
 
 
 def evaluate(model, data, max_frames=96, freeze_bn=False, colour=True, downscale=1):
