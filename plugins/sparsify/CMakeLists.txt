@@ -4,6 +4,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 
 add_library(augplan_sparsify_lib STATIC
   src/gradient_sparsifier.cpp
+  src/kth_largest.cpp
   src/uniform_sparsifier.cpp
   src/range_sparsifier.cpp
   src/sparsify_stages.cpp)

@@ -52,3 +52,22 @@ TEST_CASE("nearest: all-invalid input gives all-invalid output, one pixel fills 
   CHECK(r.valid == 1);
   for (float z : r.depth.storage()) CHECK(z == 2.5f);
 }
+
+TEST_CASE("nearest: ties between equally near samples are broken as they always were", "[complete][nearest]") {
+  // A lattice (every pixel between two lattice points is a tie) plus random samples. The hash
+  // of the fill was taken with the first implementation (boundaries of the lower envelope as
+  // double quotients); the exact-fraction envelope must reproduce it, as must
+  // tools/train/downscale.py's replica of it.
+  Image<float> sparse(97, 61);
+  Rng rng(7);
+  for (int y = 0; y < 61; ++y)
+    for (int x = 0; x < 97; ++x)
+      if ((x % 6 == 0 && y % 4 == 0) || rng.bernoulli(0.01)) sparse.at(x, y) = static_cast<float>(1 + x + 100 * y);
+  const NearestFillResult r = nearest_fill(sparse);
+  std::uint64_t h = 1469598103934665603ull;  // FNV-1a over the filled values
+  for (float z : r.depth.storage()) {
+    h ^= static_cast<std::uint64_t>(z);
+    h *= 1099511628211ull;
+  }
+  CHECK(h == 18170942085947774702ull);
+}

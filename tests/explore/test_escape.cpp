@@ -177,3 +177,56 @@ TEST_CASE("the guided explorer flies out of the U-shaped trap and reaches the go
   CHECK(f.time < 25.0);
   CHECK(f.stuck_replans == 0);
 }
+
+namespace {
+/// The same map, declaring bounds 10 m larger on every side than the walls need.
+class LooseBounds final : public MapQuery {
+ public:
+  explicit LooseBounds(const MapQuery& m) : m_(m) {}
+  std::string backend() const override { return m_.backend(); }
+  double resolution() const override { return m_.resolution(); }
+  Eigen::AlignedBox3d bounds() const override {
+    Eigen::AlignedBox3d b = m_.bounds();
+    return Eigen::AlignedBox3d(b.min() - Eigen::Vector3d::Constant(10), b.max() + Eigen::Vector3d::Constant(10));
+  }
+  VoxelState state(const Eigen::Vector3d& p) const override { return m_.state(p); }
+  std::optional<DistanceSample> distance(const Eigen::Vector3d& p) const override { return m_.distance(p); }
+
+ private:
+  const MapQuery& m_;
+};
+}  // namespace
+
+TEST_CASE("cost-to-go scans only the map's bounds and finds the same guide as a scan of the whole grid",
+          "[explore][escape]") {
+  // The U-shaped trap with a wall one voxel thick on the bounds' +x face (x = 5.1-5.2).
+  const AnalyticMap map(box(-4, -4, 0, 5, 4, 3),
+                        {box(1, -1.7, -0.2, 1.2, 1.7, 3.2), box(-1.5, 1.5, -0.2, 1.2, 1.7, 3.2),
+                         box(-1.5, -1.7, -0.2, 1.2, -1.5, 3.2), box(5.1, -4.2, -0.2, 5.2, 4.2, 3.2)});
+  REQUIRE(map.bounds().max().x() == 5.2);
+  const LooseBounds loose(map);
+  CostToGoOptions o;
+  o.cover_map = false;
+  o.margin = 6.0;  // the grid reaches 0.8 m and more past the walls on every side
+  const CostToGo tight_scan = CostToGo::compute(map, kStart, kGoal, o);
+  const CostToGo full_scan = CostToGo::compute(loose, kStart, kGoal, o);
+  REQUIRE(tight_scan.nx() == full_scan.nx());
+  REQUIRE(tight_scan.ny() == full_scan.ny());
+  CHECK(tight_scan.n_blocked() == full_scan.n_blocked());
+  CHECK(tight_scan.n_blocked() > 100);
+  int compared = 0;
+  for (double x = -5.9; x < 8.9; x += 0.2)
+    for (double y = -5.9; y < 5.9; y += 0.2) {
+      const Eigen::Vector3d p(x, y, 1.5);
+      REQUIRE(tight_scan.blocked(p) == full_scan.blocked(p));
+      const auto a = tight_scan.at(p), b = full_scan.at(p);
+      REQUIRE(a.has_value() == b.has_value());
+      if (!a) continue;
+      REQUIRE(*a == *b);
+      ++compared;
+    }
+  CHECK(compared > 3000);
+  // The wall on the bounds' face is on the guide, the margin beyond it is free.
+  CHECK(tight_scan.blocked({5.1, 0, 1.5}));
+  CHECK_FALSE(tight_scan.blocked({6.5, 0, 1.5}));
+}

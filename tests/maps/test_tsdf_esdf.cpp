@@ -3,6 +3,8 @@
 #include <catch2/catch.hpp>
 
 #include "augplan/maps/map_io.hpp"
+#include "augplan/maps/map_snapshot.hpp"
+#include "augplan/rng.hpp"
 #include "augplan/maps/tsdf_esdf_mapper.hpp"
 #include "scenes.hpp"
 
@@ -270,4 +272,78 @@ TEST_CASE("snapshot: voxel lookups answer the same through the dense block index
   }
   CHECK(hashed.esdf_value(16000, 16000, 16000) == Approx(3.0));
   CHECK(!dense.esdf_value(16000, 16000, 16000));
+}
+
+TEST_CASE("grid_floor is floor for indices in int's range", "[maps]") {
+  Rng rng(3);
+  for (int k = 0; k < 200000; ++k) {
+    const double c = rng.uniform(-1e4, 1e4) * (k % 3 == 0 ? 1e-3 : 1.0);
+    const double inv = k % 2 ? 10.0 : 1.0 / 0.8;
+    REQUIRE(grid_floor(c, inv) == static_cast<int>(std::floor(c * inv)));
+  }
+  for (double c : {-2.0, -1.0, -0.5, -0.0, 0.0, 0.5, 1.0, 2.0, -1e-300, 1e-300, 2147483646.5, -2147483647.5})
+    CHECK(grid_floor(c, 1.0) == static_cast<int>(std::floor(c)));
+}
+
+TEST_CASE("integration follows a change of intrinsics (per-pixel rays are not reused stale)", "[maps]") {
+  // Mapper b first integrates a frame of other intrinsics far from the room, then the same
+  // frame as mapper a: the voxels of the room must come out bit for bit as a's.
+  const Camera cam;
+  const Eigen::Isometry3d T = loop_poses(6)[1];
+  const auto depth = render(sphere_scene, cam, T);
+  TsdfEsdfMapper a(config(0.1)), b(config(0.1));
+  Camera other;
+  other.width = 64, other.height = 48, other.f = 50, other.cx = 31.5, other.cy = 23.5;
+  const std::vector<float> flat(static_cast<std::size_t>(other.width) * other.height, 2.0f);
+  b.integrate_depth(frame(flat, other, look({100, 100, 1}, 0.0)));
+  const IntegrationStats st = a.integrate_depth(frame(depth, cam, T));
+  b.integrate_depth(frame(depth, cam, T));
+  INFO("voxels updated " << st.voxels_updated);
+  const auto sa = a.snapshot(), sb = b.snapshot();
+  std::size_t compared = 0;
+  for (const auto& [idx, p] : sa->blocks()) {
+    const auto it = sb->blocks().find(idx);
+    REQUIRE(it != sb->blocks().end());
+    for (int i = 0; i < kVoxelsPerBlock; ++i) {
+      REQUIRE(p.tsdf->voxels[i].distance == it->second.tsdf->voxels[i].distance);
+      REQUIRE(p.tsdf->voxels[i].weight == it->second.tsdf->voxels[i].weight);
+      compared += p.tsdf->voxels[i].weight > 0;
+    }
+  }
+  CHECK(compared > 4000);
+}
+
+TEST_CASE("snapshot: distance() interpolates the eight voxels around the point, in a block and across its faces",
+          "[maps]") {
+  TsdfEsdfMapper m(config(0.1));
+  fuse(m, sphere_scene, loop_poses(6));
+  const auto s = m.snapshot();
+  Rng rng(11);
+  int inside_block = 0, across = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const Eigen::Vector3d p(rng.uniform(-1.9, 1.9), rng.uniform(-1.9, 1.9), rng.uniform(0.1, 2.4));
+    const Eigen::Vector3d g = p / 0.1 - Eigen::Vector3d::Constant(0.5);
+    const int x0 = static_cast<int>(std::floor(g.x())), y0 = static_cast<int>(std::floor(g.y())),
+              z0 = static_cast<int>(std::floor(g.z()));
+    double c[8];
+    bool all = true;
+    for (int i = 0; i < 8 && all; ++i) {
+      const auto v = s->esdf_value(x0 + (i & 1), y0 + ((i >> 1) & 1), z0 + ((i >> 2) & 1));
+      all = v.has_value();
+      if (all) c[i] = *v;
+    }
+    const auto d = s->distance(p);
+    if (!all) continue;
+    REQUIRE(d);
+    const Eigen::Vector3d f = g - Eigen::Vector3d(x0, y0, z0);
+    auto lerp = [](double a, double b, double t) { return a + (b - a) * t; };
+    const double expect = lerp(lerp(lerp(c[0], c[1], f.x()), lerp(c[2], c[3], f.x()), f.y()),
+                               lerp(lerp(c[4], c[5], f.x()), lerp(c[6], c[7], f.x()), f.y()), f.z());
+    REQUIRE(d->distance == Approx(expect).margin(1e-12));
+    const bool one_block = local_of(x0) < kVoxelsPerSide - 1 && local_of(y0) < kVoxelsPerSide - 1 &&
+                           local_of(z0) < kVoxelsPerSide - 1;
+    (one_block ? inside_block : across) += 1;
+  }
+  CHECK(inside_block > 3000);
+  CHECK(across > 1500);
 }

@@ -1,10 +1,14 @@
 // sparsify.gradient: kept fraction = phi before dilation, dilation and z_max honoured, ties.
 #include <catch2/catch.hpp>
+#include <algorithm>
+#include <cmath>
 #include <opencv2/imgproc.hpp>
 
 #include "augplan/params.hpp"
 #include "depth_test_data.hpp"
 #include "augplan/sparsify/gradient_sparsifier.hpp"
+#include "augplan/sparsify/kth_largest.hpp"
+#include "augplan/rng.hpp"
 
 using namespace augplan;
 using namespace augplan::sparsify;
@@ -156,4 +160,29 @@ TEST_CASE("gradient: colour at another resolution is resized, bad inputs are ref
   GradientSparsifyParams p;
   p.blur_kernel = 4;
   CHECK_THROWS_AS(gradient_sparsify(big, depth, p), ParamError);
+}
+
+TEST_CASE("kth_largest: the value nth_element selects, with ties, negatives and zeros", "[sparsify][gradient]") {
+  Rng rng(21);
+  for (int trial = 0; trial < 300; ++trial) {
+    const std::size_t n = 1 + rng.below(trial < 250 ? 3000 : 80000);
+    std::vector<float> v(n);
+    const int kind = trial % 4;
+    for (float& x : v) {
+      if (kind == 0) x = static_cast<float>(rng.uniform(0.0, 400.0));                 // gradient magnitudes
+      else if (kind == 1) x = static_cast<float>(rng.below(7));                        // many ties, zeros
+      else if (kind == 2) x = static_cast<float>(rng.normal(0.0, 1.0) * 1e-3);         // negatives near 0
+      else x = static_cast<float>(std::ldexp(rng.uniform(0.5, 1.0), int(rng.below(200)) - 100));  // wide range
+    }
+    const std::size_t k = 1 + rng.below(n);
+    std::vector<float> sorted = v;
+    std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(k - 1), sorted.end(),
+                     std::greater<float>());
+    INFO("trial " << trial << " n " << n << " k " << k);
+    REQUIRE(kth_largest(v.data(), n, k) == sorted[k - 1]);
+  }
+  const float one[] = {2.5f};
+  CHECK(kth_largest(one, 1, 1) == 2.5f);
+  CHECK_THROWS_AS(kth_largest(one, 1, 0), std::invalid_argument);
+  CHECK_THROWS_AS(kth_largest(one, 1, 2), std::invalid_argument);
 }

@@ -46,35 +46,40 @@ NearestFillResult nearest_fill(const Image<float>& sparse, bool with_distance) {
   if (r.valid == 0) return r;
 
   // Pass 2, per row: x* = argmin_x' (x - x')^2 + g(x')^2 over columns with a valid pixel
-  // (every column with one has a finite g in every row).
-  std::vector<int> v(w);         // parabola apexes of the lower envelope
-  std::vector<double> z(w + 1);  // boundaries between them
-  std::vector<double> g(w);      // f(q) + q^2 of the row's columns with a valid pixel
+  // (every column with one has a finite g in every row). The lower envelope of the parabolas
+  // (Felzenszwalb & Huttenlocher 2012) with its boundaries kept as exact fractions num / den
+  // (den > 0): integer cross-multiplication instead of a division per comparison. For images up
+  // to 2048 pixels wide two different boundaries are further apart than the rounding of their
+  // quotients, so this decides every comparison, ties included, as the quotients in double did.
+  std::vector<int> v(w);                       // parabola apexes of the lower envelope
+  std::vector<std::int64_t> zn(w + 1), zd(w + 1);  // boundary k between v[k-1] and v[k]: zn / zd
+  std::vector<std::int64_t> g(w);              // f(q) + q^2 of the row's columns with a valid pixel
   for (int y = 0; y < h; ++y) {
     const int* nr = &near_row[static_cast<std::size_t>(y) * w];
     for (int q = 0; q < w; ++q) {
       if (!column_has[q]) continue;
-      const double d = nr[q] - y;
-      g[q] = d * d + static_cast<double>(q) * q;
+      const std::int64_t d = nr[q] - y;
+      g[q] = d * d + static_cast<std::int64_t>(q) * q;
     }
+    // Boundary 0 is -infinity, the one after the top is +infinity (kept implicit).
     int k = -1;
     for (int q = 0; q < w; ++q) {
       if (!column_has[q]) continue;
-      const double fq = g[q];
-      while (k >= 0) {
+      const std::int64_t fq = g[q];
+      // Pop while the intersection with the top, (fq - g[p]) / (2 (q - p)), is <= its boundary.
+      while (k > 0) {
         const int p = v[k];
-        const double s = (fq - g[p]) / (2.0 * (q - p));
-        if (s <= z[k]) --k;
+        if ((fq - g[p]) * zd[k] <= zn[k] * (2 * static_cast<std::int64_t>(q - p))) --k;
         else break;
       }
       ++k;
       v[k] = q;
-      z[k] = k == 0 ? -std::numeric_limits<double>::infinity() : (fq - g[v[k - 1]]) / (2.0 * (q - v[k - 1]));
-      z[k + 1] = std::numeric_limits<double>::infinity();
+      if (k > 0) zn[k] = fq - g[v[k - 1]], zd[k] = 2 * static_cast<std::int64_t>(q - v[k - 1]);
     }
+    const int top = k;
     int j = 0;
     for (int x = 0; x < w; ++x) {
-      while (z[j + 1] < x) ++j;
+      while (j < top && zn[j + 1] < static_cast<std::int64_t>(x) * zd[j + 1]) ++j;
       const int sx = v[j], sy = nr[sx];
       r.depth.at(x, y) = sparse.at(sx, sy);
       if (with_distance) {

@@ -12,6 +12,23 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+/// Dijkstra's open set: smallest (cost, cell) first. Costs are never NaN, so this is the order
+/// of std::greater on std::pair<double, int> without C++20's synthesized three-way comparison of
+/// doubles, which cost more than the search itself.
+struct Item {
+  double cost;
+  int cell;
+};
+struct Later {
+  bool operator()(const Item& a, const Item& b) const {
+    return a.cost > b.cost || (a.cost == b.cost && a.cell > b.cell);
+  }
+};
+class OpenSet : public std::priority_queue<Item, std::vector<Item>, Later> {
+ public:
+  void emplace(double cost, int cell) { push({cost, cell}); }
+};
+
 }  // namespace
 
 CostToGo CostToGo::compute(const MapQuery& map, const Eigen::Vector3d& position, const Eigen::Vector3d& goal,
@@ -61,9 +78,20 @@ CostToGo CostToGo::compute(const MapQuery& map, const Eigen::Vector3d& position,
   const double vs = map.resolution();
   const auto cell = [vs](double v) { return static_cast<int>(std::floor(v / vs)); };
   const int kz0 = cell(z_lo), kz1 = cell(z_hi);
-  const int kx1 = cell(lo.x() + g.nx_ * g.res_), ky1 = cell(lo.y() + g.ny_ * g.res_);
-  for (int kx = cell(lo.x()); kx <= kx1; ++kx)
-    for (int ky = cell(lo.y()); ky <= ky1; ++ky) {
+  int kx0 = cell(lo.x()), ky0 = cell(lo.y());
+  int kx1 = cell(lo.x() + g.nx_ * g.res_), ky1 = cell(lo.y() + g.ny_ * g.res_);
+  // Nothing is observed outside the map's bounds (MapQuery's contract): scan only the columns
+  // within them (a voxel's margin kept), the grid's margin around them is free space.
+  const Eigen::AlignedBox3d mb = map.bounds();
+  if (mb.isEmpty() || !mb.min().allFinite() || !mb.max().allFinite() || mb.max().z() + vs < z_lo ||
+      mb.min().z() - vs > z_hi) {
+    kx1 = kx0 - 1;  // no observed voxel in the slab
+  } else {
+    kx0 = std::max(kx0, cell(mb.min().x()) - 1), kx1 = std::min(kx1, cell(mb.max().x()) + 1);
+    ky0 = std::max(ky0, cell(mb.min().y()) - 1), ky1 = std::min(ky1, cell(mb.max().y()) + 1);
+  }
+  for (int kx = kx0; kx <= kx1; ++kx)
+    for (int ky = ky0; ky <= ky1; ++ky) {
       const double x = (kx + 0.5) * vs, y = (ky + 0.5) * vs;
       const int cx = static_cast<int>(std::floor((x - lo.x()) / g.res_));
       const int cy = static_cast<int>(std::floor((y - lo.y()) / g.res_));
@@ -104,8 +132,7 @@ CostToGo CostToGo::compute(const MapQuery& map, const Eigen::Vector3d& position,
   const double diag = std::sqrt(2.0) * g.res_;
   if (weighted) {
     clearance.assign(n, kInf);
-    using Item = std::pair<double, int>;
-    std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+    OpenSet open;
     for (int i = 0; i < n; ++i)
       if (obstacle[i]) clearance[i] = 0.0, open.emplace(0.0, i);
     while (!open.empty()) {
@@ -123,18 +150,18 @@ CostToGo CostToGo::compute(const MapQuery& map, const Eigen::Vector3d& position,
         }
     }
   }
-  const auto step_factor = [&](int j) {
-    if (!weighted) return 1.0;
-    return 1.0 + o.clearance_weight * std::max(0.0, 1.0 - clearance[j] / o.clearance);
-  };
+  // Per cell once, not per relaxation (the same expression, so the same costs).
+  std::vector<double> factor(weighted ? n : 0);
+  for (int j = 0; j < static_cast<int>(factor.size()); ++j)
+    factor[j] = 1.0 + o.clearance_weight * std::max(0.0, 1.0 - clearance[j] / o.clearance);
+  const auto step_factor = [&](int j) { return weighted ? factor[j] : 1.0; };
 
   // Dijkstra from the goal cell (seeded even when blocked: the goal is where we must get).
   g.cost_.assign(n, kInf);
   g.parent_.assign(n, -1);
   const int start = g.index(goal);
   if (start < 0) return g;
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  OpenSet open;
   g.cost_[start] = 0.0;
   open.emplace(0.0, start);
   while (!open.empty()) {

@@ -92,13 +92,25 @@ std::optional<DistanceSample> MapSnapshot::distance(const Eigen::Vector3d& p) co
   const Eigen::Vector3d f = g - Eigen::Vector3d(x0, y0, z0);
   double c[8];
   bool all = true;
-  for (int k = 0; k < 8; ++k) {
-    const auto v = esdf_value(x0 + (k & 1), y0 + ((k >> 1) & 1), z0 + ((k >> 2) & 1));
-    if (!v) {
-      all = false;
-      break;
+  const int lx = local_of(x0), ly = local_of(y0), lz = local_of(z0);
+  if (lx < kVoxelsPerSide - 1 && ly < kVoxelsPerSide - 1 && lz < kVoxelsPerSide - 1) {
+    // All eight corners in one block (most queries): one block lookup instead of eight.
+    const BlockPair* b = find(block_of(x0), block_of(y0), block_of(z0));
+    const EsdfBlock* e = b ? b->esdf.get() : nullptr;
+    for (int k = 0; k < 8 && all; ++k) {
+      const int i = local_index(lx + (k & 1), ly + ((k >> 1) & 1), lz + ((k >> 2) & 1));
+      all = e && (e->flags[i] & kEsdfObserved);
+      if (all) c[k] = e->distance[i];
     }
-    c[k] = *v;
+  } else {
+    for (int k = 0; k < 8; ++k) {
+      const auto v = esdf_value(x0 + (k & 1), y0 + ((k >> 1) & 1), z0 + ((k >> 2) & 1));
+      if (!v) {
+        all = false;
+        break;
+      }
+      c[k] = *v;
+    }
   }
   DistanceSample s;
   if (!all) {

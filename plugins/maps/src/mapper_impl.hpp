@@ -55,6 +55,8 @@ struct NeighbourTable {
   std::uint8_t block[kVoxelsPerBlock][27];
   std::uint16_t local[kVoxelsPerBlock][27];
   float step[27];  // |offset| in voxels
+  bool interior[kVoxelsPerBlock];  // all 26 neighbours in the same block
+  std::int16_t offset[27];         // local index offset of direction k, for interior voxels
   NeighbourTable();
   static const NeighbourTable& get();
 };
@@ -90,6 +92,15 @@ struct TsdfEsdfMapper::Impl {
   // scratch for integration
   std::vector<std::uint8_t> mark;
   std::vector<TsdfSlot*> band;
+  /// Per pixel of the last intrinsics seen: the unit viewing ray in the camera frame and the
+  /// ray length per metre of depth (x, y, z, len), so a frame costs no division or square root
+  /// per pixel for them.
+  struct PixelRays {
+    int width = 0, height = 0;
+    double fx = 0, fy = 0, cx = 0, cy = 0;
+    std::vector<double> rays;
+    const double* get(int w, int h, double fx, double fy, double cx, double cy);
+  } pixel_rays;
 
   // ESDF working state
   BucketQueue lower, raise;

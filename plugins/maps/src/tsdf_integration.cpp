@@ -90,6 +90,21 @@ TsdfSlot* TsdfEsdfMapper::Impl::tsdf_slot(const BlockIndex& b, bool* allocated) 
   return it->second.get();
 }
 
+const double* TsdfEsdfMapper::Impl::PixelRays::get(int w, int h, double fx_, double fy_, double cx_, double cy_) {
+  if (w == width && h == height && fx_ == fx && fy_ == fy && cx_ == cx && cy_ == cy) return rays.data();
+  width = w, height = h, fx = fx_, fy = fy_, cx = cx_, cy = cy_;
+  rays.resize(4 * static_cast<std::size_t>(w) * h);
+  double* r = rays.data();
+  for (int v = 0; v < h; ++v)
+    for (int u = 0; u < w; ++u, r += 4) {
+      const Eigen::Vector3d ray_c((u - cx) / fx, (v - cy) / fy, 1.0);
+      const double len = ray_c.norm();
+      const Eigen::Vector3d unit = ray_c / len;
+      r[0] = unit.x(), r[1] = unit.y(), r[2] = unit.z(), r[3] = len;
+    }
+  return rays.data();
+}
+
 IntegrationStats TsdfEsdfMapper::integrate_depth(const DepthFrame& f) {
   const auto t0 = std::chrono::steady_clock::now();
   Impl& m = *impl_;
@@ -123,6 +138,7 @@ IntegrationStats TsdfEsdfMapper::integrate_depth(const DepthFrame& f) {
   };
   // Coarse pixel grid for the free-space rays: neighbouring rays stay < half a block apart.
   const int stride = std::max(1, static_cast<int>(std::min(f.fx, f.fy) * bs / (2.0 * reach)));
+  const double* rays = m.pixel_rays.get(W, H, f.fx, f.fy, f.cx, f.cy);
   for (int v = 0; v < H; ++v) {
     const float* row = f.depth + static_cast<std::size_t>(v) * W;
     const bool coarse_row = (v % stride == 0) || v == H - 1;
@@ -131,9 +147,9 @@ IntegrationStats TsdfEsdfMapper::integrate_depth(const DepthFrame& f) {
       const bool coarse = coarse_row && ((u % stride == 0) || u == W - 1);
       const bool valid = d > 0 && std::isfinite(d);
       if (!valid && !(coarse && c.clear_invalid && clear_range > 0)) continue;
-      const Eigen::Vector3d ray_c((u - f.cx) / f.fx, (v - f.cy) / f.fy, 1.0);
-      const double len = ray_c.norm();
-      const Eigen::Vector3d dir = R_wc * (ray_c / len);
+      const double* ray = rays + 4 * (static_cast<std::size_t>(v) * W + u);
+      const double len = ray[3];
+      const Eigen::Vector3d dir = R_wc * Eigen::Vector3d(ray[0], ray[1], ray[2]);
       const double r = valid ? d * len : 0.0;
       if (valid && r >= c.min_ray_length && r <= c.max_ray_length) {
         mark_point(o + dir * (r - trunc));

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 #include <string>
@@ -9,6 +10,7 @@
 
 #include "augplan/opencv_bridge.hpp"
 #include "augplan/params.hpp"
+#include "augplan/sparsify/kth_largest.hpp"
 
 namespace augplan::sparsify {
 
@@ -83,10 +85,7 @@ double mask_from_grey(const cv::Mat& grey, double phi, double sigma, int kernel,
   // Threshold t = k-th largest magnitude; keep everything above t, and among the pixels equal
   // to t exactly the (k - #above) with the smallest hash, so the count is exactly k even when
   // most of the image has the same (e.g. zero) gradient.
-  std::vector<float> values(m, m + n);
-  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(k - 1), values.end(),
-                   std::greater<float>());
-  const float t = values[k - 1];
+  const float t = kth_largest(m, static_cast<std::size_t>(n), k);
   std::size_t above = 0;
   std::vector<std::uint32_t> ties;
   for (int i = 0; i < n; ++i) {
