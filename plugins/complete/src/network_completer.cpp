@@ -83,11 +83,12 @@ Image<float> nearest_valid_pool(const Image<float>& sparse, int f) {
   for (int y = 0; y < H; ++y) {
     const float* s = &sparse.at(0, y);
     float* o = &out.at(0, y / f);
-    for (int x = 0; x < W; ++x) {
-      const float v = s[x];
-      float& c = o[x / f];
-      if (v > 0.0f && std::isfinite(v) && (c == 0.0f || v < c)) c = v;
-    }
+    // Cell by cell (no division per pixel): the same pixels in the same order.
+    for (int x0 = 0; x0 < W; x0 += f, ++o)
+      for (int x = x0; x < std::min(x0 + f, W); ++x) {
+        const float v = s[x];
+        if (v > 0.0f && std::isfinite(v) && (*o == 0.0f || v < *o)) *o = v;
+      }
   }
   return out;
 }

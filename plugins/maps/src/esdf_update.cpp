@@ -36,10 +36,7 @@ NeighbourTable::NeighbourTable() {
               local[i][k] = static_cast<std::uint16_t>(local_index(nx - bx * kVoxelsPerSide, ny - by * kVoxelsPerSide,
                                                                    nz - bz * kVoxelsPerSide));
               step[k] = std::sqrt(static_cast<float>(dx * dx + dy * dy + dz * dz));
-              offset[k] = static_cast<std::int16_t>(local_index(dx, dy, dz));
             }
-        const auto inner = [](int c) { return c > 0 && c < kVoxelsPerSide - 1; };
-        interior[i] = inner(x) && inner(y) && inner(z);
       }
 }
 
@@ -291,15 +288,17 @@ void TsdfEsdfMapper::Impl::propagate(EsdfStats& st) {
     const float d = vb.distance[i];
     const bool v_fixed = vfl & kEsdfFixed, v_inside = vfl & kEsdfInside;
     const bool feeds_out = v_fixed || !v_inside, feeds_in = v_fixed || v_inside;
-    // Relax neighbour j of block n, reached in direction k. The block is read anew each time:
-    // a write may have copied it (copy-on-write).
-    const auto relax = [&](EsdfSlot* n, int j, int k) {
+    for (int k = 0; k < 27; ++k) {
+      if (k == kSelfDir) continue;
+      EsdfSlot* n = e.slot->nbr[T.block[i][k]];
+      if (!n) continue;
+      const int j = T.local[i][k];
       const EsdfBlock& nb = rd(n);
       const std::uint8_t fl = nb.flags[j];
-      if ((fl & (kEsdfObserved | kEsdfFixed)) != kEsdfObserved) return;
+      if ((fl & (kEsdfObserved | kEsdfFixed)) != kEsdfObserved) continue;
       const float nd = nb.distance[j];
       if (!(fl & kEsdfInside)) {
-        if (!feeds_out) return;
+        if (!feeds_out) continue;
         const float cand = d + steps[k];
         if (cand < nd - eps && cand <= max_d) {
           EsdfBlock& w = wr(n);
@@ -308,7 +307,7 @@ void TsdfEsdfMapper::Impl::propagate(EsdfStats& st) {
           push_lower(n, j);
         }
       } else {
-        if (!feeds_in) return;
+        if (!feeds_in) continue;
         const float cand = d - steps[k];
         if (cand > nd + eps && cand >= -max_d) {
           EsdfBlock& w = wr(n);
@@ -316,16 +315,6 @@ void TsdfEsdfMapper::Impl::propagate(EsdfStats& st) {
           w.parent[j] = static_cast<std::uint8_t>(opposite_dir(k));
           push_lower(n, j);
         }
-      }
-    };
-    // Same neighbours in the same order either way; a voxel off the block's faces needs no tables.
-    if (T.interior[i]) {
-      for (int k = 0; k < 27; ++k)
-        if (k != kSelfDir) relax(e.slot, i + T.offset[k], k);
-    } else {
-      for (int k = 0; k < 27; ++k) {
-        if (k == kSelfDir) continue;
-        if (EsdfSlot* n = e.slot->nbr[T.block[i][k]]) relax(n, T.local[i][k], k);
       }
     }
   }

@@ -55,8 +55,6 @@ struct NeighbourTable {
   std::uint8_t block[kVoxelsPerBlock][27];
   std::uint16_t local[kVoxelsPerBlock][27];
   float step[27];  // |offset| in voxels
-  bool interior[kVoxelsPerBlock];  // all 26 neighbours in the same block
-  std::int16_t offset[27];         // local index offset of direction k, for interior voxels
   NeighbourTable();
   static const NeighbourTable& get();
 };

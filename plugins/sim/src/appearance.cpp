@@ -23,11 +23,20 @@ double hash01(std::int64_t x, std::int64_t y, std::uint32_t seed) {
   return (hash3(x, y, seed) >> 8) * (1.0 / 16777216.0);
 }
 
+/// std::floor for texture coordinates: truncation and a correction (baseline x86-64 has no
+/// floor instruction; the patterns take one to eight per pixel). Equal to std::floor for every
+/// finite x (beyond 2^52 every double is an integer), the sign of a zero aside.
+double floor_of(double x) {
+  if (!(std::abs(x) < 0x1p52)) return std::floor(x);
+  const double t = static_cast<double>(static_cast<std::int64_t>(x));
+  return t > x ? t - 1.0 : t;
+}
+
 double smooth(double x) { return x * x * (3.0 - 2.0 * x); }
 
 /// Bilinear value noise in [0, 1) with smoothstep weights.
 double value_noise(double x, double y, std::uint32_t seed) {
-  const double fx = std::floor(x), fy = std::floor(y);
+  const double fx = floor_of(x), fy = floor_of(y);
   const auto ix = static_cast<std::int64_t>(fx), iy = static_cast<std::int64_t>(fy);
   const double ax = smooth(x - fx), ay = smooth(y - fy);
   const double a = hash01(ix, iy, seed), b = hash01(ix + 1, iy, seed);
@@ -68,15 +77,15 @@ constexpr Bgr kPalette[] = {{40, 40, 200},  {200, 120, 30}, {40, 190, 230}, {60,
 Bgr wood(const Appearance& a, double s, double t) {
   const double plank = 0.12 * a.scale;
   const double u = s / plank;
-  const double pi = std::floor(u);
+  const double pi = floor_of(u);
   const double fu = u - pi;
   // Planks are staggered along their length; seams are dark 6 mm gaps.
   const double len = 1.2 * a.scale;
   const double tv = t / len + hash01(static_cast<std::int64_t>(pi), 7, a.seed);
-  const double fv = tv - std::floor(tv);
+  const double fv = tv - floor_of(tv);
   const double seam_u = 0.006 / plank, seam_v = 0.006 / len;
   if (fu < seam_u || fv < seam_v) return scaled(a.color, 0.35);
-  const std::int64_t cell = static_cast<std::int64_t>(std::floor(tv));
+  const std::int64_t cell = static_cast<std::int64_t>(floor_of(tv));
   const double shade = 0.8 + 0.35 * hash01(static_cast<std::int64_t>(pi), cell, a.seed);
   const double warp = 4.0 * fbm(s * 6.0 / a.scale, t * 0.8 / a.scale, a.seed, 3);
   const double grain = 0.5 + 0.5 * std::sin((fu * 28.0 + warp) * 3.14159265);
@@ -85,13 +94,13 @@ Bgr wood(const Appearance& a, double s, double t) {
 
 Bgr fabric(const Appearance& a, double s, double t) {
   const double thread = 0.004 * a.scale;
-  const auto is = static_cast<std::int64_t>(std::floor(s / thread));
-  const auto it = static_cast<std::int64_t>(std::floor(t / thread));
+  const auto is = static_cast<std::int64_t>(floor_of(s / thread));
+  const auto it = static_cast<std::int64_t>(floor_of(t / thread));
   const double weave = ((is + it) & 1) ? 0.9 : 1.08;
   // Coloured bands (a tartan-like stripe pattern) give decimetre-scale edges.
   const double band = 0.05 * a.scale;
-  const auto bs = static_cast<std::int64_t>(std::floor(s / band));
-  const auto bt = static_cast<std::int64_t>(std::floor(t / band));
+  const auto bs = static_cast<std::int64_t>(floor_of(s / band));
+  const auto bt = static_cast<std::int64_t>(floor_of(t / band));
   const double stripe = (bs % 3 == 0 ? 0.65 : 1.0) * (bt % 4 == 0 ? 0.7 : 1.0);
   const double fuzz = 0.9 + 0.2 * value_noise(s / thread * 0.5, t / thread * 0.5, a.seed);
   return scaled(a.color, weave * stripe * fuzz);
@@ -100,8 +109,8 @@ Bgr fabric(const Appearance& a, double s, double t) {
 Bgr poster(const Appearance& a, double s, double t) {
   // Two nested irregular grids: column widths and row heights drawn from hashes.
   const double cell = 0.25 * a.scale;
-  const auto cs = static_cast<std::int64_t>(std::floor(s / cell));
-  const auto ct = static_cast<std::int64_t>(std::floor(t / cell));
+  const auto cs = static_cast<std::int64_t>(floor_of(s / cell));
+  const auto ct = static_cast<std::int64_t>(floor_of(t / cell));
   const double fs = s / cell - cs, ft = t / cell - ct;
   const double split_s = 0.25 + 0.5 * hash01(cs, ct, a.seed + 1);
   const double split_t = 0.25 + 0.5 * hash01(cs, ct, a.seed + 2);
@@ -116,8 +125,8 @@ Bgr poster(const Appearance& a, double s, double t) {
 
 Bgr tiles(const Appearance& a, double s, double t) {
   const double tile = 0.3 * a.scale;
-  const auto is = static_cast<std::int64_t>(std::floor(s / tile));
-  const auto it = static_cast<std::int64_t>(std::floor(t / tile));
+  const auto is = static_cast<std::int64_t>(floor_of(s / tile));
+  const auto it = static_cast<std::int64_t>(floor_of(t / tile));
   const double fs = s / tile - is, ft = t / tile - it;
   const double grout = 0.008 / tile;
   if (fs < grout || ft < grout) return scaled(a.color, 0.55);
@@ -130,13 +139,13 @@ Bgr noise(const Appearance& a, double s, double t) {
   const double f = 1.0 / (0.15 * a.scale);
   const double n = fbm(s * f, t * f, a.seed, 4);
   // Quantised to four levels: sharp iso-contours are the edges.
-  const double level = std::floor(n * 4.0 * 1.2 - 0.4);
+  const double level = floor_of(n * 4.0 * 1.2 - 0.4);
   return scaled(a.color, 0.45 + 0.28 * std::clamp(level, 0.0, 3.0));
 }
 
 Bgr checker(const Appearance& a, double s, double t) {
-  const auto is = static_cast<std::int64_t>(std::floor(s / a.scale));
-  const auto it = static_cast<std::int64_t>(std::floor(t / a.scale));
+  const auto is = static_cast<std::int64_t>(floor_of(s / a.scale));
+  const auto it = static_cast<std::int64_t>(floor_of(t / a.scale));
   return ((is + it) & 1) ? Bgr{20, 20, 20} : a.color;
 }
 
