@@ -28,6 +28,9 @@ if(CCACHE_PROGRAM)
 endif()
 
 add_compile_options(-Wall -Wextra)
+# Nothing here relies on ELF symbol interposition; without it the compiler may inline and call
+# directly within a shared library (e.g. Rng::uniform into Rng::normal, per pixel of a frame).
+add_compile_options(-fno-semantic-interposition)
 if(AUGPLAN_SANITIZE)
   add_compile_options(-fsanitize=${AUGPLAN_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${AUGPLAN_SANITIZE})

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <queue>
 #include <stdexcept>
 
 namespace augplan::explore {
@@ -12,21 +11,73 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-/// Dijkstra's open set: smallest (cost, cell) first. Costs are never NaN, so this is the order
-/// of std::greater on std::pair<double, int> without C++20's synthesized three-way comparison of
-/// doubles, which cost more than the search itself.
-struct Item {
-  double cost;
-  int cell;
-};
-struct Later {
-  bool operator()(const Item& a, const Item& b) const {
-    return a.cost > b.cost || (a.cost == b.cost && a.cell > b.cell);
-  }
-};
-class OpenSet : public std::priority_queue<Item, std::vector<Item>, Later> {
+/// Dijkstra's open set: each cell at most once with its current cost (decrease-key), the
+/// smallest (cost, cell) first. Pops come in exactly the order of a heap of every (cost, cell)
+/// ever pushed that skips the outdated ones (costs only fall, and a cell's cost is final when
+/// it is popped: fl(c + w) >= c), but the heap holds the frontier only, not every push.
+class OpenSet {
  public:
-  void emplace(double cost, int cell) { push({cost, cell}); }
+  explicit OpenSet(int cells) : slot_(cells, -1) {}
+  bool empty() const { return heap_.empty(); }
+  /// Insert `cell`, or lower its cost (the new cost is below the one it is queued with).
+  void emplace(double cost, int cell) {
+    int k = slot_[cell];
+    if (k < 0) {
+      k = static_cast<int>(heap_.size());
+      heap_.push_back({cost, cell});
+    } else {
+      heap_[k].cost = cost;
+    }
+    up(k);
+  }
+  struct Item {
+    double cost;
+    int cell;
+  };
+  Item pop() {
+    const Item top = heap_.front();
+    slot_[top.cell] = -1;
+    const Item last = heap_.back();
+    heap_.pop_back();
+    if (!heap_.empty()) {
+      heap_[0] = last;
+      down(0);
+    }
+    return top;
+  }
+
+ private:
+  // Costs are never NaN: (cost, cell) lexicographically, as std::pair compares.
+  static bool before(const Item& a, const Item& b) { return a.cost < b.cost || (a.cost == b.cost && a.cell < b.cell); }
+  void place(int k, const Item& it) {
+    heap_[k] = it;
+    slot_[it.cell] = k;
+  }
+  void up(int k) {
+    const Item it = heap_[k];
+    while (k > 0) {
+      const int p = (k - 1) / 2;
+      if (!before(it, heap_[p])) break;
+      place(k, heap_[p]);
+      k = p;
+    }
+    place(k, it);
+  }
+  void down(int k) {
+    const Item it = heap_[k];
+    const int n = static_cast<int>(heap_.size());
+    for (;;) {
+      int c = 2 * k + 1;
+      if (c >= n) break;
+      if (c + 1 < n && before(heap_[c + 1], heap_[c])) ++c;
+      if (!before(heap_[c], it)) break;
+      place(k, heap_[c]);
+      k = c;
+    }
+    place(k, it);
+  }
+  std::vector<Item> heap_;
+  std::vector<int> slot_;  // position of each cell in heap_, -1 = not queued
 };
 
 }  // namespace
@@ -132,13 +183,12 @@ CostToGo CostToGo::compute(const MapQuery& map, const Eigen::Vector3d& position,
   const double diag = std::sqrt(2.0) * g.res_;
   if (weighted) {
     clearance.assign(n, kInf);
-    OpenSet open;
+    OpenSet open(n);
     for (int i = 0; i < n; ++i)
       if (obstacle[i]) clearance[i] = 0.0, open.emplace(0.0, i);
     while (!open.empty()) {
-      const auto [c, i] = open.top();
-      open.pop();
-      if (c > clearance[i] || c >= o.clearance) continue;
+      const auto [c, i] = open.pop();
+      if (c >= o.clearance) continue;
       const int cx = i % g.nx_, cy = i / g.nx_;
       for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx) {
@@ -161,13 +211,11 @@ CostToGo CostToGo::compute(const MapQuery& map, const Eigen::Vector3d& position,
   g.parent_.assign(n, -1);
   const int start = g.index(goal);
   if (start < 0) return g;
-  OpenSet open;
+  OpenSet open(n);
   g.cost_[start] = 0.0;
   open.emplace(0.0, start);
   while (!open.empty()) {
-    const auto [c, i] = open.top();
-    open.pop();
-    if (c > g.cost_[i]) continue;
+    const auto [c, i] = open.pop();
     const int cx = i % g.nx_, cy = i / g.nx_;
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx) {
