@@ -1,6 +1,8 @@
 // TSDF / ESDF accuracy on analytic scenes, incremental vs batch ESDF, unknown handling,
 // snapshot immutability and confidence weighting.
 #include <catch2/catch.hpp>
+#include <set>
+#include <tuple>
 
 #include "augplan/maps/map_io.hpp"
 #include "augplan/maps/map_snapshot.hpp"
@@ -346,4 +348,38 @@ TEST_CASE("snapshot: distance() interpolates the eight voxels around the point, 
   }
   CHECK(inside_block > 3000);
   CHECK(across > 1500);
+}
+
+TEST_CASE("integration allocates exactly the blocks of every pixel's truncation band", "[maps]") {
+  // Without carving only the band is marked: the blocks of r - truncation, r and r + truncation
+  // along each pixel's ray. Brute force with std::floor over every pixel of three frames.
+  MapperConfig c = config(0.1);
+  c.carving = false;
+  TsdfEsdfMapper m(c);
+  const Camera cam;
+  std::set<std::tuple<int, int, int>> expect;
+  const double bs = 0.1 * kVoxelsPerSide;
+  for (const auto& T : loop_poses(3)) {
+    const auto depth = render(sphere_scene, cam, T);
+    m.integrate_depth(frame(depth, cam, T));
+    for (int v = 0; v < cam.height; ++v)
+      for (int u = 0; u < cam.width; ++u) {
+        const double d = depth[v * cam.width + u];
+        if (!(d > 0)) continue;
+        const Eigen::Vector3d ray((u - cam.cx) / cam.f, (v - cam.cy) / cam.f, 1.0);
+        const double r = d * ray.norm();
+        if (r < c.min_ray_length || r > c.max_ray_length) continue;
+        const Eigen::Vector3d dir = T.linear() * ray.normalized();
+        for (double s : {r - c.truncation, r, r + c.truncation}) {
+          const Eigen::Vector3d p = T.translation() + dir * s;
+          expect.emplace(static_cast<int>(std::floor(p.x() / bs)), static_cast<int>(std::floor(p.y() / bs)),
+                         static_cast<int>(std::floor(p.z() / bs)));
+        }
+      }
+  }
+  const auto snap = m.snapshot();
+  std::set<std::tuple<int, int, int>> got;
+  for (const auto& [b, p] : snap->blocks()) got.emplace(b.x, b.y, b.z);
+  CHECK(expect.size() > 40);
+  CHECK(got == expect);
 }

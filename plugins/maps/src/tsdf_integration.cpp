@@ -133,8 +133,22 @@ IntegrationStats TsdfEsdfMapper::integrate_depth(const DepthFrame& f) {
       m.mark[(static_cast<std::size_t>(z) * ny + y) * nx + x] = 1;
     return true;
   };
-  auto mark_point = [&](const Eigen::Vector3d& p) {
-    mark_cell(grid_floor(p.x(), inv_bs), grid_floor(p.y(), inv_bs), grid_floor(p.z(), inv_bs));
+  // Neighbouring pixels' band points mostly fall in the block of the previous pixel's point of
+  // the same kind: a coordinate inside that block's [floor, floor + 1) has that floor, and a
+  // block marked once this frame needs no second mark.
+  struct LastBlock {
+    double floor[3] = {std::nan(""), std::nan(""), std::nan("")};  // NaN: nothing marked yet
+  };
+  LastBlock last_band[3];  // front edge, surface, back edge of the truncation band
+  auto mark_point = [&](const Eigen::Vector3d& p, LastBlock& last) {
+    bool same = true;
+    for (int k = 0; k < 3; ++k) {
+      const double g = p[k] * inv_bs;  // grid_floor's product
+      if (g >= last.floor[k] && g < last.floor[k] + 1.0) continue;
+      last.floor[k] = grid_floor(p[k], inv_bs);
+      same = false;
+    }
+    if (!same) mark_cell(static_cast<int>(last.floor[0]), static_cast<int>(last.floor[1]), static_cast<int>(last.floor[2]));
   };
   // Coarse pixel grid for the free-space rays: neighbouring rays stay < half a block apart.
   const int stride = std::max(1, static_cast<int>(std::min(f.fx, f.fy) * bs / (2.0 * reach)));
@@ -152,9 +166,9 @@ IntegrationStats TsdfEsdfMapper::integrate_depth(const DepthFrame& f) {
       const Eigen::Vector3d dir = R_wc * Eigen::Vector3d(ray[0], ray[1], ray[2]);
       const double r = valid ? d * len : 0.0;
       if (valid && r >= c.min_ray_length && r <= c.max_ray_length) {
-        mark_point(o + dir * (r - trunc));
-        mark_point(o + dir * r);
-        mark_point(o + dir * (r + trunc));
+        mark_point(o + dir * (r - trunc), last_band[0]);
+        mark_point(o + dir * r, last_band[1]);
+        mark_point(o + dir * (r + trunc), last_band[2]);
         if (coarse && c.carving) traverse_cells(o, o + dir * r, inv_bs, mark_cell);
       } else if (coarse && clear_range > 0 && (valid ? r > c.max_ray_length : c.clear_invalid)) {
         traverse_cells(o, o + dir * (valid ? std::min(r, clear_range) : clear_range), inv_bs, mark_cell);
