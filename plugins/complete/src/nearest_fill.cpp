@@ -48,9 +48,9 @@ NearestFillResult nearest_fill(const Image<float>& sparse, bool with_distance) {
   // Pass 2, per row: x* = argmin_x' (x - x')^2 + g(x')^2 over columns with a valid pixel
   // (every column with one has a finite g in every row). The lower envelope of the parabolas
   // (Felzenszwalb & Huttenlocher 2012) with its boundaries kept as exact fractions num / den
-  // (den > 0): integer cross-multiplication instead of a division per comparison. For images up
-  // to 2048 pixels wide two different boundaries are further apart than the rounding of their
-  // quotients, so this decides every comparison, ties included, as the quotients in double did.
+  // (den > 0): integer cross-multiplication instead of a division per comparison. Up to 2048 x
+  // 2048 pixels two different boundaries lie further apart (>= 1 / (2 w)^2) than the rounding of
+  // their quotients in double, so this decides every comparison, ties included, as those did.
   std::vector<int> v(w);                       // parabola apexes of the lower envelope
   std::vector<std::int64_t> zn(w + 1), zd(w + 1);  // boundary k between v[k-1] and v[k]: zn / zd
   std::vector<std::int64_t> g(w);              // f(q) + q^2 of the row's columns with a valid pixel
