@@ -33,7 +33,9 @@ class MapQuery {
   virtual std::string backend() const = 0;
   /// Edge length of a voxel (m).
   virtual double resolution() const = 0;
-  /// Axis-aligned bounds of the observed/allocated part of the map.
+  /// Axis-aligned bounds of the observed/allocated part of the map: every voxel whose
+  /// observed_state() is not Unknown lies inside it (plan.local_explorer's guide scans only this
+  /// box for obstacles).
   virtual Eigen::AlignedBox3d bounds() const = 0;
   /// State of the voxel containing `p_world`.
   virtual VoxelState state(const Eigen::Vector3d& p_world) const = 0;
