@@ -1,5 +1,6 @@
 // TSDF / ESDF accuracy on analytic scenes, incremental vs batch ESDF, unknown handling,
-// snapshot immutability and confidence weighting.
+// snapshot immutability, confidence weighting, and the integration's shortcuts (grid_floor, the
+// per-pixel ray cache, the band's block marking) and distance()'s one-block lookup.
 #include <catch2/catch.hpp>
 #include <set>
 #include <tuple>
@@ -324,7 +325,7 @@ TEST_CASE("snapshot: distance() interpolates the eight voxels around the point, 
   int inside_block = 0, across = 0;
   for (int k = 0; k < 20000; ++k) {
     const Eigen::Vector3d p(rng.uniform(-1.9, 1.9), rng.uniform(-1.9, 1.9), rng.uniform(0.1, 2.4));
-    const Eigen::Vector3d g = p / 0.1 - Eigen::Vector3d::Constant(0.5);
+    const Eigen::Vector3d g = p * (1.0 / 0.1) - Eigen::Vector3d::Constant(0.5);  // as distance() does
     const int x0 = static_cast<int>(std::floor(g.x())), y0 = static_cast<int>(std::floor(g.y())),
               z0 = static_cast<int>(std::floor(g.z()));
     double c[8];
