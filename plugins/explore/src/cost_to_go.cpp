@@ -17,6 +17,10 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 /// it is popped: fl(c + w) >= c), but the heap holds the frontier only, not every push.
 class OpenSet {
  public:
+  struct Item {
+    double cost;
+    int cell;
+  };
   explicit OpenSet(int cells) : slot_(cells, -1) {}
   bool empty() const { return heap_.empty(); }
   /// Insert `cell`, or lower its cost (the new cost is below the one it is queued with).
@@ -30,10 +34,6 @@ class OpenSet {
     }
     up(k);
   }
-  struct Item {
-    double cost;
-    int cell;
-  };
   Item pop() {
     const Item top = heap_.front();
     slot_[top.cell] = -1;
@@ -200,11 +200,12 @@ CostToGo CostToGo::compute(const MapQuery& map, const Eigen::Vector3d& position,
         }
     }
   }
-  // Per cell once, not per relaxation (the same expression, so the same costs).
-  std::vector<double> factor(weighted ? n : 0);
-  for (int j = 0; j < static_cast<int>(factor.size()); ++j)
-    factor[j] = 1.0 + o.clearance_weight * std::max(0.0, 1.0 - clearance[j] / o.clearance);
-  const auto step_factor = [&](int j) { return weighted ? factor[j] : 1.0; };
+  // A step's cost factor, per cell once rather than per relaxation (the same expression, so the
+  // same costs).
+  std::vector<double> step_factor(n, 1.0);
+  if (weighted)
+    for (int j = 0; j < n; ++j)
+      step_factor[j] = 1.0 + o.clearance_weight * std::max(0.0, 1.0 - clearance[j] / o.clearance);
 
   // Dijkstra from the goal cell (seeded even when blocked: the goal is where we must get).
   g.cost_.assign(n, kInf);
@@ -226,7 +227,7 @@ CostToGo CostToGo::compute(const MapQuery& map, const Eigen::Vector3d& position,
         if (g.blocked_[j]) continue;
         // No corner cutting past a blocked cell.
         if (dx && dy && (g.blocked_[cy * g.nx_ + x] || g.blocked_[y * g.nx_ + cx])) continue;
-        const double nc = c + (dx && dy ? diag : g.res_) * step_factor(j);
+        const double nc = c + (dx && dy ? diag : g.res_) * step_factor[j];
         if (nc < g.cost_[j]) {
           g.cost_[j] = nc;
           g.parent_[j] = i;

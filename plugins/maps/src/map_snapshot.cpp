@@ -92,25 +92,19 @@ std::optional<DistanceSample> MapSnapshot::distance(const Eigen::Vector3d& p) co
   const Eigen::Vector3d f = g - Eigen::Vector3d(x0, y0, z0);
   double c[8];
   bool all = true;
-  const int lx = local_of(x0), ly = local_of(y0), lz = local_of(z0);
-  if (lx < kVoxelsPerSide - 1 && ly < kVoxelsPerSide - 1 && lz < kVoxelsPerSide - 1) {
-    // All eight corners in one block (most queries): one block lookup instead of eight.
-    const BlockPair* b = find(block_of(x0), block_of(y0), block_of(z0));
-    const EsdfBlock* e = b ? b->esdf.get() : nullptr;
-    for (int k = 0; k < 8 && all; ++k) {
-      const int i = local_index(lx + (k & 1), ly + ((k >> 1) & 1), lz + ((k >> 2) & 1));
-      all = e && (e->flags[i] & kEsdfObserved);
-      if (all) c[k] = e->distance[i];
+  // The eight corners mostly share a block: it is looked up again only when a corner leaves it.
+  const BlockPair* block = nullptr;
+  BlockIndex at{0, 0, 0};
+  for (int k = 0; k < 8; ++k) {
+    const int x = x0 + (k & 1), y = y0 + ((k >> 1) & 1), z = z0 + ((k >> 2) & 1);
+    const BlockIndex b{block_of(x), block_of(y), block_of(z)};
+    if (k == 0 || !(b == at)) block = find(b.x, b.y, b.z), at = b;
+    const int i = local_index(local_of(x), local_of(y), local_of(z));
+    if (!block || !block->esdf || !(block->esdf->flags[i] & kEsdfObserved)) {
+      all = false;
+      break;
     }
-  } else {
-    for (int k = 0; k < 8; ++k) {
-      const auto v = esdf_value(x0 + (k & 1), y0 + ((k >> 1) & 1), z0 + ((k >> 2) & 1));
-      if (!v) {
-        all = false;
-        break;
-      }
-      c[k] = *v;
-    }
+    c[k] = block->esdf->distance[i];
   }
   DistanceSample s;
   if (!all) {

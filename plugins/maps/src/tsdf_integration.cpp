@@ -143,9 +143,9 @@ IntegrationStats TsdfEsdfMapper::integrate_depth(const DepthFrame& f) {
   auto mark_point = [&](const Eigen::Vector3d& p, LastBlock& last) {
     bool same = true;
     for (int k = 0; k < 3; ++k) {
-      const double g = p[k] * inv_bs;  // grid_floor's product
+      const double g = p[k] * inv_bs;  // as grid_floor(p[k], inv_bs)
       if (g >= last.floor[k] && g < last.floor[k] + 1.0) continue;
-      last.floor[k] = grid_floor(p[k], inv_bs);
+      last.floor[k] = floor_to_int(g);
       same = false;
     }
     if (!same) mark_cell(static_cast<int>(last.floor[0]), static_cast<int>(last.floor[1]), static_cast<int>(last.floor[2]));

@@ -34,15 +34,15 @@ struct BlockIndexHash {
   }
 };
 
-/// Integer index of the voxel containing coordinate `c` (m) on a grid of pitch `voxel_size`.
-/// floor() by truncation and a correction: equal to static_cast<int>(std::floor(c * inv_size))
-/// for every index in int's range, and about half its cost on baseline x86-64, where floor()
-/// has no single instruction (it is the inner loop of marking a depth frame's blocks).
-inline int grid_floor(double c, double inv_size) {
-  const double x = c * inv_size;
+/// static_cast<int>(std::floor(x)) for every x whose floor is in int's range, by truncation and
+/// a correction: about half floor()'s cost on baseline x86-64, which has no floor instruction
+/// (it is the inner loop of marking a depth frame's blocks).
+inline int floor_to_int(double x) {
   const int i = static_cast<int>(x);
   return i - (x < static_cast<double>(i));
 }
+/// Integer index of the voxel containing coordinate `c` (m) on a grid of pitch `voxel_size`.
+inline int grid_floor(double c, double inv_size) { return floor_to_int(c * inv_size); }
 /// Block index of a global voxel index (floor division by kVoxelsPerSide).
 inline int block_of(int voxel) { return voxel >= 0 ? voxel / kVoxelsPerSide : -((-voxel - 1) / kVoxelsPerSide) - 1; }
 inline int local_of(int voxel) { return voxel - block_of(voxel) * kVoxelsPerSide; }
