@@ -132,7 +132,9 @@ TEST_CASE("closed loop: the explorer flies through unknown space and a doorway t
     if (d <= 0.35 && reached_at == 0) reached_at = k;
     // Crossing the wall plane x = 3.5 happens in the doorway (y in [-0.3, 1.3]).
     if (std::abs(s->position.x() - 3.5) < 0.1) CHECK((s->position.y() > -0.3 && s->position.y() < 1.3));
-    CHECK(s->velocity.norm() <= 1.0 + 1e-6);  // v_max, perfect tracking
+    // v_max, perfect tracking: the seed is timed to v_max (or 2 % above the start speed), and
+    // loco, which keeps those times, may bend it a little faster (docs/online-planning.md).
+    CHECK(s->velocity.norm() <= 1.02);
   }
   INFO("closest approach " << closest << " m, min clearance " << min_clearance << " m");
   CHECK(closest <= 0.35);

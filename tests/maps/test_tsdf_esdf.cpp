@@ -1,6 +1,7 @@
 // TSDF / ESDF accuracy on analytic scenes, incremental vs batch ESDF, unknown handling,
 // snapshot immutability, confidence weighting, and the integration's shortcuts (grid_floor, the
-// per-pixel ray cache, the band's block marking) and distance()'s one-block lookup.
+// per-pixel ray cache, the band's block marking), distance()'s one-block lookup and the lower
+// wavefront's current keys.
 #include <catch2/catch.hpp>
 #include <set>
 #include <tuple>
@@ -383,4 +384,29 @@ TEST_CASE("integration allocates exactly the blocks of every pixel's truncation 
   for (const auto& [b, p] : snap->blocks()) got.emplace(b.x, b.y, b.z);
   CHECK(expect.size() > 40);
   CHECK(got == expect);
+}
+
+TEST_CASE("the lower wavefront expands a voxel again only when a shorter path reaches it later", "[maps][esdf]") {
+  // A voxel left waiting in the queue under a stale (too large) key is expanded late: it then
+  // improves neighbours that were expanded before it, and they expand again. Re-queued under its
+  // current key it is expanded in order. Counted over frames of a scene that changes (the sphere
+  // moves away, which raises distances): incremental updates, not only fresh space.
+  TsdfEsdfMapper m(config(0.1));
+  const Camera cam;
+  std::size_t lowered = 0, changed = 0;
+  const Sdf moved = [](const Eigen::Vector3d& p) {
+    return std::min(room_sdf(p), (p - Eigen::Vector3d(-0.9, -0.6, 1.0)).norm() - 0.4);
+  };
+  for (const Sdf& sdf : {Sdf(sphere_scene), moved})
+    for (const auto& T : loop_poses(6)) {
+      const auto depth = render(sdf, cam, T);
+      m.integrate_depth(frame(depth, cam, T));
+      const EsdfStats st = m.update_esdf(std::nullopt);
+      lowered += st.lowered;
+      changed += st.voxels_changed;
+    }
+  INFO("expanded " << lowered << " times for " << changed << " changed voxels");
+  CHECK(changed > 10000);
+  // Measured: 1.196 expansions per changed voxel; 1.299 with the stale keys.
+  CHECK(lowered * 4 < changed * 5);
 }

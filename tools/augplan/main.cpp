@@ -7,6 +7,9 @@
 #include <climits>
 #include <filesystem>
 #include <iostream>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 #include "commands.hpp"
 #include "sweep_cli.hpp"
@@ -29,10 +32,23 @@ CLI::Validator integer_at_least(long long min, const std::string& expected, cons
       desc);
 }
 
+// A closed loop allocates and frees the same frame-sized buffers every tick. glibc serves blocks
+// over its (adaptive) mmap threshold with fresh mappings and hands freed heap tops back to the
+// kernel, so each tick paid page faults to zero that memory again (measured on the main job:
+// about 0.35 ms of a 21 ms tick). Heap blocks up to 32 MiB (glibc's largest threshold) and up to
+// 512 MiB of free heap are kept instead; what is computed does not change.
+void keep_freed_memory() {
+#if defined(__GLIBC__)
+  mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
+  mallopt(M_TRIM_THRESHOLD, 512 * 1024 * 1024);
+#endif
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace augplan::cli;
+  keep_freed_memory();
   // CLI11 takes a lone "++" for the end of a subcommand's arguments and drops it, so the command
   // ran as if it were not there; "+" and "~" alone are no overrides either.
   for (int i = 1; i < argc; ++i) {

@@ -10,7 +10,8 @@
 //    source or changed side, "raises": the subtree hanging off it through parent links is reset
 //    to +-max_distance (raise wavefront) and the neighbours of the reset region are queued;
 //  * changed sources and the reset region's border then re-propagate (lower wavefront) through a
-//    bucketed priority queue ordered by |distance|.
+//    bucketed priority queue ordered by |distance|, in which a voxel whose distance falls below
+//    its bucket is queued again under the current key (fewer repeated expansions; tests/maps).
 // The result equals a from-scratch computation (same shortest paths), see tests/maps.
 #include <chrono>
 #include <cmath>
@@ -54,17 +55,16 @@ void BucketQueue::reset(double bucket_width, double max_key) {
   size_ = 0;
 }
 
-void BucketQueue::push(EsdfSlot* s, int voxel, float key) {
-  std::size_t b = static_cast<std::size_t>(std::fabs(key) * inv_width_);
-  if (b >= buckets_.size()) b = buckets_.size() - 1;
+void BucketQueue::push(EsdfSlot* s, int voxel, std::uint16_t b) {
   buckets_[b].push_back({s, static_cast<std::uint16_t>(voxel)});
   if (b < current_) current_ = b;
   ++size_;
 }
 
-bool BucketQueue::pop(Entry* e) {
+bool BucketQueue::pop(Entry* e, std::uint16_t* bucket) {
   if (size_ == 0) return false;
   while (buckets_[current_].empty()) ++current_;
+  *bucket = static_cast<std::uint16_t>(current_);
   *e = buckets_[current_].back();
   buckets_[current_].pop_back();
   --size_;
@@ -106,9 +106,13 @@ inline const EsdfBlock& rd(const EsdfSlot* s) { return *s->block.data; }
 }  // namespace
 
 void TsdfEsdfMapper::Impl::push_lower(EsdfSlot* s, int i) {
-  if (s->queued[i]) return;
-  s->queued[i] = true;
-  lower.push(s, i, rd(s).distance[i]);
+  // A voxel whose distance fell below the bucket it waits in is queued again in the right one
+  // (the older entry is skipped when popped): expanded at its final distance, it does not
+  // improve neighbours that were expanded before it and must be expanded again.
+  const std::uint16_t b = lower.bucket_of(rd(s).distance[i]);
+  if (s->queued_bucket[i] <= b) return;
+  s->queued_bucket[i] = b;
+  lower.push(s, i, b);
 }
 
 void TsdfEsdfMapper::Impl::reset_and_raise(EsdfSlot* s, int i) {
@@ -278,11 +282,13 @@ void TsdfEsdfMapper::Impl::propagate(EsdfStats& st) {
   float steps[27];
   for (int k = 0; k < 27; ++k) steps[k] = T.step[k] * vs;
   BucketQueue::Entry e;
-  while (lower.pop(&e)) {
+  std::uint16_t bucket;
+  while (lower.pop(&e, &bucket)) {
+    const int i = e.voxel;
+    if (e.slot->queued_bucket[i] != bucket) continue;  // queued again in an earlier bucket
+    e.slot->queued_bucket[i] = EsdfSlot::kNotQueued;
     ++st.lowered;
     const EsdfBlock& vb = rd(e.slot);
-    const int i = e.voxel;
-    e.slot->queued[i] = false;
     const std::uint8_t vfl = vb.flags[i];
     if (!(vfl & kEsdfObserved)) continue;
     const float d = vb.distance[i];

@@ -1,7 +1,8 @@
 // augplan maps — private state of TsdfEsdfMapper (shared by the TSDF and ESDF sources).
 #pragma once
 
-#include <bitset>
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
 #include <unordered_map>
@@ -42,7 +43,17 @@ struct EsdfSlot {
   EsdfSlot* nbr[27] = {};  // neighbour blocks by direction code; nbr[13] = this
   TsdfSlot* tsdf = nullptr;
   int unknown = kVoxelsPerBlock;  // voxels without a distance (for the robot spheres)
-  std::bitset<kVoxelsPerBlock> queued;  // in the lower queue (working state, not in snapshots)
+  // The lower queue's bucket each voxel waits in, kNotQueued if none (working state, not in
+  // snapshots).
+  static constexpr std::uint16_t kNotQueued = 0xffff;
+  std::array<std::uint16_t, kVoxelsPerBlock> queued_bucket = not_queued();
+
+ private:
+  static constexpr std::array<std::uint16_t, kVoxelsPerBlock> not_queued() {
+    std::array<std::uint16_t, kVoxelsPerBlock> a{};
+    a.fill(kNotQueued);
+    return a;
+  }
 };
 
 /// Direction code of an offset in {-1, 0, 1}^3.
@@ -60,7 +71,8 @@ struct NeighbourTable {
 };
 
 /// Bucketed priority queue of (slot, voxel) keyed by |distance| (voxblox's BucketQueue idea):
-/// pops come in approximately increasing distance, which keeps re-expansions rare.
+/// pops come in approximately increasing distance, which keeps re-expansions rare. A voxel is
+/// pushed again when its key falls into an earlier bucket; the stale entry is skipped on pop.
 class BucketQueue {
  public:
   struct Entry {
@@ -68,8 +80,14 @@ class BucketQueue {
     std::uint16_t voxel;
   };
   void reset(double bucket_width, double max_key);
-  void push(EsdfSlot* s, int voxel, float key);
-  bool pop(Entry* e);
+  /// The bucket a key falls in (clamped to the last).
+  std::uint16_t bucket_of(float key) const {
+    const std::size_t b = static_cast<std::size_t>(std::fabs(key) * inv_width_);
+    return static_cast<std::uint16_t>(std::min(b, buckets_.size() - 1));
+  }
+  void push(EsdfSlot* s, int voxel, std::uint16_t bucket);
+  /// Pops from the lowest non-empty bucket; *bucket is the one popped from.
+  bool pop(Entry* e, std::uint16_t* bucket);
   bool empty() const { return size_ == 0; }
 
  private:

@@ -54,11 +54,13 @@ void SimWorld::intersect(const BatchRay* rays, BatchHit* hits, int n, bool coher
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   ctx.flags = coherent ? RTC_INTERSECT_CONTEXT_FLAG_COHERENT : RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
-  constexpr int P = 8;
+  // 16 rays a packet: a 320x240 frame took 0.7 ms less than with 8 (the main job, AVX-512
+  // host). Embree's 16- and 8-wide kernels can round a hit distance differently in the last bit.
+  constexpr int P = 16;
   for (int start = 0; start < n; start += P) {
     const int m = std::min(P, n - start);
-    alignas(32) int valid[P];
-    alignas(32) RTCRayHit8 rh;
+    alignas(64) int valid[P];
+    alignas(64) RTCRayHit16 rh;
     bool ok = true;  // one branch per packet; the comparisons are false for NaN
     for (int i = 0; i < P; ++i) {
       const BatchRay& r = rays[start + std::min(i, m - 1)];
@@ -89,7 +91,7 @@ void SimWorld::intersect(const BatchRay* rays, BatchHit* hits, int n, bool coher
         check_ray(Eigen::Vector3f(r.ox, r.oy, r.oz).cast<double>(), Eigen::Vector3f(r.dx, r.dy, r.dz).cast<double>());
       }
     }
-    rtcIntersect8(valid, impl_->ray_scene, &ctx, &rh);
+    rtcIntersect16(valid, impl_->ray_scene, &ctx, &rh);
     for (int i = 0; i < m; ++i) {
       BatchHit& h = hits[start + i];
       const unsigned g = rh.hit.geomID[i];
