@@ -50,17 +50,16 @@ bool SimWorld::is_occupied(const Eigen::Vector3d& p) const {
   return impl_->query(p, kInsideRadius) < 0.0;
 }
 
-void SimWorld::intersect(const BatchRay* rays, BatchHit* hits, int n, bool coherent) const {
-  RTCIntersectContext ctx;
-  rtcInitIntersectContext(&ctx);
-  ctx.flags = coherent ? RTC_INTERSECT_CONTEXT_FLAG_COHERENT : RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
-  // 16 rays a packet: a 320x240 frame took 0.7 ms less than with 8 (the main job, AVX-512
-  // host). Embree's 16- and 8-wide kernels can round a hit distance differently in the last bit.
-  constexpr int P = 16;
+template <int P, typename RayHitP>
+void intersect_packets(const SimWorld::Impl& impl, RTCIntersectContext& ctx, const SimWorld::BatchRay* rays,
+                       SimWorld::BatchHit* hits, int n) {
+  using BatchHit = SimWorld::BatchHit;
+  using BatchRay = SimWorld::BatchRay;
+  constexpr auto kNoObject = SimWorld::kNoObject;
   for (int start = 0; start < n; start += P) {
     const int m = std::min(P, n - start);
-    alignas(64) int valid[P];
-    alignas(64) RTCRayHit16 rh;
+    alignas(4 * P) int valid[P];
+    alignas(4 * P) RayHitP rh;
     bool ok = true;  // one branch per packet; the comparisons are false for NaN
     for (int i = 0; i < P; ++i) {
       const BatchRay& r = rays[start + std::min(i, m - 1)];
@@ -91,7 +90,8 @@ void SimWorld::intersect(const BatchRay* rays, BatchHit* hits, int n, bool coher
         check_ray(Eigen::Vector3f(r.ox, r.oy, r.oz).cast<double>(), Eigen::Vector3f(r.dx, r.dy, r.dz).cast<double>());
       }
     }
-    rtcIntersect16(valid, impl_->ray_scene, &ctx, &rh);
+    if constexpr (P == 16) rtcIntersect16(valid, impl.ray_scene, &ctx, &rh);
+    else rtcIntersect8(valid, impl.ray_scene, &ctx, &rh);
     for (int i = 0; i < m; ++i) {
       BatchHit& h = hits[start + i];
       const unsigned g = rh.hit.geomID[i];
@@ -102,8 +102,8 @@ void SimWorld::intersect(const BatchRay* rays, BatchHit* hits, int n, bool coher
         continue;
       }
       h.t = rh.ray.tfar[i];
-      h.object = g == impl_->tri_geom ? impl_->tri_object[rh.hit.primID[i]]
-                                      : impl_->cyl_object[rh.hit.primID[i]];
+      h.object = g == impl.tri_geom ? impl.tri_object[rh.hit.primID[i]]
+                                      : impl.cyl_object[rh.hit.primID[i]];
       float nx = rh.hit.Ng_x[i], ny = rh.hit.Ng_y[i], nz = rh.hit.Ng_z[i];
       const float len = std::sqrt(nx * nx + ny * ny + nz * nz);
       const float dot = nx * rh.ray.dir_x[i] + ny * rh.ray.dir_y[i] + nz * rh.ray.dir_z[i];
@@ -113,6 +113,18 @@ void SimWorld::intersect(const BatchRay* rays, BatchHit* hits, int n, bool coher
       h.nz = nz * s;
     }
   }
+}
+
+void SimWorld::intersect(const BatchRay* rays, BatchHit* hits, int n, bool coherent) const {
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  ctx.flags = coherent ? RTC_INTERSECT_CONTEXT_FLAG_COHERENT : RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+  // Camera rows go in packets of 16: a 320x240 frame took 0.7 ms less than with 8 (the main job,
+  // AVX-512 host). Single rays (raycast(): lidar, viewpoints, the judge) stay in packets of 8,
+  // 8 % faster for the lidar than 16. Embree's 16- and 8-wide kernels can round a hit distance
+  // differently in the last bit.
+  if (coherent) intersect_packets<16, RTCRayHit16>(*impl_, ctx, rays, hits, n);
+  else intersect_packets<8, RTCRayHit8>(*impl_, ctx, rays, hits, n);
 }
 
 Bgr SimWorld::albedo(std::uint32_t object, const Eigen::Vector3d& p,
