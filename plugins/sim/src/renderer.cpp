@@ -55,8 +55,12 @@ void render_rows_sim(const SimWorld& world, const CameraModel& cam, const Eigen:
       double I = scene.ambient;
       for (const PointLight& l : scene.lights) {
         const Eigen::Vector3d L = l.position - p;
+        // A light behind the surface adds nothing: the cosine's sign is the dot product's, so
+        // its square root and divisions are skipped (the test below stays for the last bits).
+        const double facing = n.dot(L);
+        if (!(facing > 0)) continue;
         const double dist = L.norm();
-        const double c = n.dot(L) / std::max(dist, 1e-9);
+        const double c = facing / std::max(dist, 1e-9);
         if (c > 0) I += l.intensity * c / (1.0 + (dist / l.falloff) * (dist / l.falloff));
       }
       I = std::min(I, 1.25);  // keep bright paint from saturating
