@@ -1,9 +1,13 @@
-// The RGB-D renderer: exact depth, frame conventions, determinism, textures, labels.
+// The RGB-D renderer: exact depth, frame conventions, determinism, textures, labels, and the
+// packed Lambert shading against the plain loop.
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstring>
 
 #include "augplan/messages.hpp"
+#include "augplan/rng.hpp"
+#include "augplan/sim/lambert_lights.hpp"
 #include "augplan/sim/layout.hpp"
 #include "augplan/sim/renderer.hpp"
 #include "augplan/sim/sim_world.hpp"
@@ -203,4 +207,31 @@ TEST_CASE("any WorldModel renders through raycast()", "[sim][render]") {
   for (float d : out.depth.storage()) max_err = std::max(max_err, std::abs(d - 2.5));
   CHECK(max_err < 1e-6);
   CHECK(out.material.at(40, 30) == static_cast<int>(Material::Specular));
+}
+
+TEST_CASE("packed Lambert shading has the plain loop's bits, lights behind and at the point included", "[sim][render]") {
+  Rng rng(5);
+  int lit = 0, behind = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    Scene scene;
+    scene.ambient = rng.uniform(0.1, 0.5);
+    const int n_lights = static_cast<int>(rng.below(12));  // odd and even counts, and none
+    for (int k = 0; k < n_lights; ++k)
+      scene.lights.push_back({Vector3d(rng.uniform(-8, 8), rng.uniform(-8, 8), rng.uniform(0, 3)),
+                              rng.uniform(0.2, 1.0), rng.uniform(1.0, 12.0)});
+    const LambertLights lights(scene);
+    for (int k = 0; k < 20; ++k) {
+      Vector3d p(rng.uniform(-8, 8), rng.uniform(-8, 8), rng.uniform(0, 3));
+      if (n_lights > 0 && k == 0) p = scene.lights[0].position;  // a light at the point (distance 0)
+      Vector3d n(rng.normal(), rng.normal(), rng.normal());
+      if (k == 1) n = Vector3d(0, 0, 1);  // axis-aligned faces, as the walls and floors
+      n.normalize();
+      const double packed = lights.irradiance(p, n), plain = lights.irradiance_reference(p, n);
+      INFO("trial " << trial << ", point " << k << ", " << n_lights << " lights");
+      REQUIRE(std::memcmp(&packed, &plain, sizeof(double)) == 0);
+      for (const PointLight& l : scene.lights) ((l.position - p).dot(n) > 0 ? lit : behind) += 1;
+    }
+  }
+  CHECK(lit > 1000);
+  CHECK(behind > 1000);
 }

@@ -5,6 +5,7 @@
 #include <thread>
 #include <vector>
 
+#include "augplan/sim/lambert_lights.hpp"
 #include "augplan/sim/renderer.hpp"
 #include "augplan/sim/sim_world.hpp"
 
@@ -18,10 +19,12 @@ void ensure(RenderOutput& out, int w, int h) {
   if (out.material.width() != w || out.material.height() != h) out.material = Image<std::uint16_t>(w, h);
 }
 
+
 /// Rows [v0, v1) of a SimWorld through the batched Embree path.
 void render_rows_sim(const SimWorld& world, const CameraModel& cam, const Eigen::Isometry3d& T,
                      double max_depth, int v0, int v1, RenderOutput& out) {
   const Scene& scene = world.scene();
+  const LambertLights lights(scene);
   const Eigen::Matrix3f R = T.linear().cast<float>();
   const Eigen::Vector3f o = T.translation().cast<float>();
   const int w = cam.width;
@@ -52,17 +55,7 @@ void render_rows_sim(const SimWorld& world, const CameraModel& cam, const Eigen:
       const Eigen::Vector3d p = (o + h.t * Eigen::Vector3f(rays[u].dx, rays[u].dy, rays[u].dz)).cast<double>();
       const Eigen::Vector3d n(h.nx, h.ny, h.nz);
       const Bgr a = world.albedo(h.object, p, n);
-      double I = scene.ambient;
-      for (const PointLight& l : scene.lights) {
-        const Eigen::Vector3d L = l.position - p;
-        // A light behind the surface adds nothing: the cosine's sign is the dot product's, so
-        // its square root and divisions are skipped (the test below stays for the last bits).
-        const double facing = n.dot(L);
-        if (!(facing > 0)) continue;
-        const double dist = L.norm();
-        const double c = facing / std::max(dist, 1e-9);
-        if (c > 0) I += l.intensity * c / (1.0 + (dist / l.falloff) * (dist / l.falloff));
-      }
+      double I = lights.irradiance(p, n);
       I = std::min(I, 1.25);  // keep bright paint from saturating
       for (int k = 0; k < 3; ++k)
         rgb[3 * u + k] = static_cast<std::uint8_t>(std::min(255.0, a[k] * I + 0.5));
