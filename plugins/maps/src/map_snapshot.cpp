@@ -9,7 +9,8 @@
 
 namespace augplan::maps {
 
-MapSnapshot::MapSnapshot(MapInfo info, BlockMap blocks) : info_(info), blocks_(std::move(blocks)) {
+MapSnapshot::MapSnapshot(MapInfo info, BlockMap blocks)
+    : info_(info), inv_voxel_(1.0 / info.voxel_size), blocks_(std::move(blocks)) {
   const double bs = info_.block_size();
   if (blocks_.empty()) return;
   BlockIndex lo = blocks_.begin()->first, hi = lo;
@@ -63,19 +64,19 @@ VoxelState MapSnapshot::voxel_state(int x, int y, int z) const {
 }
 
 VoxelState MapSnapshot::state(const Eigen::Vector3d& p) const {
-  const double inv = 1.0 / info_.voxel_size;
+  const double inv = inv_voxel_;
   return voxel_state(grid_floor(p.x(), inv), grid_floor(p.y(), inv), grid_floor(p.z(), inv));
 }
 
 VoxelState MapSnapshot::observed_state(const Eigen::Vector3d& p) const {
-  const double inv = 1.0 / info_.voxel_size;
+  const double inv = inv_voxel_;
   const TsdfVoxel* v = tsdf_voxel(grid_floor(p.x(), inv), grid_floor(p.y(), inv), grid_floor(p.z(), inv));
   if (!v || v->weight < info_.min_weight) return VoxelState::Unknown;
   return v->distance <= 0 ? VoxelState::Occupied : VoxelState::Free;
 }
 
 std::optional<double> MapSnapshot::surface_distance(const Eigen::Vector3d& p) const {
-  const double inv = 1.0 / info_.voxel_size;
+  const double inv = inv_voxel_;
   const int x = grid_floor(p.x(), inv), y = grid_floor(p.y(), inv), z = grid_floor(p.z(), inv);
   if (const TsdfVoxel* v = tsdf_voxel(x, y, z);
       v && v->weight >= info_.min_weight && std::abs(v->distance) < info_.truncation)
@@ -85,7 +86,7 @@ std::optional<double> MapSnapshot::surface_distance(const Eigen::Vector3d& p) co
 }
 
 std::optional<DistanceSample> MapSnapshot::distance(const Eigen::Vector3d& p) const {
-  const double inv = 1.0 / info_.voxel_size;
+  const double inv = inv_voxel_;
   const Eigen::Vector3d g = p * inv - Eigen::Vector3d::Constant(0.5);  // voxel-centre grid
   const int x0 = static_cast<int>(std::floor(g.x())), y0 = static_cast<int>(std::floor(g.y())),
             z0 = static_cast<int>(std::floor(g.z()));
@@ -135,7 +136,7 @@ std::optional<Eigen::Vector3d> MapSnapshot::raycast(const Eigen::Vector3d& origi
   const double n = direction.norm();
   if (!(n > 0) || !(max_range > 0)) return std::nullopt;
   const Eigen::Vector3d dir = direction / n;
-  const double inv = 1.0 / info_.voxel_size;
+  const double inv = inv_voxel_;
   std::optional<Eigen::Vector3d> hit;
   const Eigen::Vector3d end = origin + dir * max_range;
   traverse_cells(origin, end, inv, [&](int x, int y, int z) {

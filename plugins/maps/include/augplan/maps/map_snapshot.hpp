@@ -74,6 +74,7 @@ class MapSnapshot final : public MapQuery {
  private:
   const BlockPair* find(int bx, int by, int bz) const;
   MapInfo info_;
+  double inv_voxel_;  // 1 / voxel size, once: every point query scales by it
   BlockMap blocks_;
   Eigen::AlignedBox3d bounds_;
   // Into blocks_, unless too sparse: the planners' per-voxel queries read an array, not the hash.
