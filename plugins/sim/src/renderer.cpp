@@ -19,7 +19,6 @@ void ensure(RenderOutput& out, int w, int h) {
   if (out.material.width() != w || out.material.height() != h) out.material = Image<std::uint16_t>(w, h);
 }
 
-
 /// Rows [v0, v1) of a SimWorld through the batched Embree path.
 void render_rows_sim(const SimWorld& world, const CameraModel& cam, const Eigen::Isometry3d& T,
                      double max_depth, int v0, int v1, RenderOutput& out) {
