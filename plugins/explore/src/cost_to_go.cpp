@@ -141,12 +141,18 @@ CostToGo CostToGo::compute(const MapQuery& map, const Eigen::Vector3d& position,
     kx0 = std::max(kx0, cell(mb.min().x()) - 1), kx1 = std::min(kx1, cell(mb.max().x()) + 1);
     ky0 = std::max(ky0, cell(mb.min().y()) - 1), ky1 = std::min(ky1, cell(mb.max().y()) + 1);
   }
-  for (int kx = kx0; kx <= kx1; ++kx)
+  // A column's guide row depends on ky only: computed once per ky, not once per column.
+  std::vector<int> row_of(std::max(0, ky1 - ky0 + 1));
+  for (int ky = ky0; ky <= ky1; ++ky)
+    row_of[ky - ky0] = static_cast<int>(std::floor(((ky + 0.5) * vs - lo.y()) / g.res_));
+  for (int kx = kx0; kx <= kx1; ++kx) {
+    const double x = (kx + 0.5) * vs;
+    const int cx = static_cast<int>(std::floor((x - lo.x()) / g.res_));
+    if (cx < 0 || cx >= g.nx_) continue;
     for (int ky = ky0; ky <= ky1; ++ky) {
-      const double x = (kx + 0.5) * vs, y = (ky + 0.5) * vs;
-      const int cx = static_cast<int>(std::floor((x - lo.x()) / g.res_));
-      const int cy = static_cast<int>(std::floor((y - lo.y()) / g.res_));
-      if (cx < 0 || cy < 0 || cx >= g.nx_ || cy >= g.ny_ || obstacle[cy * g.nx_ + cx]) continue;
+      const double y = (ky + 0.5) * vs;
+      const int cy = row_of[ky - ky0];
+      if (cy < 0 || cy >= g.ny_ || obstacle[cy * g.nx_ + cx]) continue;
       // Every second voxel layer and the top one (the scan is most of a re-plan's time; the
       // hard checks on the ESDF keep safety, the guide only needs the walls and furniture).
       for (int kz = kz0;; kz = std::min(kz + 2, kz1)) {
@@ -157,6 +163,7 @@ CostToGo CostToGo::compute(const MapQuery& map, const Eigen::Vector3d& position,
         if (kz == kz1) break;
       }
     }
+  }
 
   // Inflate by the radius less half a cell: the obstacle may lie anywhere in its cell, and an
   // optimistic guide must not close a doorway that the vehicle fits through.
