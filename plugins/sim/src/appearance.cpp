@@ -8,10 +8,10 @@
 namespace augplan::sim {
 namespace {
 
-// A small integer mixer (lowbias32-style); quality is ample for textures. hash3(x, y, seed)
-// finalises x A ^ y B ^ seed C (mod 2^32).
-constexpr std::uint32_t kHashX = 0x8da6b343u, kHashY = 0xd8163841u, kHashSeed = 0xcb1ab31fu;
-std::uint32_t finalise(std::uint32_t h) {
+std::uint32_t hash3(std::int64_t x, std::int64_t y, std::uint32_t seed) {
+  // A small integer mixer (lowbias32-style); quality is ample for textures.
+  std::uint32_t h = static_cast<std::uint32_t>(x) * 0x8da6b343u ^
+                    static_cast<std::uint32_t>(y) * 0xd8163841u ^ seed * 0xcb1ab31fu;
   h ^= h >> 16;
   h *= 0x7feb352du;
   h ^= h >> 15;
@@ -19,11 +19,9 @@ std::uint32_t finalise(std::uint32_t h) {
   h ^= h >> 16;
   return h;
 }
-std::uint32_t hash3(std::int64_t x, std::int64_t y, std::uint32_t seed) {
-  return finalise(static_cast<std::uint32_t>(x) * kHashX ^ static_cast<std::uint32_t>(y) * kHashY ^ seed * kHashSeed);
+double hash01(std::int64_t x, std::int64_t y, std::uint32_t seed) {
+  return (hash3(x, y, seed) >> 8) * (1.0 / 16777216.0);
 }
-double unit_of(std::uint32_t h) { return (h >> 8) * (1.0 / 16777216.0); }
-double hash01(std::int64_t x, std::int64_t y, std::uint32_t seed) { return unit_of(hash3(x, y, seed)); }
 
 /// std::floor for texture coordinates: truncation and a correction (baseline x86-64 has no
 /// floor instruction; the patterns take one to eight per pixel). Equal to std::floor for every
@@ -41,12 +39,8 @@ double value_noise(double x, double y, std::uint32_t seed) {
   const double fx = floor_of(x), fy = floor_of(y);
   const auto ix = static_cast<std::int64_t>(fx), iy = static_cast<std::int64_t>(fy);
   const double ax = smooth(x - fx), ay = smooth(y - fy);
-  // The four corners' hashes share their products: (x + 1) A = x A + A (mod 2^32).
-  const std::uint32_t x0 = static_cast<std::uint32_t>(ix) * kHashX, x1 = x0 + kHashX;
-  const std::uint32_t y0 = static_cast<std::uint32_t>(iy) * kHashY, y1 = y0 + kHashY;
-  const std::uint32_t s = seed * kHashSeed;
-  const double a = unit_of(finalise(x0 ^ y0 ^ s)), b = unit_of(finalise(x1 ^ y0 ^ s));
-  const double c = unit_of(finalise(x0 ^ y1 ^ s)), d = unit_of(finalise(x1 ^ y1 ^ s));
+  const double a = hash01(ix, iy, seed), b = hash01(ix + 1, iy, seed);
+  const double c = hash01(ix, iy + 1, seed), d = hash01(ix + 1, iy + 1, seed);
   return (a + (b - a) * ax) * (1 - ay) + (c + (d - c) * ax) * ay;
 }
 
