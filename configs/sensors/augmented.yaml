@@ -15,6 +15,9 @@ stages:
   perception:
     type: complete.network
     inputs: {rgb: camera.rgb, depth: sparse.depth}
-    params: {model: ../../models/augplan_completion_sim_half.onnx, report_ms: false}
+    # measured_min_scale: measured pixels keep the card's minimum Laplace scale, not the network's b
+    # (their depth is the measurement); chosen in session 22 on validation worlds 2027-2036, 240
+    # trials: 225 successes against 220 (collisions 9 against 14; docs/results.md, "Session 22").
+    params: {model: ../../models/augplan_completion_sim_half.onnx, report_ms: false, measured_min_scale: true}
   map:
     inputs: {depth: perception.depth, info: camera.info, pose: camera.pose}

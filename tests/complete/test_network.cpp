@@ -130,6 +130,33 @@ TEST_CASE("network: lower_bound_scales moves predicted pixels k scales toward th
   for (std::size_t i = 0; i < nn.size(); ++i) REQUIRE(plain.depth.data()[i] == Approx(nn.data()[i]).margin(1e-5));
 }
 
+TEST_CASE("network: measured_min_scale gives measured pixels the card's minimum scale", "[complete][network]") {
+  const fs::path model = prior_model(64, 48, "prior_ms", true);  // depth = nearest fill, b = 0.05 m
+  write(default_card_path(model),
+        card_text(64, 48, "  depth: {name: depth, mode: absolute}\n  laplace_scale: {name: b, min: 0.005}\n"));
+  NetworkCompleter net(load_model_card(default_card_path(model)));
+  const test::Frame f = small_frame(64, 48);
+  complete::RunOptions opt;
+  opt.measured_min_scale = true;
+  const NetworkOutput out = net.run(&f.bgr, f.depth, opt);
+  opt.measured_min_scale = false;
+  const NetworkOutput plain = net.run(&f.bgr, f.depth, opt);
+  REQUIRE(out.scale);
+  REQUIRE(plain.scale);
+  std::size_t measured = 0;
+  for (std::size_t i = 0; i < out.depth.size(); ++i) {
+    REQUIRE(out.depth.data()[i] == plain.depth.data()[i]);  // depth untouched
+    if (f.depth.data()[i] > 0) {
+      REQUIRE(out.scale->data()[i] == 0.005f);
+      ++measured;
+    } else {
+      REQUIRE(out.scale->data()[i] == plain.scale->data()[i]);
+    }
+  }
+  CHECK(measured > 50);
+  CHECK(plain.scale->data()[0] == Approx(0.05f));  // off: the network's b everywhere
+}
+
 TEST_CASE("network: near_surface_px grows near surfaces into far ones at depth edges", "[complete][network]") {
   const fs::path model = prior_model(64, 48, "prior_ns", true);  // depth = nearest fill
   write(default_card_path(model), card_text(64, 48, "  depth: {name: depth, mode: absolute}\n  laplace_scale: {name: b}\n"));
@@ -354,4 +381,9 @@ TEST_CASE("network: the stage's check hook reports model errors as ParamError on
   const auto [bound_key, bound_what] = check_error();
   CHECK(bound_key == "lower_bound_scales");
   CHECK_THAT(bound_what, Catch::Matchers::Contains("laplace_scale"));
+  v.erase("lower_bound_scales");
+  v["measured_min_scale"] = true;  // no laplace_scale output either
+  const auto [min_key, min_what] = check_error();
+  CHECK(min_key == "measured_min_scale");
+  CHECK_THAT(min_what, Catch::Matchers::Contains("laplace_scale"));
 }

@@ -3,6 +3,7 @@
 // per-pixel ray cache, the band's block marking), distance()'s one-block lookup and the lower
 // wavefront's current keys.
 #include <catch2/catch.hpp>
+#include <optional>
 #include <set>
 #include <tuple>
 
@@ -240,6 +241,64 @@ TEST_CASE("an uncertain prediction still carves the free space well in front of 
   CHECK(weight_at(free_probe, b.data(), false) == Approx(w_free * surface_factor));
   // The surface band keeps the precision weight either way.
   CHECK(weight_at(band_probe, b.data(), true) == Approx(w_band * surface_factor));
+}
+
+TEST_CASE("esdf_uncertainty_scales moves only uncertain surfaces k b nearer in the ESDF", "[maps][confidence][esdf]") {
+  const Camera cam;
+  const Eigen::Isometry3d T = look({0, 0, 1.2}, 0.0, 0.0);  // image right (u > cx) looks toward -y
+  const auto depth = render(room_sdf, cam, T);              // the wall at x = 2 m
+  // The left half measured (b = 0), the right half predicted with b = 0.1 m.
+  std::vector<float> b(depth.size(), 0.0f);
+  for (int v = 0; v < cam.height; ++v)
+    for (int u = cam.width / 2; u < cam.width; ++u) b[std::size_t(v) * cam.width + u] = 0.1f;
+  struct Probe {
+    std::optional<float> esdf;
+    float tsdf_at_wall;
+    std::uint8_t scale_at_wall;
+  };
+  auto run = [&](double k, const float* conf, const Eigen::Vector3d& probe) {
+    MapperConfig c = config(0.1);
+    c.esdf_uncertainty_scales = k;
+    TsdfEsdfMapper m(c);
+    DepthFrame f = frame(depth, cam, T);
+    f.confidence = conf;
+    f.confidence_kind = conf ? DepthFrame::ConfidenceKind::LaplaceScale : DepthFrame::ConfidenceKind::None;
+    m.integrate_depth(f);
+    m.update_esdf(std::nullopt);
+    const auto s = m.snapshot();
+    const Eigen::Vector3d wall(1.95, probe.y(), probe.z());
+    const auto* v = s->tsdf_voxel(grid_floor(wall.x(), 10), grid_floor(wall.y(), 10), grid_floor(wall.z(), 10));
+    REQUIRE(v);
+    return Probe{s->esdf_value(grid_floor(probe.x(), 10), grid_floor(probe.y(), 10), grid_floor(probe.z(), 10)),
+                 v->distance, v->scale};
+  };
+  const Eigen::Vector3d measured_side(1.55, 0.5, 1.25), predicted_side(1.55, -0.5, 1.25);
+  for (const auto& probe : {measured_side, predicted_side}) {
+    const Probe off = run(0.0, b.data(), probe), on = run(1.0, b.data(), probe), none = run(1.0, nullptr, probe);
+    REQUIRE(off.esdf);
+    REQUIRE(on.esdf);
+    REQUIRE(none.esdf);
+    CHECK(*off.esdf == Approx(0.45).margin(0.1));
+    CHECK(on.tsdf_at_wall == off.tsdf_at_wall);  // the TSDF is not moved
+    CHECK(off.scale_at_wall == 0);                // off: the byte is not written
+    CHECK(*none.esdf == *off.esdf);               // depth without confidence: b = 0
+    CHECK(none.scale_at_wall == 0);
+    if (probe.y() > 0) {
+      CHECK(on.scale_at_wall == 0);
+      CHECK(*on.esdf == *off.esdf);
+    } else {
+      CHECK(on.scale_at_wall == 50);  // 0.1 m in 2 mm steps
+      CHECK(*on.esdf == Approx(*off.esdf - 0.1f).margin(1e-4));
+    }
+  }
+  // Saturation: b = 1 m counts as 0.51 m.
+  const std::vector<float> far_b(depth.size(), 1.0f);
+  const Probe off = run(0.0, far_b.data(), predicted_side), on = run(2.0, far_b.data(), predicted_side);
+  CHECK(on.scale_at_wall == 255);
+  CHECK(*on.esdf == Approx(*off.esdf - 2.0f * 0.51f).margin(1e-4));
+  MapperConfig bad = config(0.1);
+  bad.esdf_uncertainty_scales = -1;
+  CHECK_THROWS_WITH(bad.validate(), Catch::Contains("esdf_uncertainty_scales"));
 }
 
 TEST_CASE("snapshot: voxel lookups answer the same through the dense block index and the hash", "[maps]") {

@@ -114,6 +114,9 @@ const ParamSet<NetworkParams>& network_params() {
       .bind("downscale", &P::run, &RunOptions::downscale).range(0, 4)
       .describe("0: the card's input.downscale (1 when it has none); f > 1: run the model at 1/f of the frame (about 1/f^2 of the time; frames at the card's size): "
                 "nearest valid sparse sample per f x f cell, residual and b upsampled onto the full-size nearest fill")
+      .bind("measured_min_scale", &P::run, &RunOptions::measured_min_scale)
+      .describe("measured pixels output the card's minimum Laplace scale as b (their depth is the measurement); "
+                "needs keep_measured and a laplace_scale card")
       .bind("near_surface_px", &P::run, &RunOptions::near_surface_px).range(0, 20).in("px")
       .describe("r > 0: predicted pixels take the nearest depth within r pixels (measured ones included), so a "
                 "near surface grows r pixels into the far one at depth edges; 0 = off")
@@ -230,6 +233,11 @@ void check_card(const NetworkParams& o, const ModelCard& card, bool rgb_connecte
   if (o.run.lower_bound_scales > 0 && !card.has_laplace_scale)
     throw ParamError("lower_bound_scales",
                      "needs a model whose card has output.laplace_scale; '" + card.card_path.string() + "' has none");
+  if (o.run.measured_min_scale && !card.has_laplace_scale)
+    throw ParamError("measured_min_scale",
+                     "needs a model whose card has output.laplace_scale; '" + card.card_path.string() + "' has none");
+  if (o.run.measured_min_scale && !o.run.keep_measured)
+    throw ParamError("measured_min_scale", "needs keep_measured: true (only kept measurements are measured pixels)");
 }
 
 class Network final : public Stage {

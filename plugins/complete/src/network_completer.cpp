@@ -347,9 +347,12 @@ NetworkOutput NetworkCompleter::run(const Image<std::uint8_t>* bgr_in, const Ima
   float* out = r.depth.data();
   const auto k = static_cast<float>(opt.lower_bound_scales);
   const float* b = k > 0.0f && r.scale ? r.scale->data() : nullptr;
+  float* measured_b = opt.measured_min_scale && r.scale ? r.scale->data() : nullptr;
+  const auto min_b = static_cast<float>(card_.min_scale);
   for (std::size_t i = 0; i < r.depth.size(); ++i) {
     if (keep_measured && in[i] > 0.0f && std::isfinite(in[i])) {
       out[i] = in[i];
+      if (measured_b) measured_b[i] = min_b;
       continue;
     }
     if (!std::isfinite(out[i])) out[i] = 0.0f;        // the network gave no depth here

@@ -177,6 +177,9 @@ void TsdfEsdfMapper::Impl::seed_from_tsdf(EsdfSlot* s, EsdfStats& st) {
   const float min_w = static_cast<float>(cfg.min_weight);
   const float min_diff = static_cast<float>(cfg.esdf_min_diff);
   const float max_d = static_cast<float>(cfg.esdf_max_distance);
+  // Sources known only from uncertain predictions move k b towards the free side (the header's
+  // esdf_uncertainty_scales); inside or outside stays the TSDF's sign.
+  const float offset_per_step = static_cast<float>(cfg.esdf_uncertainty_scales) * kTsdfScaleStep;
   for (int i = 0; i < kVoxelsPerBlock; ++i) {
     const TsdfVoxel& tv = tb.voxels[i];
     if (tv.weight < min_w) continue;
@@ -184,11 +187,12 @@ void TsdfEsdfMapper::Impl::seed_from_tsdf(EsdfSlot* s, EsdfStats& st) {
     const float od = rd(s).distance[i];
     const bool inside = tv.distance < 0;
     if (std::fabs(tv.distance) < band) {
-      if ((fl & kEsdfFixed) && !(fl & kEsdfHallucinated) && std::fabs(tv.distance - od) < min_diff) continue;
-      if (fl & kEsdfObserved) raise_children_if_worse(s, i, od, tv.distance);
+      const float source = tv.distance - offset_per_step * float(tv.scale);
+      if ((fl & kEsdfFixed) && !(fl & kEsdfHallucinated) && std::fabs(source - od) < min_diff) continue;
+      if (fl & kEsdfObserved) raise_children_if_worse(s, i, od, source);
       else --s->unknown;
       EsdfBlock& b = wr(s);
-      b.distance[i] = tv.distance;
+      b.distance[i] = source;
       b.flags[i] = kEsdfObserved | kEsdfFixed | (inside ? kEsdfInside : 0);
       b.parent[i] = kNoParent;
       push_lower(s, i);

@@ -46,6 +46,16 @@ inline void blend_color(TsdfVoxel& v, float old_w, float w, const std::uint8_t* 
     v.color[c] = static_cast<std::uint8_t>(std::lround(v.color[c] + a * (float(bgr[c]) - v.color[c])));
 }
 
+/// Weight-averages Laplace scale b (m) into v.scale, with the weight v gained in this update
+/// (v.weight - old_w; 0 at the weight cap, where the average stays).
+inline void blend_scale(TsdfVoxel& v, float old_w, float b) {
+  const float w = v.weight - old_w;
+  if (!(w > 0.0f) || !(b >= 0.0f)) return;
+  const float q = std::min(b / kTsdfScaleStep, 255.0f);
+  const float mean = (float(v.scale) * old_w + q * w) / v.weight;
+  v.scale = static_cast<std::uint8_t>(std::lround(std::clamp(mean, 0.0f, 255.0f)));
+}
+
 UpdateParams update_params(const MapperConfig& c) {
   UpdateParams p;
   p.trunc = static_cast<float>(c.truncation);
@@ -72,6 +82,8 @@ void MapperConfig::validate() const {
   need(max_weight > 0, "max_weight", "must be > 0");
   need(weight_floor >= 0, "weight_floor", "must be >= 0");
   need(esdf_max_distance > fixed_band(), "esdf_max_distance", "must be larger than the fixed band");
+  need(esdf_uncertainty_scales >= 0 && std::isfinite(esdf_uncertainty_scales), "esdf_uncertainty_scales",
+       "must be >= 0 and finite");
   need(confidence_b0 > 0, "confidence_b0", "must be > 0");
   need(min_weight > 0, "min_weight", "must be > 0");
 }
@@ -206,6 +218,9 @@ IntegrationStats TsdfEsdfMapper::integrate_depth(const DepthFrame& f) {
   const bool laplace = f.confidence_kind == DepthFrame::ConfidenceKind::LaplaceScale;
   const float inv_b0 = static_cast<float>(1.0 / c.confidence_b0);
   const bool free_space_conf = c.confidence_free_space;
+  // Each voxel's in-band updates average their Laplace scale into TsdfVoxel::scale (for the
+  // ESDF's uncertainty offset); off, the byte stays 0 and nothing else changes.
+  const bool keep_scale = laplace && f.confidence && c.esdf_uncertainty_scales > 0;
   const bool carving = c.carving, clear_invalid = c.clear_invalid && clear_range > 0;
   const UpdateParams up = update_params(c);
   const float block_radius = static_cast<float>(bs * 0.8660254);
@@ -279,6 +294,7 @@ IntegrationStats TsdfEsdfMapper::integrate_depth(const DepthFrame& f) {
           if (update_voxel(vox, sdf, w, up)) {
             ++updated;
             if (f.bgr && sdf < ftrunc && sdf > -ftrunc) blend_color(vox, old_w, vox.weight - old_w, f.bgr + 3 * pix);
+            if (keep_scale && sdf < ftrunc && sdf > -ftrunc) blend_scale(vox, old_w, f.confidence[pix]);
           }
         }
       }

@@ -84,6 +84,8 @@ const ParamSet<TsdfParams>& tsdf_params() {
       .bind("esdf_min_distance", &P::mapper, &M::esdf_min_distance).at_least(0.0).in("m")
       .describe("fixed band |tsdf| < this takes the TSDF value; 0 = truncation")
       .bind("esdf_min_diff", &P::mapper, &M::esdf_min_diff).at_least(0.0).in("m").describe("ignore smaller TSDF changes in the ESDF")
+      .bind("esdf_uncertainty_scales", &P::mapper, &M::esdf_uncertainty_scales).at_least(0.0)
+      .describe("k > 0: ESDF sources take tsdf - k b, b the voxel's averaged Laplace scale (laplace_scale depth only; 0 = off)")
       .bind("min_weight", &P::mapper, &M::min_weight).at_least(1e-9).describe("TSDF weight from which a voxel counts as observed")
       .bind("occupied_sphere_radius", &P::mapper, &M::occupied_sphere_radius).at_least(0.0).in("m")
       .describe("unknown voxels within this distance of the robot become obstacles (0 = off)")

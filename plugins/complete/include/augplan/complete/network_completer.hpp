@@ -48,6 +48,11 @@ struct RunOptions {
   /// grows by r pixels into the far one, where completion is least sure which side a pixel is
   /// on; a door jamb or a wall's end is then never thinner than measured. Measured pixels kept.
   int near_surface_px = 0;
+  /// true (needs keep_measured and a card with laplace_scale): measured pixels report the
+  /// card's minimum scale as b. Their depth is the measurement; the network's b there is the
+  /// scale of its own prediction's error, which keep_measured replaced. The map then weighs
+  /// them fully and gives them no uncertainty offset.
+  bool measured_min_scale = false;
 };
 
 class NetworkCompleter {

@@ -49,6 +49,12 @@ struct MapperConfig {
   double esdf_max_distance = 2.0;    // m
   double esdf_min_distance = 0.0;    // m, fixed band |tsdf| < this; 0 = truncation
   double esdf_min_diff = 1e-3;       // m, smaller TSDF changes of fixed voxels are ignored
+  /// k >= 0: a fixed-band voxel's ESDF source value is its TSDF distance minus k times its
+  /// voxels' weight-averaged Laplace scale b (from Laplace-scale confidence images; measured
+  /// depth without confidence has b = 0), so surfaces known only from uncertain predictions are
+  /// k b nearer to the planner than the prediction's mean (P(nearer) = exp(-k) / 2), while
+  /// measured ones stay where they are. The TSDF itself (state, mesh, files) is unchanged. 0 = off.
+  double esdf_uncertainty_scales = 0.0;
   double min_weight = 1e-4;          // TSDF weight for "observed"
   double occupied_sphere_radius = 3.0;  // m, unknown voxels this close to the robot become obstacles
   double clear_sphere_radius = 0.0;     // m, unknown voxels this close become free (0 = off)

@@ -48,13 +48,18 @@ inline int block_of(int voxel) { return voxel >= 0 ? voxel / kVoxelsPerSide : -(
 inline int local_of(int voxel) { return voxel - block_of(voxel) * kVoxelsPerSide; }
 
 /// One TSDF voxel: 12 bytes like voxblox. distance (m, truncated, positive in front of the
-/// surface), weight (sum of integration weights, 0 = never observed), colour (B, G, R).
+/// surface), weight (sum of integration weights, 0 = never observed), colour (B, G, R), and
+/// scale: the weight-averaged Laplace scale of the in-band updates in steps of
+/// kTsdfScaleStep (saturating at 255 steps); kept only with MapperConfig::esdf_uncertainty_scales
+/// > 0 and Laplace-scale confidence, else 0. Not saved in map files.
 struct TsdfVoxel {
   float distance = 0.0f;
   float weight = 0.0f;
   std::uint8_t color[3] = {0, 0, 0};
-  std::uint8_t pad = 0;
+  std::uint8_t scale = 0;
 };
+static_assert(sizeof(TsdfVoxel) == 12, "TSDF voxel must stay 12 bytes");
+inline constexpr float kTsdfScaleStep = 0.002f;  // m per step of TsdfVoxel::scale (0 - 0.51 m)
 static_assert(sizeof(TsdfVoxel) == 12, "TSDF voxel must stay 12 bytes");
 
 struct TsdfBlock {
