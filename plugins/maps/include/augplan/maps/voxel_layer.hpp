@@ -60,7 +60,6 @@ struct TsdfVoxel {
 };
 static_assert(sizeof(TsdfVoxel) == 12, "TSDF voxel must stay 12 bytes");
 inline constexpr float kTsdfScaleStep = 0.002f;  // m per step of TsdfVoxel::scale (0 - 0.51 m)
-static_assert(sizeof(TsdfVoxel) == 12, "TSDF voxel must stay 12 bytes");
 
 struct TsdfBlock {
   std::array<TsdfVoxel, kVoxelsPerBlock> voxels{};
