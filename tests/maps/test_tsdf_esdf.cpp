@@ -63,6 +63,16 @@ void fuse(TsdfEsdfMapper& m, const Sdf& sdf, const std::vector<Eigen::Isometry3d
   }
 }
 
+/// Integrates one frame whose confidence is Laplace scale `b` (m per pixel; null: none).
+template <class Depth>
+void integrate_laplace(TsdfEsdfMapper& m, const Depth& depth, const Camera& cam, const Eigen::Isometry3d& T,
+                       const float* b) {
+  DepthFrame f = frame(depth, cam, T);
+  f.confidence = b;
+  f.confidence_kind = b ? DepthFrame::ConfidenceKind::LaplaceScale : DepthFrame::ConfidenceKind::None;
+  m.integrate_depth(f);
+}
+
 }  // namespace
 
 TEST_CASE("TSDF and ESDF of analytic scenes are within 2 voxels of the exact SDF", "[maps][accuracy]") {
@@ -224,10 +234,7 @@ TEST_CASE("an uncertain prediction still carves the free space well in front of 
     c.confidence_b0 = 0.05;
     c.confidence_free_space = free_space;
     TsdfEsdfMapper m(c);
-    DepthFrame f = frame(depth, cam, T);
-    f.confidence = conf;
-    f.confidence_kind = conf ? DepthFrame::ConfidenceKind::LaplaceScale : DepthFrame::ConfidenceKind::None;
-    m.integrate_depth(f);
+    integrate_laplace(m, depth, cam, T, conf);
     const auto s = m.snapshot();
     const auto* v = s->tsdf_voxel(grid_floor(probe.x(), 10), grid_floor(probe.y(), 10), grid_floor(probe.z(), 10));
     REQUIRE(v);
@@ -260,10 +267,7 @@ TEST_CASE("esdf_uncertainty_scales moves only uncertain surfaces k b nearer in t
     MapperConfig c = config(0.1);
     c.esdf_uncertainty_scales = k;
     TsdfEsdfMapper m(c);
-    DepthFrame f = frame(depth, cam, T);
-    f.confidence = conf;
-    f.confidence_kind = conf ? DepthFrame::ConfidenceKind::LaplaceScale : DepthFrame::ConfidenceKind::None;
-    m.integrate_depth(f);
+    integrate_laplace(m, depth, cam, T, conf);
     m.update_esdf(std::nullopt);
     const auto s = m.snapshot();
     const Eigen::Vector3d wall(1.95, probe.y(), probe.z());
