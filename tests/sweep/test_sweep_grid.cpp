@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include "augplan_test_support.hpp"
+#include "batches.hpp"
 #include "grid.hpp"
 #include "sweep_dir.hpp"
 #include "sweep_functions.hpp"
@@ -227,4 +228,35 @@ TEST_CASE("Hydra's sweep functions: range, choice, glob over a variable's includ
   CHECK(g.axes[1].values == V{"augmented_ip_basic", "augmented_nearest", "sparse"});
   const auto bad = test::write_file(dir / "bad.yaml", "pipeline: " + kOnline.string() + "\ngrid:\n  vars.pair: range(0, 0)\n");
   CHECK_THROWS_WITH(load_sweep_file(bad), Catch::Contains("bad.yaml:3:14: grid key 'vars.pair': range(0, 0, 1) is empty"));
+}
+
+TEST_CASE("batches: guided sizes shrink to single cells, never span a gap, fixed sizes when asked", "[sweep]") {
+  std::vector<int> todo(480);
+  for (int i = 0; i < 480; ++i) todo[i] = i;
+  const auto guided = plan_batches(todo, 2, 0);
+  std::vector<std::size_t> sizes;
+  int next = 0;
+  for (const auto& b : guided) {
+    sizes.push_back(b.size());
+    for (const int index : b) CHECK(index == next++);  // every cell once, in order
+  }
+  CHECK(next == 480);
+  REQUIRE(sizes.size() >= 4);
+  CHECK(sizes.front() == 64);                             // 480 / 4 = 120, capped
+  CHECK(std::is_sorted(sizes.rbegin(), sizes.rend()));   // non-increasing
+  CHECK(sizes[sizes.size() - 1] == 1);
+  CHECK(sizes[sizes.size() - 2] == 1);
+  CHECK(sizes.size() < 40);                               // not one process per cell
+  // 42 cells on 2 jobs: ceil(42/4) = 11, then ceil(31/4) = 8, ceil(23/4) = 6, ...
+  const auto small = plan_batches({todo.begin(), todo.begin() + 42}, 2, 0);
+  REQUIRE(small.size() >= 3);
+  CHECK(small[0].size() == 11);
+  CHECK(small[1].size() == 8);
+  CHECK(small[2].size() == 6);
+  // A gap (cells 3-4 done earlier) ends a batch; fixed sizes are kept.
+  const auto fixed = plan_batches({0, 1, 2, 5, 6, 7, 8, 9}, 1, 3);
+  REQUIRE(fixed.size() == 3);
+  CHECK(fixed[0] == std::vector<int>{0, 1, 2});
+  CHECK(fixed[1] == std::vector<int>{5, 6, 7});
+  CHECK(fixed[2] == std::vector<int>{8, 9});
 }

@@ -3,7 +3,7 @@
 # OpenCV and starts fast).
 # statistics.cpp (Wilson interval, exact McNemar test) is used by the collect layouts; it lives here,
 # free of OpenCV, so that its tests build without OpenCV too.
-add_library(augplan_sweep STATIC grid.cpp sweep_functions.cpp sweep_dir.cpp sweep_lock.cpp run_cell.cpp local_backend.cpp slurm_backend.cpp sweep_cli.cpp
+add_library(augplan_sweep STATIC grid.cpp sweep_functions.cpp sweep_dir.cpp sweep_lock.cpp run_cell.cpp batches.cpp local_backend.cpp slurm_backend.cpp sweep_cli.cpp
   statistics.cpp)
 target_include_directories(augplan_sweep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(augplan_sweep PUBLIC augplan nlohmann_json::nlohmann_json CLI11::CLI11 PRIVATE spdlog::spdlog)

@@ -1,5 +1,7 @@
 #include "local_backend.hpp"
 
+#include "batches.hpp"
+
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/prctl.h>
@@ -106,14 +108,12 @@ int run_local(const fs::path& dir, const SweepSpec& /*spec*/, const std::vector<
       todo.push_back(c.index);
   }
   // Batches of consecutive cells (trials of one grid point are consecutive), each run by one
-  // worker process: about 4 batches per job keeps the pool busy to the end.
-  const std::size_t per = opt.cells_per_process > 0
-                              ? static_cast<std::size_t>(opt.cells_per_process)
-                              : std::clamp<std::size_t>(todo.size() / (4 * static_cast<std::size_t>(jobs)), 1, 64);
+  // worker process, shrinking towards the end (batches.hpp).
   std::deque<std::vector<int>> batches;
-  for (const int index : todo) {
-    if (batches.empty() || batches.back().size() >= per || batches.back().back() + 1 != index) batches.emplace_back();
-    batches.back().push_back(index);
+  std::size_t per = 0;
+  for (auto& b : plan_batches({todo.begin(), todo.end()}, jobs, opt.cells_per_process)) {
+    per = std::max(per, b.size());
+    batches.push_back(std::move(b));
   }
   std::cerr << "sweep " << dir.string() << ": " << cells.size() << " cells, " << already_done << " already done";
   if (kept_failed) std::cerr << ", " << kept_failed << " failed earlier (not retried)";

@@ -412,7 +412,7 @@ std::shared_ptr<SweepCommands> add_sweep_commands(CLI::App& app, std::vector<fs:
   s->add_flag("--no-retry-failed", c->no_retry_failed, "on resume, leave FAILED cells as they are");
   s->add_option("--trials-per-process,--trials-per-cell", c->trials_per_process,
                 "local: consecutive cells (trials) one worker process runs, sharing plugins, worlds, maps and "
-                "network sessions (default 0: automatic, about 4 batches per job, at most 64 cells each)")
+                "network sessions (default 0: automatic, each batch 1/(2 jobs) of the cells not yet batched, at most 64, shrinking to 1 at the end)")
       ->check(integer_in(0, std::numeric_limits<int>::max()));
   s->add_option("--cells-per-task", c->cells_per_task, "slurm: cells run one after another by each array task")
       ->check(integer_in(1, std::numeric_limits<int>::max()));
