@@ -96,7 +96,7 @@ std::string failure_summary(const fs::path& dir, const std::vector<Cell>& cells,
 
 int run_local(const fs::path& dir, const SweepSpec& /*spec*/, const std::vector<Cell>& cells, const LocalOptions& opt) {
   const int jobs = opt.jobs > 0 ? opt.jobs : std::max(1u, std::thread::hardware_concurrency());
-  std::deque<int> todo;
+  std::vector<int> todo;
   int already_done = 0, kept_failed = 0;
   for (const auto& c : cells) {
     const CellState s = cell_state(dir, c.index);
@@ -111,7 +111,7 @@ int run_local(const fs::path& dir, const SweepSpec& /*spec*/, const std::vector<
   // worker process, shrinking towards the end (batches.hpp).
   std::deque<std::vector<int>> batches;
   std::size_t per = 0;
-  for (auto& b : plan_batches({todo.begin(), todo.end()}, jobs, opt.cells_per_process)) {
+  for (auto& b : plan_batches(todo, jobs, opt.cells_per_process)) {
     per = std::max(per, b.size());
     batches.push_back(std::move(b));
   }

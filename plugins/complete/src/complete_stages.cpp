@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "augplan/messages.hpp"
 #include "augplan/param_set.hpp"
@@ -230,12 +231,11 @@ void check_colour(const NetworkParams& o, const ModelCard& card, bool rgb_connec
 // What the card must offer for these params; ParamError otherwise.
 void check_card(const NetworkParams& o, const ModelCard& card, bool rgb_connected) {
   check_colour(o, card, rgb_connected);
-  if (o.run.lower_bound_scales > 0 && !card.has_laplace_scale)
-    throw ParamError("lower_bound_scales",
-                     "needs a model whose card has output.laplace_scale; '" + card.card_path.string() + "' has none");
-  if (o.run.measured_min_scale && !card.has_laplace_scale)
-    throw ParamError("measured_min_scale",
-                     "needs a model whose card has output.laplace_scale; '" + card.card_path.string() + "' has none");
+  const std::pair<bool, const char*> needs_scale[] = {{o.run.lower_bound_scales > 0, "lower_bound_scales"},
+                                                      {o.run.measured_min_scale, "measured_min_scale"}};
+  for (const auto& [on, key] : needs_scale)
+    if (on && !card.has_laplace_scale)
+      throw ParamError(key, "needs a model whose card has output.laplace_scale; '" + card.card_path.string() + "' has none");
   if (o.run.measured_min_scale && !o.run.keep_measured)
     throw ParamError("measured_min_scale", "needs keep_measured: true (only kept measurements are measured pixels)");
 }

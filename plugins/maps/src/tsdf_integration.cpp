@@ -293,8 +293,9 @@ IntegrationStats TsdfEsdfMapper::integrate_depth(const DepthFrame& f) {
           const float old_w = vox.weight;
           if (update_voxel(vox, sdf, w, up)) {
             ++updated;
-            if (f.bgr && sdf < ftrunc && sdf > -ftrunc) blend_color(vox, old_w, vox.weight - old_w, f.bgr + 3 * pix);
-            if (keep_scale && sdf < ftrunc && sdf > -ftrunc) blend_scale(vox, old_w, f.confidence[pix]);
+            const bool in_band = sdf < ftrunc && sdf > -ftrunc;
+            if (f.bgr && in_band) blend_color(vox, old_w, vox.weight - old_w, f.bgr + 3 * pix);
+            if (keep_scale && in_band) blend_scale(vox, old_w, f.confidence[pix]);
           }
         }
       }
