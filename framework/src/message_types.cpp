@@ -64,6 +64,8 @@ std::optional<double> MapQuery::surface_distance(const Eigen::Vector3d& p_world)
   return d->distance;
 }
 
+std::optional<double> MapQuery::surface_scale(const Eigen::Vector3d&) const { return std::nullopt; }
+
 const char* to_string(PlanStatus s) {
   switch (s) {
     case PlanStatus::Success: return "success";

@@ -6,6 +6,7 @@
 add_library(augplan_explore_lib STATIC
   src/goal_selection.cpp
   src/local_explorer.cpp
+  src/cautious_map.cpp
   src/cost_to_go.cpp)
 target_include_directories(augplan_explore_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(augplan_explore_lib PUBLIC augplan::sdk augplan_trajectory_lib)

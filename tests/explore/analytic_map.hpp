@@ -5,6 +5,7 @@
 #pragma once
 
 #include <algorithm>
+#include <utility>
 #include <vector>
 
 #include "augplan/map_query.hpp"
@@ -48,6 +49,14 @@ class AnalyticMap final : public augplan::MapQuery {
     if (out.gradient.norm() > 1e-9) out.gradient.normalize();
     return out;
   }
+  /// b inside the first scale region holding `p` (set_scale), nullopt elsewhere.
+  std::optional<double> surface_scale(const Eigen::Vector3d& p) const override {
+    for (const auto& [region, b] : scales_)
+      if (region.contains(p)) return b;
+    return std::nullopt;
+  }
+  /// Surfaces inside `region` report Laplace scale `b` (m), as a completion network's would.
+  void set_scale(Box region, double b) { scales_.emplace_back(region, b); }
 
  private:
   double raw(const Eigen::Vector3d& p) const {
@@ -61,6 +70,7 @@ class AnalyticMap final : public augplan::MapQuery {
   }
   Box free_;
   std::vector<Box> walls_;
+  std::vector<std::pair<Box, double>> scales_;
 };
 
 /// A 6 x 6 x 3 m room, x, y in [-3, 3], z in [0, 3]: walls at x = +-3, y = -3, floor and

@@ -25,9 +25,9 @@ struct Nothing final : Stage {
 using augplan::test::load_error;
 }  // namespace
 
-TEST_CASE("the version header is the project's version, the ABI is 3", "[messages]") {
+TEST_CASE("the version header is the project's version, the ABI is 4", "[messages]") {
   CHECK(std::string(kFrameworkVersion) == AUGPLAN_PROJECT_VERSION);  // project(augplan VERSION ...)
-  CHECK(kPluginAbiVersion == 3);
+  CHECK(kPluginAbiVersion == 4);
 }
 
 TEST_CASE("Path and Trajectory say Unknown until their producer sets a status", "[messages]") {

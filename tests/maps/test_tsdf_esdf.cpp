@@ -250,7 +250,7 @@ TEST_CASE("an uncertain prediction still carves the free space well in front of 
   CHECK(weight_at(band_probe, b.data(), true) == Approx(w_band * surface_factor));
 }
 
-TEST_CASE("esdf_uncertainty_scales moves only uncertain surfaces k b nearer in the ESDF", "[maps][confidence][esdf]") {
+TEST_CASE("surface_scale reports b; esdf_uncertainty_scales moves only uncertain surfaces k b nearer in the ESDF", "[maps][confidence][esdf]") {
   const Camera cam;
   const Eigen::Isometry3d T = look({0, 0, 1.2}, 0.0, 0.0);  // image right (u > cx) looks toward -y
   const auto depth = render(room_sdf, cam, T);              // the wall at x = 2 m
@@ -262,6 +262,8 @@ TEST_CASE("esdf_uncertainty_scales moves only uncertain surfaces k b nearer in t
     std::optional<float> esdf;
     float tsdf_at_wall;
     std::uint8_t scale_at_wall;
+    std::optional<double> surface_scale;  // MapQuery::surface_scale at the wall
+    std::optional<double> scale_in_free;  // ... in free space far from it
   };
   auto run = [&](double k, const float* conf, const Eigen::Vector3d& probe) {
     MapperConfig c = config(0.1);
@@ -274,7 +276,7 @@ TEST_CASE("esdf_uncertainty_scales moves only uncertain surfaces k b nearer in t
     const auto* v = s->tsdf_voxel(grid_floor(wall.x(), 10), grid_floor(wall.y(), 10), grid_floor(wall.z(), 10));
     REQUIRE(v);
     return Probe{s->esdf_value(grid_floor(probe.x(), 10), grid_floor(probe.y(), 10), grid_floor(probe.z(), 10)),
-                 v->distance, v->scale};
+                 v->distance, v->scale, s->surface_scale(wall), s->surface_scale({1.0, probe.y(), probe.z()})};
   };
   const Eigen::Vector3d measured_side(1.55, 0.5, 1.25), predicted_side(1.55, -0.5, 1.25);
   for (const auto& probe : {measured_side, predicted_side}) {
@@ -284,14 +286,19 @@ TEST_CASE("esdf_uncertainty_scales moves only uncertain surfaces k b nearer in t
     REQUIRE(none.esdf);
     CHECK(*off.esdf == Approx(0.45).margin(0.1));
     CHECK(on.tsdf_at_wall == off.tsdf_at_wall);  // the TSDF is not moved
-    CHECK(off.scale_at_wall == 0);                // off: the byte is not written
     CHECK(*none.esdf == *off.esdf);               // depth without confidence: b = 0
     CHECK(none.scale_at_wall == 0);
+    CHECK(none.surface_scale == 0.0);
+    CHECK_FALSE(on.scale_in_free);                // 1 m in front of the wall: beyond the band
+    CHECK(off.scale_at_wall == on.scale_at_wall);  // kept whatever k (MapQuery::surface_scale)
     if (probe.y() > 0) {
       CHECK(on.scale_at_wall == 0);
+      CHECK(on.surface_scale == 0.0);
       CHECK(*on.esdf == *off.esdf);
     } else {
       CHECK(on.scale_at_wall == 50);  // 0.1 m in 2 mm steps
+      REQUIRE(on.surface_scale);
+      CHECK(*on.surface_scale == Approx(0.1));
       CHECK(*on.esdf == Approx(*off.esdf - 0.1f).margin(1e-4));
     }
   }

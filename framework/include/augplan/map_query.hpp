@@ -51,6 +51,12 @@ class MapQuery {
   /// truncated) TSDF value where it observed the voxel, which near surfaces is more accurate
   /// than the propagated ESDF. Default: distance()->distance. nullopt where unobserved.
   virtual std::optional<double> surface_distance(const Eigen::Vector3d& p_world) const;
+  /// Laplace scale b (m) of the depth that placed the surface at the voxel of `p_world`: the
+  /// surface lies within k b of where the map puts it with probability 1 - exp(-k). map.tsdf
+  /// answers for a voxel observed within its truncation band: the weight-averaged b of the
+  /// updates it received (2 mm steps, up to 0.51 m; 0 for depth without Laplace confidence).
+  /// Default, and away from surfaces: nullopt (the backend keeps no such scale).
+  virtual std::optional<double> surface_scale(const Eigen::Vector3d& p_world) const;
   /// First non-free point along the ray (occupied or, when `unknown_blocks`, unknown),
   /// within `max_range` metres. Default: voxel-size steps through state().
   virtual std::optional<Eigen::Vector3d> raycast(const Eigen::Vector3d& origin,

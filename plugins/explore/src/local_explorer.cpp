@@ -1,6 +1,8 @@
 // The re-planning loop of plan.local_explorer; see local_explorer.hpp.
 #include "augplan/explore/local_explorer.hpp"
 
+#include "augplan/explore/cautious_map.hpp"
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
@@ -50,6 +52,7 @@ void validate(const ExplorerOptions& o) {
   require(o.goal_tolerance >= 0, "goal_tolerance", "must be >= 0 m");
   require(o.check_dt > 0, "check_dt", "must be > 0 s");
   require(o.safety_margin >= 0, "safety_margin", "must be >= 0 m");
+  require(o.uncertainty_scales >= 0, "uncertainty_scales", "must be >= 0");
   require(o.guidance.resolution > 0, "guidance_resolution", "must be > 0 m");
   require(o.guidance.margin >= 0, "guidance_margin", "must be >= 0 m");
   require(o.guidance.max_extent > 0, "guidance_max_extent", "must be > 0 m");
@@ -122,6 +125,27 @@ ReplanResult LocalExplorer::replan(const MapQuery& map, double time, const Vehic
   const CostToGo* guide = ctg ? &*ctg : nullptr;
   out.n_candidates = static_cast<int>(sel.ranked.size());
 
+  // Plans are optimised and checked in the cautious view; the first that only the map's own
+  // distances pass is kept in reserve for when no candidate passes the cautious check.
+  const bool cautious = options_.uncertainty_scales > 0;
+  const CautiousMap cautious_view(map, options_.uncertainty_scales);
+  const MapQuery& plan_map = cautious ? static_cast<const MapQuery&>(cautious_view) : map;
+  std::optional<trajectory::LocalPlanResult> reserve;
+  std::optional<Candidate> reserve_candidate;
+  const auto accept = [&](std::vector<PolynomialSegment> segments, const Candidate& c) {
+    auto traj = std::make_shared<Trajectory>();
+    traj->stamp = time;
+    traj->t_start = time;
+    traj->segments = std::move(segments);
+    traj->status = PlanStatus::Success;
+    traj->goal_id = goal_id;
+    traj->detail = std::string("toward ") + to_string(c.kind) + " candidate";
+    current_ = traj;
+    out.outcome = ReplanOutcome::Planned;
+    out.trajectory = std::move(traj);
+    out.chosen = c;
+    out.heading = heading_for(out, state, time, guide);
+  };
   for (const Candidate& c : sel.ranked) {
     if (out.attempts >= options_.max_attempts) break;
     ++out.attempts;
@@ -131,22 +155,23 @@ ReplanResult LocalExplorer::replan(const MapQuery& map, double time, const Vehic
     req.start_acceleration = state.acceleration;
     req.goal_position = c.position;
     req.num_segments = 3;
-    trajectory::LocalPlanResult plan = trajectory::plan_local_trajectory(map, req, loco);
-    if (plan.status != PlanStatus::Success || plan.segments.empty()) continue;
+    trajectory::LocalPlanResult plan = trajectory::plan_local_trajectory(plan_map, req, loco);
+    if (plan.segments.empty()) continue;
     // Loco only softens collisions; the hard check (unknown = occupied) decides.
-    if (!trajectory::check_trajectory(map, plan.segments, radius, true, options_.check_dt).collision_free) continue;
-    auto traj = std::make_shared<Trajectory>();
-    traj->stamp = time;
-    traj->t_start = time;
-    traj->segments = std::move(plan.segments);
-    traj->status = PlanStatus::Success;
-    traj->goal_id = goal_id;
-    traj->detail = std::string("toward ") + to_string(c.kind) + " candidate";
-    current_ = traj;
-    out.outcome = ReplanOutcome::Planned;
-    out.trajectory = std::move(traj);
-    out.chosen = c;
-    out.heading = heading_for(out, state, time, guide);
+    if (plan.status == PlanStatus::Success &&
+        trajectory::check_trajectory(plan_map, plan.segments, radius, true, options_.check_dt).collision_free) {
+      accept(std::move(plan.segments), c);
+      return out;
+    }
+    if (cautious && !reserve && (plan.status == PlanStatus::Success || plan.status == PlanStatus::InCollision) &&
+        trajectory::check_trajectory(map, plan.segments, radius, true, options_.check_dt).collision_free) {
+      reserve = std::move(plan);
+      reserve_candidate = c;
+    }
+  }
+  if (reserve) {
+    accept(std::move(reserve->segments), *reserve_candidate);
+    out.uncertain = true;
     return out;
   }
 

@@ -100,6 +100,7 @@ const ParamSet<LocalExplorerParams>& local_explorer_params() {
       .bind("replan_every", &P::replan_every).range(1, 100000).describe("re-plan on every N-th call (calls follow the state input)")
       .bind("goal_tolerance", &P::explorer, &E::goal_tolerance).range(0, 100).in("m").describe("no planning within this distance of the goal")
       .bind("safety_margin", &P::explorer, &E::safety_margin).range(0, 10).in("m").describe("added to collision_radius in the hard checks (candidates, trajectories), e.g. half a voxel for the ESDF's discretisation error")
+      .bind("uncertainty_scales", &P::explorer, &E::uncertainty_scales).range(0, 10).describe("plan first as if each surface with a Laplace scale b (map.tsdf's surface_scale) were this many b nearer; fly in the map's own distances only when that blocks every plan (report: uncertain). 0 = off")
       .bind("use_guidance", &P::explorer, &E::use_guidance).describe("measure progress along the optimistic cost-to-go (unobserved = free, observed obstacles block) instead of the straight line; adds candidates down its path")
       .bind("guidance_resolution", &P::explorer, guide, &G::resolution).range(0.02, 5).in("m").describe("cell size of the cost-to-go grid")
       .bind("guidance_margin", &P::explorer, guide, &G::margin).range(0, 100).in("m").describe("the cost-to-go grid extends this far beyond the vehicle-goal box")
@@ -179,6 +180,7 @@ class LocalExplorerStage final : public Stage {
     rep->set("attempts", r.attempts);
     rep->set("stuck", r.stuck ? 1 : 0);
     rep->set("escape", r.escape ? 1 : 0);
+    if (params_.explorer.uncertainty_scales > 0) rep->set("uncertain", r.uncertain ? 1 : 0);
     rep->set("score", r.chosen ? r.chosen->score : 0.0);
     rep->set("progress", r.chosen ? r.chosen->progress : 0.0);
     rep->set("gain", r.chosen ? r.chosen->gain : 0.0);
@@ -223,7 +225,7 @@ StageSpec local_explorer_spec() {
               kGoal.latched("navigation goal (plan.mission); overrides the goal parameter", false)};
   s.outputs = {kTrajectory.declare("t_start = this tick, status Success or NoPath (stop), goal_id of the goal"),
                kHeading.declare("heading to turn to (connect to sim.mav with yaw: command): along the plan when moving, toward the candidate, or turning to look around when nothing in view is free to go to"),
-               kReport.declare("per re-plan: status, candidate, n_candidates, attempts, stuck, escape, score, progress, gain, distance_to_goal, replan_ms, planning_ms (total for the goal)")};
+               kReport.declare("per re-plan: status, candidate, n_candidates, attempts, stuck, escape, uncertain (with uncertainty_scales > 0), score, progress, gain, distance_to_goal, replan_ms, planning_ms (total for the goal)")};
   add_params(s, local_explorer_params());
   return s;
 }

@@ -85,6 +85,13 @@ std::optional<double> MapSnapshot::surface_distance(const Eigen::Vector3d& p) co
   return std::nullopt;
 }
 
+std::optional<double> MapSnapshot::surface_scale(const Eigen::Vector3d& p) const {
+  const double inv = inv_voxel_;
+  const TsdfVoxel* v = tsdf_voxel(grid_floor(p.x(), inv), grid_floor(p.y(), inv), grid_floor(p.z(), inv));
+  if (!v || v->weight < info_.min_weight || !(std::abs(v->distance) < info_.truncation)) return std::nullopt;
+  return double(v->scale) * double(kTsdfScaleStep);
+}
+
 std::optional<DistanceSample> MapSnapshot::distance(const Eigen::Vector3d& p) const {
   const double inv = inv_voxel_;
   const Eigen::Vector3d g = p * inv - Eigen::Vector3d::Constant(0.5);  // voxel-centre grid

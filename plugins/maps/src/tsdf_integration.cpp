@@ -219,8 +219,8 @@ IntegrationStats TsdfEsdfMapper::integrate_depth(const DepthFrame& f) {
   const float inv_b0 = static_cast<float>(1.0 / c.confidence_b0);
   const bool free_space_conf = c.confidence_free_space;
   // Each voxel's in-band updates average their Laplace scale into TsdfVoxel::scale (for the
-  // ESDF's uncertainty offset); off, the byte stays 0 and nothing else changes.
-  const bool keep_scale = laplace && f.confidence && c.esdf_uncertainty_scales > 0;
+  // ESDF's uncertainty offset and MapQuery::surface_scale); nothing else reads the byte.
+  const bool keep_scale = laplace && f.confidence;
   const bool carving = c.carving, clear_invalid = c.clear_invalid && clear_range > 0;
   const UpdateParams up = update_params(c);
   const float block_radius = static_cast<float>(bs * 0.8660254);

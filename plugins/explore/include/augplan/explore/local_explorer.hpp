@@ -33,6 +33,12 @@ struct ExplorerOptions {
   /// voxel map is off by up to about half a voxel, so a plan that keeps exactly the radius in
   /// the map can come closer than the radius to the true surface.
   double safety_margin = 0.0;    // m
+  /// Caution with uncertain surfaces (cautious_map.hpp): plans are optimised and checked first
+  /// in a view where each surface with a Laplace scale b is k b nearer (k = this); when no
+  /// candidate passes there, the first plan that passes in the map's own distances is flown
+  /// (ReplanResult::uncertain). Candidate selection, guidance and the kept-trajectory check use
+  /// the map's distances. 0 = off (the map's distances throughout).
+  double uncertainty_scales = 0.0;
   /// Optimistic cost-to-go guidance (cost_to_go.hpp); its radius is loco.collision_radius.
   bool use_guidance = true;
   CostToGoOptions guidance;
@@ -80,6 +86,9 @@ struct ReplanResult {
   /// The vehicle was closer to an obstacle than the radius (map error, a surface seen late):
   /// this re-plan checked against the smaller distance it had, so that it can move away.
   bool escape = false;
+  /// Planned only in the map's own distances: every plan came closer than the radius to a surface
+  /// moved by uncertainty_scales (always false with uncertainty_scales 0).
+  bool uncertain = false;
 };
 
 class LocalExplorer {

@@ -55,6 +55,9 @@ class MapSnapshot final : public MapQuery {
   /// TSDF distance of the containing voxel where it is observed (weight >= min_weight) and within
   /// the truncation band; elsewhere the ESDF value of that voxel; nullopt where it has neither.
   std::optional<double> surface_distance(const Eigen::Vector3d& p_world) const override;
+  /// TsdfVoxel::scale of the containing voxel (m) where it is observed and within the truncation
+  /// band; nullopt elsewhere.
+  std::optional<double> surface_scale(const Eigen::Vector3d& p_world) const override;
   /// Amanatides & Woo voxel traversal (1987); returns the entry point of the first occupied
   /// (or, with unknown_blocks, unknown) voxel.
   std::optional<Eigen::Vector3d> raycast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,

@@ -50,8 +50,9 @@ inline int local_of(int voxel) { return voxel - block_of(voxel) * kVoxelsPerSide
 /// One TSDF voxel: 12 bytes like voxblox. distance (m, truncated, positive in front of the
 /// surface), weight (sum of integration weights, 0 = never observed), colour (B, G, R), and
 /// scale: the weight-averaged Laplace scale of the in-band updates in steps of
-/// kTsdfScaleStep (saturating at 255 steps); kept only with MapperConfig::esdf_uncertainty_scales
-/// > 0 and Laplace-scale confidence, else 0. Not saved in map files.
+/// kTsdfScaleStep (saturating at 255 steps); kept for depth with Laplace-scale confidence, else
+/// 0 (read by MapQuery::surface_scale and MapperConfig::esdf_uncertainty_scales). Not saved in map
+/// files.
 struct TsdfVoxel {
   float distance = 0.0f;
   float weight = 0.0f;

@@ -1,0 +1,115 @@
+// The cautious view of uncertain surfaces (cautious_map.hpp) and plan.local_explorer's use of it
+// (ExplorerOptions::uncertainty_scales): plan clear of uncertain surfaces where there is room, fly
+// in the map's own distances where the caution blocks every plan.
+#include <catch2/catch.hpp>
+
+#include "analytic_map.hpp"
+#include "augplan/explore/cautious_map.hpp"
+#include "augplan/explore/local_explorer.hpp"
+
+using namespace augplan;
+using namespace augplan::explore;
+using namespace explore_test;
+
+namespace {
+
+VehicleState at_rest(const Eigen::Vector3d& p) {
+  VehicleState s;
+  s.position = p;
+  return s;
+}
+
+ExplorerOptions greedy() {
+  ExplorerOptions o;
+  o.selection.w_gain = 0.0;
+  o.use_guidance = false;
+  o.loco.collision_radius = 0.4;
+  return o;
+}
+
+/// A corridor 1.2 m wide along x (y in [-0.6, 0.6]), 3 m high, open at both ends onto unknown
+/// space; its side walls report Laplace scale `b` (the floor and ceiling none).
+AnalyticMap corridor(double b) {
+  AnalyticMap m(box(-3, -0.6, 0, 3, 0.6, 3), {});
+  m.set_scale(box(-3, 0.55, 0, 3, 0.65, 3), b);
+  m.set_scale(box(-3, -0.65, 0, 3, -0.55, 3), b);
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("cautious view: distances to scaled surfaces shrink by k b, others stay", "[explore][cautious]") {
+  AnalyticMap room = open_side_room();                            // walls at x = +-3, y = -3
+  room.set_scale(box(2.95, -3, 0, 3.05, 3, 3), 0.1);              // the wall at x = 3: b = 0.1 m
+  const CautiousMap view(room, 2.0);
+  // 1 m from the scaled wall (its nearest surface): 1 - 2 * 0.1.
+  const Eigen::Vector3d near_scaled(2.0, 0.0, 1.5);
+  REQUIRE(room.distance(near_scaled)->distance == Approx(1.0));
+  CHECK(view.distance(near_scaled)->distance == Approx(0.8).margin(1e-6));
+  CHECK(view.distance(near_scaled)->gradient.isApprox(room.distance(near_scaled)->gradient));
+  // Nearest to the unscaled wall at x = -3: unchanged.
+  const Eigen::Vector3d near_plain(-2.0, 0.0, 1.5);
+  CHECK(view.distance(near_plain)->distance == room.distance(near_plain)->distance);
+  // Unknown space stays without distance; inside an obstacle nothing moves.
+  CHECK_FALSE(view.distance({0.0, 4.0, 1.5}));
+  CHECK(view.distance({3.1, 0.0, 1.5})->distance == room.distance({3.1, 0.0, 1.5})->distance);
+  // k = 0 is the map.
+  CHECK(CautiousMap(room, 0.0).distance(near_scaled)->distance == room.distance(near_scaled)->distance);
+  // Every other query is the map's.
+  CHECK(view.state(near_scaled) == room.state(near_scaled));
+  CHECK(view.surface_scale({3.0, 0.0, 1.5}) == 0.1);
+}
+
+TEST_CASE("explorer with uncertainty_scales keeps clear of uncertain surfaces where it has room", "[explore][cautious]") {
+  AnalyticMap room = open_side_room();  // wall at x = 3
+  const Eigen::Vector3d start(1, 0, 1.5), goal(2.4, 0, 1.5);  // the goal is 0.6 m from the wall
+  ExplorerOptions o = greedy();
+  o.uncertainty_scales = 1.0;
+  // Without scales the view is the map: the same plan as with the option off.
+  LocalExplorer off(greedy(), 1), on(o, 1);
+  const ReplanResult a = off.replan(room, 0.0, at_rest(start), goal, 1);
+  const ReplanResult a1 = on.replan(room, 0.0, at_rest(start), goal, 1);
+  REQUIRE(a.outcome == ReplanOutcome::Planned);
+  CHECK(a.chosen->kind == CandidateKind::Goal);
+  REQUIRE(a1.outcome == ReplanOutcome::Planned);
+  CHECK_FALSE(a1.uncertain);
+  CHECK(a1.trajectory->segments[0].coefficients == a.trajectory->segments[0].coefficients);
+
+  // The wall is uncertain by b = 0.3 m: the goal's plan would pass 0.6 - 0.3 = 0.3 m < 0.4 m from
+  // where the wall may be; another candidate, farther from the wall, is flown instead.
+  room.set_scale(box(2.95, -3, 0, 3.05, 3, 3), 0.3);
+  LocalExplorer careful(o, 1);
+  const ReplanResult b = careful.replan(room, 0.0, at_rest(start), goal, 1);
+  REQUIRE(b.outcome == ReplanOutcome::Planned);
+  CHECK_FALSE(b.uncertain);
+  CHECK(b.chosen->kind != CandidateKind::Goal);
+  CHECK(remaining_collision_free(CautiousMap(room, 1.0), *b.trajectory, 0.0, 0.4, 0.05));
+  const Eigen::Vector3d end = b.trajectory->evaluate(b.trajectory->duration(), 0);
+  CHECK(end.x() < 3.0 - 0.3 - 0.4);
+}
+
+TEST_CASE("explorer with uncertainty_scales flies in the map's distances where caution blocks every plan",
+          "[explore][cautious]") {
+  // Near the centre of the corridor: 0.55 m from the nearer wall, 0.55 - 0.3 = 0.25 m from where
+  // it may be. (Off the centre line, where the distance has no gradient to find the surface by.)
+  const Eigen::Vector3d start(-2, 0.05, 1.5), goal(10, 0.05, 1.5);
+  ExplorerOptions o = greedy();
+  o.uncertainty_scales = 1.0;
+  LocalExplorer ex(o, 3);
+  const AnalyticMap uncertain = corridor(0.3);
+  const ReplanResult r = ex.replan(uncertain, 0.0, at_rest(start), goal, 0);
+  REQUIRE(r.outcome == ReplanOutcome::Planned);
+  CHECK(r.uncertain);
+  CHECK(remaining_collision_free(uncertain, *r.trajectory, 0.0, 0.4, 0.05));
+  CHECK_FALSE(remaining_collision_free(CautiousMap(uncertain, 1.0), *r.trajectory, 0.0, 0.4, 0.05));
+  CHECK(r.trajectory->evaluate(r.trajectory->duration(), 0).x() > start.x() + 0.5);  // progress
+
+  // Certain walls (b = 0.05: 0.55 m > 0.4 m): the cautious plan passes, nothing is uncertain.
+  LocalExplorer ex2(o, 3);
+  const ReplanResult certain = ex2.replan(corridor(0.05), 0.0, at_rest(start), goal, 0);
+  REQUIRE(certain.outcome == ReplanOutcome::Planned);
+  CHECK_FALSE(certain.uncertain);
+
+  o.uncertainty_scales = -1.0;
+  CHECK_THROWS_WITH(LocalExplorer(o, 1), Catch::Contains("uncertainty_scales"));
+}
