@@ -49,8 +49,12 @@ stages:
     # safety_margin: half a voxel in the hard checks; the map's distances are off by up to about
     # that, and without it 1-9 cm radius violations against the true geometry were the most
     # common failure on the validation worlds (docs/online-planning.md, "The study").
-    params: {collision_radius: "${radius}", safety_margin: 0.05, v_max: 1.0, a_max: 1.0, horizon: 2.0,
-             goal_tolerance: 0.3}
+    # uncertainty_scales: loco bends plans away from surfaces the completion network was unsure
+    # of (one Laplace scale b); inert for depth without Laplace confidence (ground truth, nearest
+    # fill). Chosen in session 23 on validation worlds 2027-2036: augmented 230/240 against 225
+    # (collisions 2 against 9; docs/results.md, "Session 23").
+    params: {collision_radius: "${radius}", safety_margin: 0.05, uncertainty_scales: 1.0, v_max: 1.0, a_max: 1.0,
+             horizon: 2.0, goal_tolerance: 0.3}
   judge:
     type: eval.planning
     inputs: {state: vehicle.state, goal: mission.goal, start: mission.start, map: map.map, world: world.world,

@@ -1,6 +1,6 @@
 // The cautious view of uncertain surfaces (cautious_map.hpp) and plan.local_explorer's use of it
-// (ExplorerOptions::uncertainty_scales): plan clear of uncertain surfaces where there is room, fly
-// in the map's own distances where the caution blocks every plan.
+// (ExplorerOptions::uncertainty_scales): plans bend away from uncertain surfaces, and a plan that
+// passes only in the map's own distances is still flown (flagged uncertain).
 #include <catch2/catch.hpp>
 
 #include "analytic_map.hpp"
@@ -60,9 +60,11 @@ TEST_CASE("cautious view: distances to scaled surfaces shrink by k b, others sta
   CHECK(view.surface_scale({3.0, 0.0, 1.5}) == 0.1);
 }
 
-TEST_CASE("explorer with uncertainty_scales keeps clear of uncertain surfaces where it has room", "[explore][cautious]") {
+TEST_CASE("explorer with uncertainty_scales bends its plan away from uncertain surfaces, same candidate",
+          "[explore][cautious]") {
   AnalyticMap room = open_side_room();  // wall at x = 3
-  const Eigen::Vector3d start(1, 0, 1.5), goal(2.4, 0, 1.5);  // the goal is 0.6 m from the wall
+  // Along the wall, 0.7 m from it (radius 0.4 m; loco's potential reaches 0.9 m).
+  const Eigen::Vector3d start(2.3, -1.0, 1.5), goal(2.3, 0.8, 1.5);
   ExplorerOptions o = greedy();
   o.uncertainty_scales = 1.0;
   // Without scales the view is the map: the same plan as with the option off.
@@ -75,20 +77,23 @@ TEST_CASE("explorer with uncertainty_scales keeps clear of uncertain surfaces wh
   CHECK_FALSE(a1.uncertain);
   CHECK(a1.trajectory->segments[0].coefficients == a.trajectory->segments[0].coefficients);
 
-  // The wall is uncertain by b = 0.3 m: the goal's plan would pass 0.6 - 0.3 = 0.3 m < 0.4 m from
-  // where the wall may be; another candidate, farther from the wall, is flown instead.
-  room.set_scale(box(2.95, -3, 0, 3.05, 3, 3), 0.3);
+  // The wall is uncertain by b = 0.25 m: the same goal, by a plan that bends away from the wall.
+  room.set_scale(box(2.95, -3, 0, 3.05, 3, 3), 0.25);
   LocalExplorer careful(o, 1);
   const ReplanResult b = careful.replan(room, 0.0, at_rest(start), goal, 1);
   REQUIRE(b.outcome == ReplanOutcome::Planned);
-  CHECK_FALSE(b.uncertain);
-  CHECK(b.chosen->kind != CandidateKind::Goal);
-  CHECK(remaining_collision_free(CautiousMap(room, 1.0), *b.trajectory, 0.0, 0.4, 0.05));
-  const Eigen::Vector3d end = b.trajectory->evaluate(b.trajectory->duration(), 0);
-  CHECK(end.x() < 3.0 - 0.3 - 0.4);
+  CHECK(b.chosen->kind == CandidateKind::Goal);
+  const auto farthest_x = [](const Trajectory& t) {
+    double x = -1e9;
+    for (double tau = 0; tau <= t.duration(); tau += 0.05) x = std::max(x, t.evaluate(tau, 0).x());
+    return x;
+  };
+  const auto midway_x = [](const Trajectory& t) { return t.evaluate(0.5 * t.duration(), 0).x(); };
+  CHECK(midway_x(*b.trajectory) < midway_x(*a.trajectory) - 0.02);
+  CHECK(farthest_x(*b.trajectory) <= farthest_x(*a.trajectory) + 1e-9);
 }
 
-TEST_CASE("explorer with uncertainty_scales flies in the map's distances where caution blocks every plan",
+TEST_CASE("explorer with uncertainty_scales flies in the map's distances where caution blocks the plan",
           "[explore][cautious]") {
   // Near the centre of the corridor: 0.55 m from the nearer wall, 0.55 - 0.3 = 0.25 m from where
   // it may be. (Off the centre line, where the distance has no gradient to find the surface by.)

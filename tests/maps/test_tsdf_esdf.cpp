@@ -250,7 +250,7 @@ TEST_CASE("an uncertain prediction still carves the free space well in front of 
   CHECK(weight_at(band_probe, b.data(), true) == Approx(w_band * surface_factor));
 }
 
-TEST_CASE("surface_scale reports b; esdf_uncertainty_scales moves only uncertain surfaces k b nearer in the ESDF", "[maps][confidence][esdf]") {
+TEST_CASE("surface_scale reports b, and esdf_uncertainty_scales moves only uncertain surfaces k b nearer in the ESDF", "[maps][confidence][esdf]") {
   const Camera cam;
   const Eigen::Isometry3d T = look({0, 0, 1.2}, 0.0, 0.0);  // image right (u > cx) looks toward -y
   const auto depth = render(room_sdf, cam, T);              // the wall at x = 2 m

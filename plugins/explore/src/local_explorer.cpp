@@ -125,27 +125,13 @@ ReplanResult LocalExplorer::replan(const MapQuery& map, double time, const Vehic
   const CostToGo* guide = ctg ? &*ctg : nullptr;
   out.n_candidates = static_cast<int>(sel.ranked.size());
 
-  // Plans are optimised and checked in the cautious view; the first that only the map's own
-  // distances pass is kept in reserve for when no candidate passes the cautious check.
+  // Caution shapes the plan, not the choice: loco optimises each candidate's plan in the
+  // cautious view (pushed away from uncertain surfaces where it has room); the plan is sent when
+  // it passes there, or else when it passes in the map's own distances (flagged uncertain), so
+  // the candidates are tried in the same order as without caution and no passage is closed.
   const bool cautious = options_.uncertainty_scales > 0;
   const CautiousMap cautious_view(map, options_.uncertainty_scales);
   const MapQuery& plan_map = cautious ? static_cast<const MapQuery&>(cautious_view) : map;
-  std::optional<trajectory::LocalPlanResult> reserve;
-  std::optional<Candidate> reserve_candidate;
-  const auto accept = [&](std::vector<PolynomialSegment> segments, const Candidate& c) {
-    auto traj = std::make_shared<Trajectory>();
-    traj->stamp = time;
-    traj->t_start = time;
-    traj->segments = std::move(segments);
-    traj->status = PlanStatus::Success;
-    traj->goal_id = goal_id;
-    traj->detail = std::string("toward ") + to_string(c.kind) + " candidate";
-    current_ = traj;
-    out.outcome = ReplanOutcome::Planned;
-    out.trajectory = std::move(traj);
-    out.chosen = c;
-    out.heading = heading_for(out, state, time, guide);
-  };
   for (const Candidate& c : sel.ranked) {
     if (out.attempts >= options_.max_attempts) break;
     ++out.attempts;
@@ -158,20 +144,25 @@ ReplanResult LocalExplorer::replan(const MapQuery& map, double time, const Vehic
     trajectory::LocalPlanResult plan = trajectory::plan_local_trajectory(plan_map, req, loco);
     if (plan.segments.empty()) continue;
     // Loco only softens collisions; the hard check (unknown = occupied) decides.
-    if (plan.status == PlanStatus::Success &&
-        trajectory::check_trajectory(plan_map, plan.segments, radius, true, options_.check_dt).collision_free) {
-      accept(std::move(plan.segments), c);
-      return out;
-    }
-    if (cautious && !reserve && (plan.status == PlanStatus::Success || plan.status == PlanStatus::InCollision) &&
-        trajectory::check_trajectory(map, plan.segments, radius, true, options_.check_dt).collision_free) {
-      reserve = std::move(plan);
-      reserve_candidate = c;
-    }
-  }
-  if (reserve) {
-    accept(std::move(reserve->segments), *reserve_candidate);
-    out.uncertain = true;
+    const bool safe = plan.status == PlanStatus::Success &&
+                      trajectory::check_trajectory(plan_map, plan.segments, radius, true, options_.check_dt).collision_free;
+    const bool safe_in_map = !safe && cautious &&
+                             (plan.status == PlanStatus::Success || plan.status == PlanStatus::InCollision) &&
+                             trajectory::check_trajectory(map, plan.segments, radius, true, options_.check_dt).collision_free;
+    if (!safe && !safe_in_map) continue;
+    auto traj = std::make_shared<Trajectory>();
+    traj->stamp = time;
+    traj->t_start = time;
+    traj->segments = std::move(plan.segments);
+    traj->status = PlanStatus::Success;
+    traj->goal_id = goal_id;
+    traj->detail = std::string("toward ") + to_string(c.kind) + " candidate";
+    current_ = traj;
+    out.outcome = ReplanOutcome::Planned;
+    out.trajectory = std::move(traj);
+    out.chosen = c;
+    out.uncertain = safe_in_map;
+    out.heading = heading_for(out, state, time, guide);
     return out;
   }
 

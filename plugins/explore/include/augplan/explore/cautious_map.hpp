@@ -7,9 +7,10 @@
 // map's answer. Surfaces without a scale (measured, or a backend that keeps none) are where the
 // map puts them, so over such a map the view is the map itself.
 //
-// Unlike map.tsdf's esdf_uncertainty_scales (which moves the ESDF's sources for every consumer),
-// the view is the planner's choice per check: plan.local_explorer plans with it first and falls
-// back to the map's own distances where it blocks every plan (a door whose frame is uncertain).
+// Unlike map.tsdf's esdf_uncertainty_scales (which moves the ESDF's sources for every consumer,
+// and so closes doors whose frames are uncertain), the view is the planner's choice per query:
+// plan.local_explorer optimises its plans in it and still flies a plan that passes only in the
+// map's own distances.
 #pragma once
 
 #include "augplan/map_query.hpp"

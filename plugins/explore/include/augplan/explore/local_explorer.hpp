@@ -33,11 +33,13 @@ struct ExplorerOptions {
   /// voxel map is off by up to about half a voxel, so a plan that keeps exactly the radius in
   /// the map can come closer than the radius to the true surface.
   double safety_margin = 0.0;    // m
-  /// Caution with uncertain surfaces (cautious_map.hpp): plans are optimised and checked first
-  /// in a view where each surface with a Laplace scale b is k b nearer (k = this); when no
-  /// candidate passes there, the first plan that passes in the map's own distances is flown
-  /// (ReplanResult::uncertain). Candidate selection, guidance and the kept-trajectory check use
-  /// the map's distances. 0 = off (the map's distances throughout).
+  /// Caution with uncertain surfaces (cautious_map.hpp): loco optimises each plan in a view
+  /// where every surface with a Laplace scale b is k b nearer (k = this), which bends plans away
+  /// from uncertain surfaces where there is room. A plan is sent when it passes the hard check
+  /// in that view, or else in the map's own distances (ReplanResult::uncertain): candidates are
+  /// tried in the same order as without caution, and no passage the map shows open is closed.
+  /// Candidate selection, guidance and the kept-trajectory check use the map's distances.
+  /// 0 = off (the map's distances throughout).
   double uncertainty_scales = 0.0;
   /// Optimistic cost-to-go guidance (cost_to_go.hpp); its radius is loco.collision_radius.
   bool use_guidance = true;
@@ -86,8 +88,8 @@ struct ReplanResult {
   /// The vehicle was closer to an obstacle than the radius (map error, a surface seen late):
   /// this re-plan checked against the smaller distance it had, so that it can move away.
   bool escape = false;
-  /// Planned only in the map's own distances: every plan came closer than the radius to a surface
-  /// moved by uncertainty_scales (always false with uncertainty_scales 0).
+  /// The plan sent passed the hard check only in the map's own distances: it comes closer than
+  /// the radius to where an uncertain surface may be (always false with uncertainty_scales 0).
   bool uncertain = false;
 };
 
