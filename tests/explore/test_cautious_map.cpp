@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include "analytic_map.hpp"
+#include "replan_helpers.hpp"
 #include "augplan/explore/cautious_map.hpp"
 #include "augplan/explore/local_explorer.hpp"
 
@@ -13,16 +14,9 @@ using namespace explore_test;
 
 namespace {
 
-VehicleState at_rest(const Eigen::Vector3d& p) {
-  VehicleState s;
-  s.position = p;
-  return s;
-}
-
-ExplorerOptions greedy() {
-  ExplorerOptions o;
-  o.selection.w_gain = 0.0;
-  o.use_guidance = false;
+/// greedy() with the radius these cases are built for.
+ExplorerOptions greedy_04() {
+  ExplorerOptions o = greedy();
   o.loco.collision_radius = 0.4;
   return o;
 }
@@ -65,10 +59,10 @@ TEST_CASE("explorer with uncertainty_scales bends its plan away from uncertain s
   AnalyticMap room = open_side_room();  // wall at x = 3
   // Along the wall, 0.7 m from it (radius 0.4 m; loco's potential reaches 0.9 m).
   const Eigen::Vector3d start(2.3, -1.0, 1.5), goal(2.3, 0.8, 1.5);
-  ExplorerOptions o = greedy();
+  ExplorerOptions o = greedy_04();
   o.uncertainty_scales = 1.0;
   // Without scales the view is the map: the same plan as with the option off.
-  LocalExplorer off(greedy(), 1), on(o, 1);
+  LocalExplorer off(greedy_04(), 1), on(o, 1);
   const ReplanResult a = off.replan(room, 0.0, at_rest(start), goal, 1);
   const ReplanResult a1 = on.replan(room, 0.0, at_rest(start), goal, 1);
   REQUIRE(a.outcome == ReplanOutcome::Planned);
@@ -98,7 +92,7 @@ TEST_CASE("explorer with uncertainty_scales flies in the map's distances where c
   // Near the centre of the corridor: 0.55 m from the nearer wall, 0.55 - 0.3 = 0.25 m from where
   // it may be. (Off the centre line, where the distance has no gradient to find the surface by.)
   const Eigen::Vector3d start(-2, 0.05, 1.5), goal(10, 0.05, 1.5);
-  ExplorerOptions o = greedy();
+  ExplorerOptions o = greedy_04();
   o.uncertainty_scales = 1.0;
   LocalExplorer ex(o, 3);
   const AnalyticMap uncertain = corridor(0.3);

@@ -3,38 +3,12 @@
 #include <catch2/catch.hpp>
 
 #include "analytic_map.hpp"
+#include "replan_helpers.hpp"
 #include "augplan/explore/local_explorer.hpp"
 
 using namespace augplan;
 using namespace augplan::explore;
 using namespace explore_test;
-
-namespace {
-
-VehicleState at_rest(const Eigen::Vector3d& p) {
-  VehicleState s;
-  s.position = p;
-  return s;
-}
-
-VehicleState on(const Trajectory& t, double tau) {
-  VehicleState s;
-  s.position = t.evaluate(tau, 0);
-  s.velocity = t.evaluate(tau, 1);
-  s.acceleration = t.evaluate(tau, 2);
-  return s;
-}
-
-/// Straight-line progress only (no gain, no cost-to-go guidance): these cases test the
-/// re-planning loop's mechanics; the guide has its own tests (test_escape.cpp).
-ExplorerOptions greedy() {
-  ExplorerOptions o;
-  o.selection.w_gain = 0.0;
-  o.use_guidance = false;
-  return o;
-}
-
-}  // namespace
 
 TEST_CASE("explorer plans a collision-free loco trajectory toward the best candidate", "[explore]") {
   const AnalyticMap map = open_side_room();
