@@ -75,20 +75,23 @@ VoxelState MapSnapshot::observed_state(const Eigen::Vector3d& p) const {
   return v->distance <= 0 ? VoxelState::Occupied : VoxelState::Free;
 }
 
+const TsdfVoxel* MapSnapshot::band_voxel(int x, int y, int z) const {
+  const TsdfVoxel* v = tsdf_voxel(x, y, z);
+  return v && v->weight >= info_.min_weight && std::abs(v->distance) < info_.truncation ? v : nullptr;
+}
+
 std::optional<double> MapSnapshot::surface_distance(const Eigen::Vector3d& p) const {
   const double inv = inv_voxel_;
   const int x = grid_floor(p.x(), inv), y = grid_floor(p.y(), inv), z = grid_floor(p.z(), inv);
-  if (const TsdfVoxel* v = tsdf_voxel(x, y, z);
-      v && v->weight >= info_.min_weight && std::abs(v->distance) < info_.truncation)
-    return v->distance;
+  if (const TsdfVoxel* v = band_voxel(x, y, z)) return v->distance;
   if (const auto e = esdf_value(x, y, z)) return *e;
   return std::nullopt;
 }
 
 std::optional<double> MapSnapshot::surface_scale(const Eigen::Vector3d& p) const {
   const double inv = inv_voxel_;
-  const TsdfVoxel* v = tsdf_voxel(grid_floor(p.x(), inv), grid_floor(p.y(), inv), grid_floor(p.z(), inv));
-  if (!v || v->weight < info_.min_weight || !(std::abs(v->distance) < info_.truncation)) return std::nullopt;
+  const TsdfVoxel* v = band_voxel(grid_floor(p.x(), inv), grid_floor(p.y(), inv), grid_floor(p.z(), inv));
+  if (!v) return std::nullopt;
   return double(v->scale) * double(kTsdfScaleStep);
 }
 

@@ -76,6 +76,9 @@ class MapSnapshot final : public MapQuery {
 
  private:
   const BlockPair* find(int bx, int by, int bz) const;
+  /// The TSDF voxel at a global index where it is observed and within the truncation band (the
+  /// voxels whose own values surface_distance and surface_scale answer with); else nullptr.
+  const TsdfVoxel* band_voxel(int x, int y, int z) const;
   MapInfo info_;
   double inv_voxel_;  // 1 / voxel size, once: every point query scales by it
   BlockMap blocks_;
