@@ -24,9 +24,12 @@ stages:
     type: complete.network
     inputs: {rgb: camera.rgb, depth: sparse.depth}
     params: {model: "${model}", report_ms: false}
-  eval_nearest:  {type: eval.depth, inputs: {prediction: nearest.depth,  truth: camera.depth, sparse: sparse.depth}}
-  eval_ip_basic: {type: eval.depth, inputs: {prediction: ip_basic.depth, truth: camera.depth, sparse: sparse.depth}}
-  eval_network:  {type: eval.depth, inputs: {prediction: network.depth,  truth: camera.depth, sparse: sparse.depth}}
+  eval_nearest:  {type: eval.depth, inputs: {prediction: nearest.depth,  truth: camera.depth, sparse: sparse.depth,
+                                                                material: camera.material}}
+  eval_ip_basic: {type: eval.depth, inputs: {prediction: ip_basic.depth, truth: camera.depth, sparse: sparse.depth,
+                                                                material: camera.material}}
+  eval_network:  {type: eval.depth, inputs: {prediction: network.depth,  truth: camera.depth, sparse: sparse.depth,
+                                                                material: camera.material}}
   panels:
     type: viz.panels
     inputs: {rgb: camera.rgb, depth: sparse.depth, depth2: network.depth, depth3: camera.depth, depth4: nearest.depth}

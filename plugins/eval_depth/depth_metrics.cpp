@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "augplan/messages.hpp"
+#include "augplan/world_model.hpp"
 
 namespace augplan::eval_depth {
 
@@ -156,11 +157,15 @@ void FrameEval::merge(const FrameEval& o) {
   far.merge(o.far);
   unobserved.merge(o.unobserved);
   unobserved_near.merge(o.unobserved_near);
+  textureless.merge(o.textureless);
+  textureless_unobserved_near.merge(o.textureless_unobserved_near);
   has_sparse = has_sparse || o.has_sparse;
   has_scale = has_scale || o.has_scale;
+  has_material = has_material || o.has_material;
   if (o.has_scale) {
     calib.merge(o.calib);
     calib_unobserved.merge(o.calib_unobserved);
+    if (o.has_material) calib_textureless.merge(o.calib_textureless);
   }
 }
 
@@ -172,14 +177,20 @@ void FrameEval::write(Metrics& m, const std::string& p) const {
     unobserved.write(m, p + "unobserved.");
     unobserved_near.write(m, p + "unobserved_near.");
   }
+  if (has_material) {
+    textureless.write(m, p + "textureless.");
+    if (has_sparse) textureless_unobserved_near.write(m, p + "textureless_unobserved_near.");
+  }
   if (has_scale) {
     calib.write(m, p + "calib.");
     if (has_sparse) calib_unobserved.write(m, p + "calib_unobserved.");
+    if (has_material) calib_textureless.write(m, p + "calib_textureless.");
   }
 }
 
 FrameEval evaluate_frame(const Image<float>& pred, const Image<float>& truth, const Image<float>* sparse,
-                         const Image<float>* scale, const EvalOptions& opt) {
+                         const Image<float>* scale, const EvalOptions& opt,
+                         const Image<std::uint16_t>* material) {
   auto size = [](const Image<float>& i) { return std::to_string(i.width()) + "x" + std::to_string(i.height()); };
   if (!pred.same_size(truth))
     throw std::invalid_argument("eval.depth: prediction is " + size(pred) + ", truth is " + size(truth));
@@ -187,18 +198,25 @@ FrameEval evaluate_frame(const Image<float>& pred, const Image<float>& truth, co
     throw std::invalid_argument("eval.depth: sparse is " + size(*sparse) + ", truth is " + size(truth));
   if (scale && !scale->same_size(truth))
     throw std::invalid_argument("eval.depth: prediction confidence is " + size(*scale) + ", truth is " + size(truth));
+  if (material && !(material->width() == truth.width() && material->height() == truth.height()))
+    throw std::invalid_argument("eval.depth: material is " + std::to_string(material->width()) + "x" +
+                                std::to_string(material->height()) + ", truth is " + size(truth));
   FrameEval f;
+  f.has_material = material != nullptr;
   f.has_sparse = sparse && opt.unobserved;
   f.has_scale = scale != nullptr;
   if (f.has_scale) {
     f.calib = CalibrationSums(opt.bins, opt.b_min, opt.b_max);
     f.calib_unobserved = CalibrationSums(opt.bins, opt.b_min, opt.b_max);
+    if (f.has_material) f.calib_textureless = CalibrationSums(opt.bins, opt.b_min, opt.b_max);
   }
   const auto zmax = static_cast<float>(opt.z_max);
   const float* P = pred.data();
   const float* T = truth.data();
   const float* S = sparse ? sparse->data() : nullptr;
   const float* B = scale ? scale->data() : nullptr;
+  const std::uint16_t* M = material ? material->data() : nullptr;
+  constexpr auto kTextureless = static_cast<std::uint16_t>(Material::Textureless);
   for (std::size_t i = 0; i < truth.size(); ++i) {
     const float t = T[i];
     if (!valid(t)) continue;
@@ -210,10 +228,16 @@ FrameEval evaluate_frame(const Image<float>& pred, const Image<float>& truth, co
       f.unobserved.add(p, t);
       if (t <= zmax) f.unobserved_near.add(p, t);
     }
+    const bool flat = M && M[i] == kTextureless;
+    if (flat) {
+      f.textureless.add(p, t);
+      if (unobs && t <= zmax) f.textureless_unobserved_near.add(p, t);
+    }
     if (B && valid(p)) {
       const float e = std::abs(p - t);
       f.calib.add(e, B[i]);
       if (unobs) f.calib_unobserved.add(e, B[i]);
+      if (flat) f.calib_textureless.add(e, B[i]);
     }
   }
   return f;

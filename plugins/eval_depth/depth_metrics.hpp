@@ -90,16 +90,24 @@ struct EvalOptions {
 /// Everything accumulated for one frame (or, merged, for a run).
 struct FrameEval {
   ErrorSums all, near, far, unobserved, unobserved_near;
+  /// With material labels: pixels whose true surface is textureless paint (all depths), and
+  /// those of them that are unobserved and near - where the gradient sparsifier leaves the
+  /// completion the least to go on.
+  ErrorSums textureless, textureless_unobserved_near;
   bool has_sparse = false;
   bool has_scale = false;
-  CalibrationSums calib, calib_unobserved;
+  bool has_material = false;
+  CalibrationSums calib, calib_unobserved, calib_textureless;
   void merge(const FrameEval& o);
-  /// Writes every set; `unobserved.*` only with a sparse input, `calib.*` only with a scale.
+  /// Writes every set; `unobserved.*` only with a sparse input, `calib.*` only with a scale,
+  /// `textureless.*` (and `calib_textureless.*` with a scale) only with material labels.
   void write(Metrics& m, const std::string& prefix) const;
 };
 
-/// Throws std::invalid_argument when sizes differ. `sparse` and `scale` may be null.
+/// Throws std::invalid_argument when sizes differ. `sparse`, `scale` and `material` may be
+/// null; `material` holds augplan::Material values per pixel (sim.rgbd_camera's labels).
 FrameEval evaluate_frame(const Image<float>& pred, const Image<float>& truth, const Image<float>* sparse,
-                         const Image<float>* scale, const EvalOptions& opt);
+                         const Image<float>* scale, const EvalOptions& opt,
+                         const Image<std::uint16_t>* material = nullptr);
 
 }  // namespace augplan::eval_depth

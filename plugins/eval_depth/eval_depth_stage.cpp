@@ -14,6 +14,7 @@ namespace {
 constexpr Input<DepthImage> kPrediction{"prediction"};
 constexpr Input<DepthImage> kTruth{"truth"};
 constexpr Input<DepthImage> kSparse{"sparse"};
+constexpr Input<LabelImage> kMaterial{"material"};
 constexpr Output<Metrics> kMetrics{"metrics"};
 
 /// The metric options (their defaults are EvalOptions') plus the stage's own switch.
@@ -49,7 +50,12 @@ class DepthEval final : public Stage {
     auto sparse = kSparse(io);
     const Image<float>* scale = nullptr;
     if (params_.use_confidence && pred->confidence && pred->confidence_kind == "laplace_scale") scale = &*pred->confidence;
-    const FrameEval f = evaluate_frame(pred->depth, truth->depth, sparse ? &sparse->depth : nullptr, scale, params_);
+    auto material = kMaterial(io);
+    if (material && material->meaning != "material")
+      throw std::invalid_argument("eval.depth: input 'material' holds labels meaning '" + material->meaning +
+                                  "' (expected 'material', sim.rgbd_camera's material output)");
+    const FrameEval f = evaluate_frame(pred->depth, truth->depth, sparse ? &sparse->depth : nullptr, scale, params_,
+                                       material ? &material->labels : nullptr);
     run_.merge(f);
     auto m = io.make<Metrics>();
     f.write(*m, "");
@@ -100,11 +106,14 @@ StageSpec depth_eval_spec() {
       "bins of |mean|e| - mean b| (m; also mean_gap), calib.ratio_max = max of mean|e| / mean b "
       "over bins with >= 1 % of the pixels, calib.interval_ece = mean over p = 0.1..0.9 of "
       "|fraction with |e| <= b ln(1/(1-p)) - p| (Laplace central intervals); the same as "
-      "calib_unobserved.* on unobserved pixels. At the end of the run: pixel.* "
+      "calib_unobserved.* on unobserved pixels. With material labels: textureless.* on pixels whose true "
+      "surface is textureless paint, textureless_unobserved_near.* on those of them that are unobserved and "
+      "near, calib_textureless.* (with a scale). At the end of the run: pixel.* "
       "(pixel-weighted over the run) and frame_mean.* (mean of the per-frame values).");
   s.inputs = {kPrediction.declare("predicted z-depth (m, 0 = no prediction)"),
               kTruth.declare("ground-truth z-depth (m, 0 = unknown)"),
-              kSparse.optional("the sparse input of the completion (for the unobserved split)")};
+              kSparse.optional("the sparse input of the completion (for the unobserved split)"),
+              kMaterial.optional("augplan::Material per pixel of the truth (for the textureless split)")};
   s.outputs = {kMetrics.declare("per-frame metrics")};
   add_params(s, depth_eval_params());
   return s;

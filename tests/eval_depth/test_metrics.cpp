@@ -4,6 +4,7 @@
 
 #include "augplan/messages.hpp"
 #include "augplan/rng.hpp"
+#include "augplan/world_model.hpp"
 #include "depth_metrics.hpp"
 
 using namespace augplan;
@@ -105,4 +106,37 @@ TEST_CASE("metrics: a calibrated Laplace scale gives mean |e| = mean b per bin a
   CHECK(g.calib.nll > f.calib.nll + 0.1 * f.calib.n);
   std::printf("calibration: calibrated NLL %.4f (expected %.4f), gap %.4f m; b/2: NLL %.4f, gap %.4f m\n",
               f.calib.nll / f.calib.n, expected_nll, f.calib.mean_gap(), g.calib.nll / g.calib.n, g.calib.mean_gap());
+}
+
+TEST_CASE("metrics: material labels split off the textureless pixels and their calibration", "[eval_depth]") {
+  // truth 2 m; pixels 0-1 textured, 2-4 textureless; pixel 4 is 8 m (far); pixel 2 is sparse.
+  Image<float> truth(5, 1, 1, 2.0f), pred(5, 1), sparse(5, 1), scale(5, 1, 1, 0.1f);
+  Image<std::uint16_t> material(5, 1);
+  truth.at(4, 0) = 8.0f;
+  const float p[5] = {2.0f, 2.1f, 2.2f, 2.5f, 8.0f};
+  for (int i = 0; i < 5; ++i) pred.at(i, 0) = p[i];
+  for (int i = 0; i < 5; ++i)
+    material.at(i, 0) = static_cast<std::uint16_t>(i < 2 ? Material::Textured : Material::Textureless);
+  sparse.at(2, 0) = 2.2f;
+  EvalOptions opt;  // z_max 6
+  const FrameEval f = evaluate_frame(pred, truth, &sparse, &scale, opt, &material);
+  CHECK(f.textureless.n == 3);
+  CHECK(f.textureless.mae() == Approx((0.2 + 0.5 + 0.0) / 3).epsilon(1e-6));
+  CHECK(f.textureless.bias() == Approx((0.2 + 0.5) / 3).epsilon(1e-6));
+  CHECK(f.textureless_unobserved_near.n == 1);  // pixel 3 only: 2 is sparse, 4 is far
+  CHECK(f.textureless_unobserved_near.mae() == Approx(0.5).epsilon(1e-6));
+  CHECK(f.calib_textureless.n == 3);
+  Metrics m;
+  f.write(m, "");
+  CHECK(*m.value("textureless.too_far_10cm") == Approx(2.0 / 3));
+  CHECK(*m.value("textureless_unobserved_near.pixels") == 1);
+  CHECK(*m.value("calib_textureless.pixels") == 3);
+  // Without labels nothing textureless is written; a label image of another size is refused.
+  Metrics plain;
+  evaluate_frame(pred, truth, &sparse, &scale, opt).write(plain, "");
+  CHECK(!plain.value("textureless.rmse"));
+  CHECK(!plain.value("calib_textureless.nll"));
+  const Image<std::uint16_t> small(4, 1);
+  CHECK_THROWS_WITH(evaluate_frame(pred, truth, &sparse, &scale, opt, &small),
+                    "eval.depth: material is 4x1, truth is 5x1");
 }

@@ -24,7 +24,7 @@ FAMILIES = ["apartment", "office", "house", "hall"]
 LAYOUTS = ["four_rooms", "industrial_hall", "office_corridor"]
 TEST_SEEDS = [901, 902, 903]
 METHODS = ["network", "nearest", "ip_basic"]
-SETS = ["", "near.", "unobserved.", "unobserved_near."]
+SETS = ["", "near.", "unobserved.", "unobserved_near.", "textureless.", "textureless_unobserved_near."]
 
 
 def run(binary, pipeline, out, overrides):
@@ -119,7 +119,10 @@ def main():
     calib = {"synthetic": Calibration(), "real": Calibration(),
              # The pixels the network predicts: with keep_measured a measured pixel's error is 0
              # against the same sensor whatever b says, so the calibration target uses these.
-             "real, unobserved pixels": Calibration("pixel.calib_unobserved.")}
+             "real, unobserved pixels": Calibration("pixel.calib_unobserved."),
+             # Pixels on textureless paint (synthetic only: the camera's material labels), where
+             # the gradient sparsifier leaves the network the least to go on.
+             "synthetic, textureless pixels": Calibration("pixel.calib_textureless.")}
     if args.generated:
         sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
         from make_dataset import split_range  # noqa: E402
@@ -133,6 +136,7 @@ def main():
                                   [f"+views.params.generator={family}", f"vars.world_seed={seed}",
                                    f"vars.views={args.views}", f"vars.model={model}", *args.set]))
                 calib["synthetic"].add(s["eval_network"])
+                calib["synthetic, textureless pixels"].add(s["eval_network"])
                 for m in METHODS:
                     gen[m].add(s[f"eval_{m}"])
                     per_family[m].add(s[f"eval_{m}"])
@@ -149,6 +153,7 @@ def main():
                               [f"vars.layout={layout}", f"vars.world_seed={seed}", f"vars.views={args.views}",
                                f"vars.model={model}", *args.set]))
             calib["synthetic"].add(s["eval_network"])
+            calib["synthetic, textureless pixels"].add(s["eval_network"])
             for m in METHODS:
                 synth[m].add(s[f"eval_{m}"])
                 per_layout[m].add(s[f"eval_{m}"])
@@ -197,6 +202,16 @@ def main():
     for m, name, p in rows:
         b = p.placement("unobserved_near.")
         print(f"| complete.{m} | {name} | {'—' if b is None else f'{b[0]:+.3f} / {b[1]:.1f} / {b[2]:.1f}'} |")
+    # The same on textureless paint (synthetic frames: sim.rgbd_camera's material labels).
+    print("\n| method | data | textureless: RMSE / REL / delta1 | textureless, unobserved ≤ 6 m: RMSE / REL / delta1 "
+          "| the same: bias (m) / > 10 cm too far (%) / > 10 cm too near (%) |")
+    print("|---|---|---|---|---|")
+    for m, name, p in rows:
+        if p.get("textureless.") is None:
+            continue
+        b = p.placement("textureless_unobserved_near.")
+        print(f"| complete.{m} | {name} | {fmt(p.get('textureless.'))} | {fmt(p.get('textureless_unobserved_near.'))} | "
+              f"{'—' if b is None else f'{b[0]:+.3f} / {b[1]:.1f} / {b[2]:.1f}'} |")
     if targets:
         print("\ntarget (network RMSE >= 10 % below nearest, REL and delta1 not worse), per real source:")
         for t in targets:
