@@ -3,6 +3,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgcodecs imgproc)
 
 add_library(augplan_maps_lib STATIC
   src/tsdf_integration.cpp
+  src/incidence.cpp
   src/esdf_update.cpp
   src/mapper.cpp
   src/map_snapshot.cpp

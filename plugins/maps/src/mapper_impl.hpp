@@ -117,6 +117,7 @@ struct TsdfEsdfMapper::Impl {
     std::vector<double> rays;
     const double* get(int w, int h, double fx, double fy, double cx, double cy);
   } pixel_rays;
+  std::vector<float> incidence;  // per-pixel incidence cosines of the current frame
 
   // ESDF working state
   BucketQueue lower, raise;

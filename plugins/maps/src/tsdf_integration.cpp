@@ -10,6 +10,7 @@
 //
 // Update (voxblox, Oleynikova et al. 2017, "const_weight = false", "use_weight_dropoff"):
 //   sdf  = range(point) - range(voxel) along the viewing ray, clamped to <= truncation
+//          (with incidence_correction, an in-band sdf times the cosine of the incidence angle)
 //   w    = max(1 / z_point^2, weight_floor) * confidence factor
 //          (Laplace scale b: 1 / (1 + (b/b0)^2) in the band; in front of it, with
 //          confidence_free_space, at least P(surface beyond the band) = 1 - exp(-margin/b) / 2)
@@ -22,6 +23,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "incidence.hpp"
 #include "mapper_impl.hpp"
 
 namespace augplan::maps {
@@ -86,6 +88,8 @@ void MapperConfig::validate() const {
        "must be >= 0 and finite");
   need(confidence_b0 > 0, "confidence_b0", "must be > 0");
   need(min_weight > 0, "min_weight", "must be > 0");
+  need(incidence_step >= 1, "incidence_step", "must be >= 1");
+  need(incidence_min_cosine > 0 && incidence_min_cosine <= 1, "incidence_min_cosine", "must be in (0, 1]");
 }
 
 TsdfSlot* TsdfEsdfMapper::Impl::tsdf_slot(const BlockIndex& b, bool* allocated) {
@@ -223,6 +227,14 @@ IntegrationStats TsdfEsdfMapper::integrate_depth(const DepthFrame& f) {
   const bool keep_scale = laplace && f.confidence;
   const bool carving = c.carving, clear_invalid = c.clear_invalid && clear_range > 0;
   const UpdateParams up = update_params(c);
+  const float* incidence = nullptr;
+  if (c.incidence_correction) {
+    IncidenceOptions io;
+    io.step = c.incidence_step;
+    io.min_cosine = static_cast<float>(c.incidence_min_cosine);
+    incidence_cosines(f.depth, W, H, f.fx, f.fy, f.cx, f.cy, io, m.incidence);
+    incidence = m.incidence.data();
+  }
   const float block_radius = static_cast<float>(bs * 0.8660254);
   if (f.bgr) m.has_color = true;
 
@@ -258,6 +270,8 @@ IntegrationStats TsdfEsdfMapper::integrate_depth(const DepthFrame& f) {
                 if (!carving) continue;
                 free_margin = sdf - ftrunc;
                 sdf = ftrunc;
+              } else if (incidence) {
+                sdf *= incidence[pix];
               }
               w = std::max(1.0f / (d * d), floor_w);
             } else if (r > max_ray && fclear > 0 && range_v <= std::min(r, fclear)) {

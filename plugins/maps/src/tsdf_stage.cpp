@@ -80,6 +80,12 @@ const ParamSet<TsdfParams>& tsdf_params() {
       .bind("confidence_free_space", &P::mapper, &M::confidence_free_space)
       .describe("laplace_scale on carving updates in front of the band: w *= max(1/(1+(b/b0)^2), "
                 "1 - exp(-margin/b)/2), the probability that the surface lies beyond the band")
+      .bind("incidence_correction", &P::mapper, &M::incidence_correction)
+      .describe("in-band distances times the cosine of the ray's incidence on the surface (normal from the depth "
+                "image): distance to the tangent plane, not along an oblique ray")
+      .bind("incidence_step", &P::mapper, &M::incidence_step).range(1, 16).describe("px, half-width of the normal's difference stencil")
+      .bind("incidence_min_cosine", &P::mapper, &M::incidence_min_cosine).range(0.01, 1.0)
+      .describe("lower clamp of the incidence cosine")
       .bind("esdf_max_distance", &P::mapper, &M::esdf_max_distance).at_least(0.0).in("m").describe("ESDF saturation distance")
       .bind("esdf_min_distance", &P::mapper, &M::esdf_min_distance).at_least(0.0).in("m")
       .describe("fixed band |tsdf| < this takes the TSDF value; 0 = truncation")

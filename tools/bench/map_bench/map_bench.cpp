@@ -4,7 +4,8 @@
 //
 // Prints, per voxel size: median TSDF ms/frame, TSDF RMSE in the truncation band vs the exact
 // SDF, median incremental ESDF ms/frame (updated after every frame), ESDF RMSE vs the exact
-// distance, bytes per allocated voxel and peak RSS. --online: both backends with the online
+// distance, bytes per allocated voxel and peak RSS, each without and with incidence_correction
+// (in-band distances to the tangent plane). --online: both backends with the online
 // study's map settings, the whole per-frame map update of each and their ratio.
 #ifdef AUGPLAN_WITH_OCTOMAP
 #include "augplan/maps_octomap/octomap_mapper.hpp"
@@ -92,8 +93,9 @@ DepthFrame depth_frame(const Frame& fr) {
   return f;
 }
 
-void run(const std::vector<Frame>& frames, double voxel, double sphere) {
+void run(const std::vector<Frame>& frames, double voxel, double sphere, bool incidence) {
   MapperConfig c;
+  c.incidence_correction = incidence;
   c.voxel_size = voxel;
   c.truncation = 0.2;
   c.max_ray_length = 5.0;
@@ -134,7 +136,7 @@ void run(const std::vector<Frame>& frames, double voxel, double sphere) {
   getrusage(RUSAGE_SELF, &ru);
   const double bytes_per_voxel = double(mapper.voxel_bytes() + snap->block_count() * 96) /
                                  (double(mapper.tsdf_block_count()) * kVoxelsPerBlock);
-  std::printf("%6.2f  %7.2f  %9.4f  %7.2f  %9.4f  %7zu  %9zu  %6.1f  %8.1f\n", voxel, median(t_tsdf),
+  std::printf("%6.2f  %9s  %7.2f  %9.4f  %7.2f  %9.4f  %7zu  %9zu  %6.1f  %8.1f\n", voxel, incidence ? "on" : "off", median(t_tsdf),
               std::sqrt(se_t / std::max<std::size_t>(1, n_t)), median(t_esdf), std::sqrt(se_e / std::max<std::size_t>(1, n_e)),
               mapper.tsdf_block_count(), observed, bytes_per_voxel, ru.ru_maxrss / 1024.0);
 }
@@ -274,8 +276,9 @@ int main(int argc, char** argv) {
 #endif
     std::printf("box_room_320x240, %zu frames, truncation 0.2 m, max ray 5 m, ESDF every frame, occupied sphere %.1f m, 1 thread\n",
                 frames.size(), sphere);
-    std::printf(" voxel  tsdf_ms  tsdf_rmse  esdf_ms  esdf_rmse   blocks  observed  B/voxel  rss_MiB\n");
-    for (double v : voxels) run(frames, v, sphere);
+    std::printf(" voxel  incidence  tsdf_ms  tsdf_rmse  esdf_ms  esdf_rmse   blocks  observed  B/voxel  rss_MiB\n");
+    for (double v : voxels)
+      for (bool incidence : {false, true}) run(frames, v, sphere, incidence);
 #ifdef AUGPLAN_WITH_OCTOMAP
     std::printf("\nOctoMap on the same frames (insertPointCloud, 5 m range; incremental EDT updated every frame)\n");
     std::printf(" voxel  discretize  insert_ms   edt_ms   edt_rmse      nodes   rss_MiB\n");

@@ -45,6 +45,14 @@ struct MapperConfig {
   /// precision 1 / (1 + (b / b0)^2). A far prediction with b = 2 m says little about where the
   /// wall is but nearly for certain that the first metres of the ray are free.
   bool confidence_free_space = true;
+  /// Depth images: scale each in-band (|sdf| < truncation along the ray) distance by the cosine
+  /// of the angle between the ray and the surface normal estimated from the image, so that it is
+  /// the distance to the surface's tangent plane, not the longer one along an oblique ray
+  /// (src/incidence.hpp). Voxels farther in front stay at the truncation: the plane is trusted
+  /// only within a truncation of the hit point. false = projective, as voxblox.
+  bool incidence_correction = false;
+  int incidence_step = 2;              // px, half-width of the normal's difference stencil
+  double incidence_min_cosine = 0.2;   // the cosine is clamped to [this, 1]
   // ESDF
   double esdf_max_distance = 2.0;    // m
   double esdf_min_distance = 0.0;    // m, fixed band |tsdf| < this; 0 = truncation

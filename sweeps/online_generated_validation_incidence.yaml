@@ -1,0 +1,16 @@
+# Session 24: map.tsdf incidence_correction (in-band TSDF distances to the surface's tangent
+# plane, not along oblique rays; docs/maps.md) on validation worlds 2037-2046 (configs/splits.yaml),
+# ground truth and augmented, 4 families x 10 worlds x the even pairs 0-10 = 240 trials per
+# sensor, 480 cells. Paired with the rows of the same trials without it
+# (sweeps/online_generated_validation_caution_fresh.yaml: augmented at uncertainty_scales 1, and
+# its ground-truth line). The rule, fixed before the run: docs/results.md, "Session 24".
+#   augplan sweep --sweep sweeps/online_generated_validation_incidence.yaml --out out/val_s24_incidence --jobs 2
+#   augplan collect out/val_s24_incidence --layout online
+pipeline: ../pipelines/paper/online_planning.yaml
+overrides: [vars.worlds=generated, map.params.incidence_correction=true]
+grid:
+  vars.sensor: [ground_truth, augmented]
+  vars.family: [apartment, office, house, hall]
+  vars.world: [2037, 2038, 2039, 2040, 2041, 2042, 2043, 2044, 2045, 2046]
+  vars.pair: [0, 2, 4, 6, 8, 10]
+trials: 1
