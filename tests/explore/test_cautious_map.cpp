@@ -112,3 +112,41 @@ TEST_CASE("explorer with uncertainty_scales flies in the map's distances where c
   o.uncertainty_scales = -1.0;
   CHECK_THROWS_WITH(LocalExplorer(o, 1), Catch::Contains("uncertainty_scales"));
 }
+
+TEST_CASE("explorer with uncertain_v_max flies an uncertain plan slower, a certain one at full speed",
+          "[explore][cautious]") {
+  const Eigen::Vector3d start(-2, 0.05, 1.5), goal(10, 0.05, 1.5);
+  auto peak_speed = [](const Trajectory& t) {
+    double v = 0;
+    for (double tau = 0; tau <= t.duration(); tau += 0.02) v = std::max(v, t.evaluate(tau, 1).norm());
+    return v;
+  };
+  ExplorerOptions o = greedy_04();
+  o.uncertainty_scales = 1.0;
+  ExplorerOptions slow = o;
+  slow.uncertain_v_max = 0.4;
+  const AnalyticMap uncertain = corridor(0.3), certain = corridor(0.05);
+  const ReplanResult fast = LocalExplorer(o, 3).replan(uncertain, 0.0, at_rest(start), goal, 0);
+  const ReplanResult slowed = LocalExplorer(slow, 3).replan(uncertain, 0.0, at_rest(start), goal, 0);
+  REQUIRE(fast.outcome == ReplanOutcome::Planned);
+  REQUIRE(slowed.outcome == ReplanOutcome::Planned);
+  CHECK(slowed.uncertain);
+  INFO("peak speed " << peak_speed(*fast.trajectory) << " -> " << peak_speed(*slowed.trajectory));
+  CHECK(peak_speed(*fast.trajectory) > 0.7);
+  CHECK(peak_speed(*slowed.trajectory) < 0.5);
+  // The same way, more slowly: it ends where the fast plan ends, later, and passes the map's check.
+  CHECK((slowed.trajectory->evaluate(slowed.trajectory->duration(), 0) -
+         fast.trajectory->evaluate(fast.trajectory->duration(), 0)).norm() < 1e-6);
+  CHECK(slowed.trajectory->duration() > 1.5 * fast.trajectory->duration());
+  CHECK(remaining_collision_free(uncertain, *slowed.trajectory, 0.0, 0.4, 0.05));
+  // Certain walls: nothing is uncertain, the plan is the one without the option.
+  const ReplanResult a = LocalExplorer(o, 3).replan(certain, 0.0, at_rest(start), goal, 0);
+  const ReplanResult b = LocalExplorer(slow, 3).replan(certain, 0.0, at_rest(start), goal, 0);
+  REQUIRE(a.trajectory);
+  REQUIRE(b.trajectory);
+  CHECK_FALSE(b.uncertain);
+  CHECK(a.trajectory->duration() == b.trajectory->duration());
+  CHECK(a.trajectory->evaluate(0.5, 0) == b.trajectory->evaluate(0.5, 0));
+  slow.uncertain_v_max = -1.0;
+  CHECK_THROWS_WITH(LocalExplorer(slow, 1), Catch::Contains("uncertain_v_max"));
+}

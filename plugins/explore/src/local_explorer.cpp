@@ -53,6 +53,7 @@ void validate(const ExplorerOptions& o) {
   require(o.check_dt > 0, "check_dt", "must be > 0 s");
   require(o.safety_margin >= 0, "safety_margin", "must be >= 0 m");
   require(o.uncertainty_scales >= 0, "uncertainty_scales", "must be >= 0");
+  require(o.uncertain_v_max >= 0, "uncertain_v_max", "must be >= 0 m/s");
   require(o.guidance.resolution > 0, "guidance_resolution", "must be > 0 m");
   require(o.guidance.margin >= 0, "guidance_margin", "must be >= 0 m");
   require(o.guidance.max_extent > 0, "guidance_max_extent", "must be > 0 m");
@@ -150,6 +151,14 @@ ReplanResult LocalExplorer::replan(const MapQuery& map, double time, const Vehic
                              (plan.status == PlanStatus::Success || plan.status == PlanStatus::InCollision) &&
                              trajectory::check_trajectory(map, plan.segments, radius, true, options_.check_dt).collision_free;
     if (!safe && !safe_in_map) continue;
+    if (safe_in_map && options_.uncertain_v_max > 0 && options_.uncertain_v_max < loco.v_max) {
+      trajectory::LocoOptions slow = loco;
+      slow.v_max = options_.uncertain_v_max;
+      trajectory::LocalPlanResult slower = trajectory::plan_local_trajectory(plan_map, req, slow);
+      if ((slower.status == PlanStatus::Success || slower.status == PlanStatus::InCollision) && !slower.segments.empty() &&
+          trajectory::check_trajectory(map, slower.segments, radius, true, options_.check_dt).collision_free)
+        plan = std::move(slower);
+    }
     auto traj = std::make_shared<Trajectory>();
     traj->stamp = time;
     traj->t_start = time;

@@ -101,6 +101,7 @@ const ParamSet<LocalExplorerParams>& local_explorer_params() {
       .bind("goal_tolerance", &P::explorer, &E::goal_tolerance).range(0, 100).in("m").describe("no planning within this distance of the goal")
       .bind("safety_margin", &P::explorer, &E::safety_margin).range(0, 10).in("m").describe("added to collision_radius in the hard checks (candidates, trajectories), e.g. half a voxel for the ESDF's discretisation error")
       .bind("uncertainty_scales", &P::explorer, &E::uncertainty_scales).range(0, 10).describe("loco optimises plans as if each surface with a Laplace scale b (map.tsdf's surface_scale) were this many b nearer; a plan that then passes only in the map's own distances is still sent (report: uncertain). 0 = off")
+      .bind("uncertain_v_max", &P::explorer, &E::uncertain_v_max).at_least(0.0).in("m/s").describe("with uncertainty_scales > 0: an uncertain plan is planned again at this top speed and sent when that one passes the map's check too (slow near surfaces the network was unsure of); 0 = off")
       .bind("use_guidance", &P::explorer, &E::use_guidance).describe("measure progress along the optimistic cost-to-go (unobserved = free, observed obstacles block) instead of the straight line; adds candidates down its path")
       .bind("guidance_resolution", &P::explorer, guide, &G::resolution).range(0.02, 5).in("m").describe("cell size of the cost-to-go grid")
       .bind("guidance_margin", &P::explorer, guide, &G::margin).range(0, 100).in("m").describe("the cost-to-go grid extends this far beyond the vehicle-goal box")

@@ -41,6 +41,11 @@ struct ExplorerOptions {
   /// Candidate selection, guidance and the kept-trajectory check use the map's distances.
   /// 0 = off (the map's distances throughout).
   double uncertainty_scales = 0.0;
+  /// m/s, > 0 (with uncertainty_scales > 0): a plan that passes only in the map's own distances
+  /// (uncertain) is planned again with this v_max and sent when that one passes too: the
+  /// vehicle slows down near surfaces it is unsure of, so more frames see them before it passes
+  /// and a surface that the map moves nearer is met at a lower speed. 0 = off (loco's v_max).
+  double uncertain_v_max = 0.0;
   /// Optimistic cost-to-go guidance (cost_to_go.hpp); its radius is loco.collision_radius.
   bool use_guidance = true;
   CostToGoOptions guidance;
