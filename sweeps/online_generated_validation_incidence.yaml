@@ -7,7 +7,7 @@
 #   augplan sweep --sweep sweeps/online_generated_validation_incidence.yaml --out out/val_s24_incidence --jobs 2
 #   augplan collect out/val_s24_incidence --layout online
 pipeline: ../pipelines/paper/online_planning.yaml
-overrides: [vars.worlds=generated, map.params.incidence_correction=true]
+overrides: [vars.worlds=generated, map.params.incidence_correction=both]
 grid:
   vars.sensor: [ground_truth, augmented]
   vars.family: [apartment, office, house, hall]

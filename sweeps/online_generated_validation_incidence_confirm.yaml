@@ -5,7 +5,7 @@
 # (augmented, uncertainty_scales 1). The rule, fixed before the run: docs/results.md, "Session 24".
 #   augplan sweep --sweep sweeps/online_generated_validation_incidence_confirm.yaml --out out/val_s24_incidence2 --jobs 2
 pipeline: ../pipelines/paper/online_planning.yaml
-overrides: [vars.worlds=generated, map.params.incidence_correction=true]
+overrides: [vars.worlds=generated, map.params.incidence_correction=both]
 grid:
   vars.sensor: [ground_truth, augmented]
   vars.family: [apartment, office, house, hall]

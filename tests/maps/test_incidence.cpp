@@ -3,6 +3,7 @@
 // distance along an oblique ray.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <optional>
 
 #include "augplan/maps/map_snapshot.hpp"
 #include "augplan/maps/tsdf_esdf_mapper.hpp"
@@ -13,7 +14,7 @@ using namespace maps_test;
 
 namespace {
 
-MapperConfig config(bool correct) {
+MapperConfig config(IncidenceCorrection correct) {
   MapperConfig c;
   c.voxel_size = 0.1;
   c.truncation = 0.3;
@@ -52,17 +53,24 @@ TEST_CASE("incidence_correction: a wall seen at 55 deg gets its perpendicular di
   const Eigen::Vector3d probe(1.85, 0.85, 1.25);  // a voxel centre 0.15 m in front of the wall
   const Eigen::Vector3d ray = (probe - T.translation()).normalized();
   const double along_ray = 0.15 / ray.x();         // its distance to the wall along its ray (0.26 m)
-  auto tsdf_at = [&](bool correct) {
+  struct Probe {
+    double front, behind;         // TSDF 0.15 m in front of the wall and 0.05 m behind it
+    std::optional<float> esdf;    // ESDF 0.35 m in front of it
+  };
+  auto tsdf_at = [&](IncidenceCorrection correct) {
     TsdfEsdfMapper m(config(correct));
     m.integrate_depth(frame(depth, cam, T));
     m.update_esdf(std::nullopt);
     const auto s = m.snapshot();
     const TsdfVoxel* v = s->tsdf_voxel(18, 8, 12);
+    const TsdfVoxel* w = s->tsdf_voxel(20, 8, 12);
     REQUIRE(v);
-    return std::pair{double(v->distance), s->esdf_value(16, 8, 12)};  // ESDF 0.35 m from the wall
+    REQUIRE(w);
+    return Probe{v->distance, w->distance, s->esdf_value(16, 8, 12)};
   };
-  const auto [projective, esdf_projective] = tsdf_at(false);
-  const auto [corrected, esdf_corrected] = tsdf_at(true);
+  const auto [projective, behind_projective, esdf_projective] = tsdf_at(IncidenceCorrection::Off);
+  const auto [corrected, behind_corrected, esdf_corrected] = tsdf_at(IncidenceCorrection::Both);
+  const auto [free_side, behind_free_side, esdf_free_side] = tsdf_at(IncidenceCorrection::FreeSide);
   INFO("along the ray " << along_ray << ", projective " << projective << ", corrected " << corrected);
   CHECK(along_ray == Approx(0.262).margin(0.005));
   CHECK(projective == Approx(along_ray).margin(0.02));  // nearest pixel, not the exact ray
@@ -73,30 +81,42 @@ TEST_CASE("incidence_correction: a wall seen at 55 deg gets its perpendicular di
   INFO("ESDF 0.35 m from the wall: projective " << *esdf_projective << ", corrected " << *esdf_corrected);
   CHECK(*esdf_projective > 0.40);
   CHECK(*esdf_corrected == Approx(0.35).margin(0.03));
+  // Behind the wall (0.05 m inside it, about 0.09 m along the ray): scaled with both, projective
+  // with free_side, which corrects only the side the planner reads.
+  INFO("behind: projective " << behind_projective << ", both " << behind_corrected << ", free_side " << behind_free_side);
+  CHECK(behind_projective == Approx(-0.05 / ray.x()).margin(0.02));
+  CHECK(behind_corrected == Approx(-0.05).margin(0.015));
+  CHECK(behind_free_side == behind_projective);
+  CHECK(free_side == corrected);
+  REQUIRE(esdf_free_side);
+  CHECK(*esdf_free_side == *esdf_corrected);
 }
 
 TEST_CASE("incidence_correction: the TSDF of analytic scenes seen from a loop comes closer to the exact SDF",
           "[maps][incidence]") {
   for (const Sdf& sdf : {Sdf(room_sdf), Sdf(sphere_scene), Sdf(cylinder_scene)}) {
-    double rmse[2];
-    for (int correct = 0; correct < 2; ++correct) {
-      TsdfEsdfMapper m(config(correct));
+    double rmse[3];
+    const IncidenceCorrection modes[3] = {IncidenceCorrection::Off, IncidenceCorrection::Both,
+                                          IncidenceCorrection::FreeSide};
+    for (int k = 0; k < 3; ++k) {
+      TsdfEsdfMapper m(config(modes[k]));
       const Camera cam;
       for (const auto& T : loop_poses(8)) m.integrate_depth(frame(render(sdf, cam, T), cam, T));
-      rmse[correct] = tsdf_rmse(*m.snapshot(), sdf);
+      rmse[k] = tsdf_rmse(*m.snapshot(), sdf);
     }
-    INFO("TSDF RMSE projective " << rmse[0] << ", corrected " << rmse[1]);
+    INFO("TSDF RMSE projective " << rmse[0] << ", both " << rmse[1] << ", free_side " << rmse[2]);
     // Depth edges (the sphere's and the cylinder's silhouettes) use one-sided differences: no
     // worse than projective there either.
     CHECK(rmse[1] < 0.8 * rmse[0]);
+    CHECK(rmse[2] < 0.9 * rmse[0]);
   }
 }
 
 TEST_CASE("incidence_correction: bad stencil or cosine clamp is refused by name", "[maps][incidence]") {
-  MapperConfig c = config(true);
+  MapperConfig c = config(IncidenceCorrection::Both);
   c.incidence_step = 0;
   CHECK_THROWS_WITH(c.validate(), Catch::Contains("incidence_step"));
-  c = config(true);
+  c = config(IncidenceCorrection::Both);
   c.incidence_min_cosine = 0.0;
   CHECK_THROWS_WITH(c.validate(), Catch::Contains("incidence_min_cosine"));
 }

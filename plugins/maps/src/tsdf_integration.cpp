@@ -10,7 +10,8 @@
 //
 // Update (voxblox, Oleynikova et al. 2017, "const_weight = false", "use_weight_dropoff"):
 //   sdf  = range(point) - range(voxel) along the viewing ray, clamped to <= truncation
-//          (with incidence_correction, an in-band sdf times the cosine of the incidence angle)
+//          (with incidence_correction, an in-band sdf times the cosine of the incidence angle:
+//          on both sides of the surface, or only in front of it)
 //   w    = max(1 / z_point^2, weight_floor) * confidence factor
 //          (Laplace scale b: 1 / (1 + (b/b0)^2) in the band; in front of it, with
 //          confidence_free_space, at least P(surface beyond the band) = 1 - exp(-margin/b) / 2)
@@ -228,7 +229,8 @@ IntegrationStats TsdfEsdfMapper::integrate_depth(const DepthFrame& f) {
   const bool carving = c.carving, clear_invalid = c.clear_invalid && clear_range > 0;
   const UpdateParams up = update_params(c);
   const float* incidence = nullptr;
-  if (c.incidence_correction) {
+  const bool incidence_behind = c.incidence_correction == IncidenceCorrection::Both;
+  if (c.incidence_correction != IncidenceCorrection::Off) {
     IncidenceOptions io;
     io.step = c.incidence_step;
     io.min_cosine = static_cast<float>(c.incidence_min_cosine);
@@ -270,7 +272,7 @@ IntegrationStats TsdfEsdfMapper::integrate_depth(const DepthFrame& f) {
                 if (!carving) continue;
                 free_margin = sdf - ftrunc;
                 sdf = ftrunc;
-              } else if (incidence) {
+              } else if (incidence && (sdf > 0 || incidence_behind)) {
                 sdf *= incidence[pix];
               }
               w = std::max(1.0f / (d * d), floor_w);

@@ -80,9 +80,13 @@ const ParamSet<TsdfParams>& tsdf_params() {
       .bind("confidence_free_space", &P::mapper, &M::confidence_free_space)
       .describe("laplace_scale on carving updates in front of the band: w *= max(1/(1+(b/b0)^2), "
                 "1 - exp(-margin/b)/2), the probability that the surface lies beyond the band")
-      .bind("incidence_correction", &P::mapper, &M::incidence_correction)
+      .bind_choice("incidence_correction",
+                   {{"off", IncidenceCorrection::Off}, {"both", IncidenceCorrection::Both},
+                    {"free_side", IncidenceCorrection::FreeSide}},
+                   &P::mapper, &M::incidence_correction)
       .describe("in-band distances times the cosine of the ray's incidence on the surface (normal from the depth "
-                "image): distance to the tangent plane, not along an oblique ray")
+                "image): distance to the tangent plane, not along an oblique ray; both sides of the surface, or "
+                "only in front of it (free_side)")
       .bind("incidence_step", &P::mapper, &M::incidence_step).range(1, 16).describe("px, half-width of the normal's difference stencil")
       .bind("incidence_min_cosine", &P::mapper, &M::incidence_min_cosine).range(0.01, 1.0)
       .describe("lower clamp of the incidence cosine")

@@ -4,8 +4,8 @@
 //
 // Prints, per voxel size: median TSDF ms/frame, TSDF RMSE in the truncation band vs the exact
 // SDF, median incremental ESDF ms/frame (updated after every frame), ESDF RMSE vs the exact
-// distance, bytes per allocated voxel and peak RSS, each without and with incidence_correction
-// (in-band distances to the tangent plane). --online: both backends with the online
+// distance, bytes per allocated voxel and peak RSS, each with incidence_correction off, both and
+// free_side (in-band distances to the tangent plane). --online: both backends with the online
 // study's map settings, the whole per-frame map update of each and their ratio.
 #ifdef AUGPLAN_WITH_OCTOMAP
 #include "augplan/maps_octomap/octomap_mapper.hpp"
@@ -93,7 +93,11 @@ DepthFrame depth_frame(const Frame& fr) {
   return f;
 }
 
-void run(const std::vector<Frame>& frames, double voxel, double sphere, bool incidence) {
+const char* name(IncidenceCorrection i) {
+  return i == IncidenceCorrection::Off ? "off" : i == IncidenceCorrection::Both ? "both" : "free_side";
+}
+
+void run(const std::vector<Frame>& frames, double voxel, double sphere, IncidenceCorrection incidence) {
   MapperConfig c;
   c.incidence_correction = incidence;
   c.voxel_size = voxel;
@@ -136,7 +140,7 @@ void run(const std::vector<Frame>& frames, double voxel, double sphere, bool inc
   getrusage(RUSAGE_SELF, &ru);
   const double bytes_per_voxel = double(mapper.voxel_bytes() + snap->block_count() * 96) /
                                  (double(mapper.tsdf_block_count()) * kVoxelsPerBlock);
-  std::printf("%6.2f  %9s  %7.2f  %9.4f  %7.2f  %9.4f  %7zu  %9zu  %6.1f  %8.1f\n", voxel, incidence ? "on" : "off", median(t_tsdf),
+  std::printf("%6.2f  %9s  %7.2f  %9.4f  %7.2f  %9.4f  %7zu  %9zu  %6.1f  %8.1f\n", voxel, name(incidence), median(t_tsdf),
               std::sqrt(se_t / std::max<std::size_t>(1, n_t)), median(t_esdf), std::sqrt(se_e / std::max<std::size_t>(1, n_e)),
               mapper.tsdf_block_count(), observed, bytes_per_voxel, ru.ru_maxrss / 1024.0);
 }
@@ -278,7 +282,8 @@ int main(int argc, char** argv) {
                 frames.size(), sphere);
     std::printf(" voxel  incidence  tsdf_ms  tsdf_rmse  esdf_ms  esdf_rmse   blocks  observed  B/voxel  rss_MiB\n");
     for (double v : voxels)
-      for (bool incidence : {false, true}) run(frames, v, sphere, incidence);
+      for (auto incidence : {IncidenceCorrection::Off, IncidenceCorrection::Both, IncidenceCorrection::FreeSide})
+        run(frames, v, sphere, incidence);
 #ifdef AUGPLAN_WITH_OCTOMAP
     std::printf("\nOctoMap on the same frames (insertPointCloud, 5 m range; incremental EDT updated every frame)\n");
     std::printf(" voxel  discretize  insert_ms   edt_ms   edt_rmse      nodes   rss_MiB\n");

@@ -25,6 +25,8 @@
 namespace augplan::maps {
 
 enum class ConfidenceMode { Ignore, ScaleWeight };
+/// Which in-band TSDF distances are scaled to the tangent plane (MapperConfig::incidence_correction).
+enum class IncidenceCorrection { Off, Both, FreeSide };
 
 struct MapperConfig {
   double voxel_size = 0.10;          // m
@@ -45,12 +47,15 @@ struct MapperConfig {
   /// precision 1 / (1 + (b / b0)^2). A far prediction with b = 2 m says little about where the
   /// wall is but nearly for certain that the first metres of the ray are free.
   bool confidence_free_space = true;
-  /// Depth images: scale each in-band (|sdf| < truncation along the ray) distance by the cosine
-  /// of the angle between the ray and the surface normal estimated from the image, so that it is
-  /// the distance to the surface's tangent plane, not the longer one along an oblique ray
-  /// (src/incidence.hpp). Voxels farther in front stay at the truncation: the plane is trusted
-  /// only within a truncation of the hit point. false = projective, as voxblox.
-  bool incidence_correction = false;
+  /// Depth images: scale in-band (|sdf| < truncation along the ray) distances by the cosine of
+  /// the angle between the ray and the surface normal estimated from the image, so that they are
+  /// distances to the surface's tangent plane, not the longer ones along an oblique ray
+  /// (src/incidence.hpp). Both: on both sides of the surface. FreeSide: only in front of it
+  /// (sdf > 0, the distances the planner reads), so that behind a surface the values keep their
+  /// projective size and a frame that predicts the surface farther does not outweigh them more
+  /// easily than before. Voxels farther in front stay at the truncation: the plane is trusted
+  /// only within a truncation of the hit point. Off = projective, as voxblox.
+  IncidenceCorrection incidence_correction = IncidenceCorrection::Off;
   int incidence_step = 2;              // px, half-width of the normal's difference stencil
   double incidence_min_cosine = 0.2;   // the cosine is clamped to [this, 1]
   // ESDF
