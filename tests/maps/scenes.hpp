@@ -76,6 +76,16 @@ inline augplan::maps::DepthFrame frame(const std::vector<float>& depth, const Ca
   return f;
 }
 
+/// The mapper at voxel size `vs` with a truncation of 3 voxels and no occupied sphere (its
+/// invented obstacles would distort comparisons with the exact SDF).
+inline augplan::maps::MapperConfig config(double vs) {
+  augplan::maps::MapperConfig c;
+  c.voxel_size = vs;
+  c.truncation = 3 * vs;
+  c.occupied_sphere_radius = 0;
+  return c;
+}
+
 /// Poses of a small loop around the room centre, looking outwards.
 inline std::vector<Eigen::Isometry3d> loop_poses(int n) {
   std::vector<Eigen::Isometry3d> out;

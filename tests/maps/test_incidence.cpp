@@ -14,11 +14,8 @@ using namespace maps_test;
 
 namespace {
 
-MapperConfig config(IncidenceCorrection correct) {
-  MapperConfig c;
-  c.voxel_size = 0.1;
-  c.truncation = 0.3;
-  c.occupied_sphere_radius = 0;
+MapperConfig with(IncidenceCorrection correct) {
+  MapperConfig c = config(0.1);  // truncation 0.3 m
   c.incidence_correction = correct;
   return c;
 }
@@ -58,7 +55,7 @@ TEST_CASE("incidence_correction: a wall seen at 55 deg gets its perpendicular di
     std::optional<float> esdf;    // ESDF 0.35 m in front of it
   };
   auto tsdf_at = [&](IncidenceCorrection correct) {
-    TsdfEsdfMapper m(config(correct));
+    TsdfEsdfMapper m(with(correct));
     m.integrate_depth(frame(depth, cam, T));
     m.update_esdf(std::nullopt);
     const auto s = m.snapshot();
@@ -99,7 +96,7 @@ TEST_CASE("incidence_correction: the TSDF of analytic scenes seen from a loop co
     const IncidenceCorrection modes[3] = {IncidenceCorrection::Off, IncidenceCorrection::Both,
                                           IncidenceCorrection::FreeSide};
     for (int k = 0; k < 3; ++k) {
-      TsdfEsdfMapper m(config(modes[k]));
+      TsdfEsdfMapper m(with(modes[k]));
       const Camera cam;
       for (const auto& T : loop_poses(8)) m.integrate_depth(frame(render(sdf, cam, T), cam, T));
       rmse[k] = tsdf_rmse(*m.snapshot(), sdf);
@@ -113,10 +110,10 @@ TEST_CASE("incidence_correction: the TSDF of analytic scenes seen from a loop co
 }
 
 TEST_CASE("incidence_correction: bad stencil or cosine clamp is refused by name", "[maps][incidence]") {
-  MapperConfig c = config(IncidenceCorrection::Both);
+  MapperConfig c = with(IncidenceCorrection::Both);
   c.incidence_step = 0;
   CHECK_THROWS_WITH(c.validate(), Catch::Contains("incidence_step"));
-  c = config(IncidenceCorrection::Both);
+  c = with(IncidenceCorrection::Both);
   c.incidence_min_cosine = 0.0;
   CHECK_THROWS_WITH(c.validate(), Catch::Contains("incidence_min_cosine"));
 }

@@ -46,14 +46,6 @@ Errors errors(const MapSnapshot& m, const Sdf& sdf) {
   return e;
 }
 
-MapperConfig config(double vs) {
-  MapperConfig c;
-  c.voxel_size = vs;
-  c.truncation = 3 * vs;
-  c.occupied_sphere_radius = 0;
-  return c;
-}
-
 void fuse(TsdfEsdfMapper& m, const Sdf& sdf, const std::vector<Eigen::Isometry3d>& poses, bool esdf_every_frame = true) {
   const Camera cam;
   for (const auto& T : poses) {
