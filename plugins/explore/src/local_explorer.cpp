@@ -133,6 +133,12 @@ ReplanResult LocalExplorer::replan(const MapQuery& map, double time, const Vehic
   const bool cautious = options_.uncertainty_scales > 0;
   const CautiousMap cautious_view(map, options_.uncertainty_scales);
   const MapQuery& plan_map = cautious ? static_cast<const MapQuery&>(cautious_view) : map;
+  // A plan that loco finished (in collision only in the view, perhaps) and that the hard check
+  // (unknown = occupied) passes in the map's own distances.
+  auto passes_in_map = [&](const trajectory::LocalPlanResult& p) {
+    return (p.status == PlanStatus::Success || p.status == PlanStatus::InCollision) && !p.segments.empty() &&
+           trajectory::check_trajectory(map, p.segments, radius, true, options_.check_dt).collision_free;
+  };
   for (const Candidate& c : sel.ranked) {
     if (out.attempts >= options_.max_attempts) break;
     ++out.attempts;
@@ -147,17 +153,13 @@ ReplanResult LocalExplorer::replan(const MapQuery& map, double time, const Vehic
     // Loco only softens collisions; the hard check (unknown = occupied) decides.
     const bool safe = plan.status == PlanStatus::Success &&
                       trajectory::check_trajectory(plan_map, plan.segments, radius, true, options_.check_dt).collision_free;
-    const bool safe_in_map = !safe && cautious &&
-                             (plan.status == PlanStatus::Success || plan.status == PlanStatus::InCollision) &&
-                             trajectory::check_trajectory(map, plan.segments, radius, true, options_.check_dt).collision_free;
+    const bool safe_in_map = !safe && cautious && passes_in_map(plan);
     if (!safe && !safe_in_map) continue;
     if (safe_in_map && options_.uncertain_v_max > 0 && options_.uncertain_v_max < loco.v_max) {
       trajectory::LocoOptions slow = loco;
       slow.v_max = options_.uncertain_v_max;
       trajectory::LocalPlanResult slower = trajectory::plan_local_trajectory(plan_map, req, slow);
-      if ((slower.status == PlanStatus::Success || slower.status == PlanStatus::InCollision) && !slower.segments.empty() &&
-          trajectory::check_trajectory(map, slower.segments, radius, true, options_.check_dt).collision_free)
-        plan = std::move(slower);
+      if (passes_in_map(slower)) plan = std::move(slower);
     }
     auto traj = std::make_shared<Trajectory>();
     traj->stamp = time;

@@ -17,17 +17,21 @@ void incidence_cosines(const float* depth, int W, int H, double fx, double fy, d
   auto point = [&](int u, int v, float z) {
     return Eigen::Vector3f((float(u) - fcx) * ifx * z, (float(v) - fcy) * ify * z, z);
   };
-  auto usable = [&](int u, int v, float z) {
+  // The neighbour's back-projected point, unless it is outside, invalid or across a depth edge.
+  auto neighbour = [&](int u, int v, float z, Eigen::Vector3f& q) {
     if (u < 0 || v < 0 || u >= W || v >= H) return false;
     const float n = depth[static_cast<std::size_t>(v) * W + u];
-    return n > 0 && std::isfinite(n) && std::abs(n - z) <= edge * z;
+    if (!(n > 0 && std::isfinite(n) && std::abs(n - z) <= edge * z)) return false;
+    q = point(u, v, n);
+    return true;
   };
   // Tangent along one image axis: central difference, or the side that is not across an edge.
   auto tangent = [&](int u, int v, float z, int du, int dv, Eigen::Vector3f& t) {
-    const bool fwd = usable(u + du, v + dv, z), bwd = usable(u - du, v - dv, z);
+    Eigen::Vector3f a, b;
+    const bool fwd = neighbour(u + du, v + dv, z, a), bwd = neighbour(u - du, v - dv, z, b);
     if (!fwd && !bwd) return false;
-    const Eigen::Vector3f a = fwd ? point(u + du, v + dv, depth[static_cast<std::size_t>(v + dv) * W + u + du]) : point(u, v, z);
-    const Eigen::Vector3f b = bwd ? point(u - du, v - dv, depth[static_cast<std::size_t>(v - dv) * W + u - du]) : point(u, v, z);
+    if (!fwd) a = point(u, v, z);
+    if (!bwd) b = point(u, v, z);
     t = a - b;
     return true;
   };
