@@ -87,7 +87,8 @@ stages:
   CHECK_THAT(test::read_file(d / "fail.json"), Catch::Contains("\"status\": \"failed\""));
 
   r = augplan_cli("plugins --plugin-path " + (d / "fake.so").string());
-  CHECK(r.code == 0);  // a missing path entry is skipped
+  CHECK(r.code == 2);  // a path on the command line must exist (a missing one is a typo, not skipped)
+  CHECK_THAT(r.out, Catch::Contains("error: --plugin-path " + (d / "fake.so").string() + ": no such file or folder"));
   test::write_file(d / "fake.so", std::string(4096, 'x'));
   r = augplan_cli("plugins --plugin-path " + (d / "fake.so").string());
   CHECK(r.code == 3);
@@ -124,6 +125,10 @@ TEST_CASE("plugins, inspect, graph, config and help", "[cli]") {
   const ConfigNode resolved = parse_yaml(r.out, "resolved");
   CHECK(resolved.find("stages")->find("noise")->find("params")->find("sigma")->text() == "2");
   CHECK(resolved.find("vars")->find("extra")->text() == "1");
+  // --plugin-path takes one path: an override after it is an override, not a second path.
+  r = augplan_cli("config " + p.string() + " --plugin-path " AUGPLAN_BINARY_DIR "/test_plugins/good noise.params.sigma=3");
+  REQUIRE(r.code == 0);
+  CHECK(parse_yaml(r.out, "resolved").find("stages")->find("noise")->find("params")->find("sigma")->text() == "3");
 
   for (const std::string sub : {"run", "validate", "plugins", "inspect", "graph", "config"}) {
     r = augplan_cli(sub + " --help");

@@ -105,6 +105,21 @@ TEST_CASE("a local sweep runs every cell in its own folder with the cell's overr
   CHECK(events(d, "start").size() == 8);
 }
 
+TEST_CASE("an override after --plugin-path is an override of every cell, not a second plugin path", "[sweep][cli]") {
+  const fs::path d = test::temp_dir("sweep_plugin_path") / "s";
+  const Result r = sh("sweep " + kTiny + kPlugins + " noise.params.sigma=0.25 -m counter.params.start=10,20 --out " +
+                      d.string() + " --jobs 1");
+  INFO(r.out);
+  REQUIRE(r.code == 0);
+  CHECK_THAT(test::read_file(d / "cells.jsonl"),
+             Catch::StartsWith(R"({"index":0,"overrides":["noise.params.sigma=0.25","counter.params.start=10",)"));
+  CHECK_THAT(test::read_file(d / "1" / "resolved.yaml"), Catch::Contains("sigma: 0.25"));
+  const Result missing = sh("sweep " + kTiny + " --plugin-path " + (d / "no_such_folder").string() + " --out " +
+                            (d.parent_path() / "t").string());
+  CHECK(missing.code == 2);
+  CHECK_THAT(missing.out, Catch::Contains("no such file or folder"));
+}
+
 TEST_CASE("kill -9 of the sweep loses nothing finished - the rerun completes every cell exactly once, and a second "
           "sweep on a running folder is refused", "[sweep][cli]") {
   const fs::path d = test::temp_dir("sweep_resume") / "s";

@@ -64,9 +64,11 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("augplan ") + augplan::kFrameworkVersion);
   CommonOptions common;
   auto add_common = [&](CLI::App* sub) {
+    // One path per flag: a word after it is an override again (it used to be taken as a path).
     sub->add_option("--plugin-path", common.plugin_paths,
-                    "folder or .so to search for plugins first (repeatable); then "
-                    "$AUGPLAN_PLUGIN_PATH, then this installation's plugins");
+                    "folder or .so to search for plugins first (one per flag, repeatable); then "
+                    "$AUGPLAN_PLUGIN_PATH, then this installation's plugins")
+        ->allow_extra_args(false);
     sub->add_option("--log-level", common.log_level, "trace, debug, info, warn, error, off")
         ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
   };
@@ -130,6 +132,15 @@ int main(int argc, char** argv) {
     return app.exit(e);
   }
   spdlog::set_level(spdlog::level::from_str(common.log_level));
+  // A path given on the command line is meant to be there (a missing $AUGPLAN_PLUGIN_PATH entry
+  // is skipped, as PATH's are).
+  for (const std::filesystem::path& p : common.plugin_paths) {
+    std::error_code ec;
+    if (!std::filesystem::exists(p, ec)) {
+      std::cerr << "error: --plugin-path " << p.string() << ": no such file or folder\n";
+      return 2;
+    }
+  }
 
   if (run->parsed()) {
     if (run_opts.episodes > 0) return cmd_run_episodes(common, pipe, run_opts);

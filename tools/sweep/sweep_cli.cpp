@@ -382,7 +382,8 @@ std::shared_ptr<SweepCommands> add_sweep_commands(CLI::App& app, std::vector<fs:
   c->plugin_paths = &plugin_paths;
   c->log_level = &log_level;
   auto add_common = [&](CLI::App* sub) {
-    sub->add_option("--plugin-path", plugin_paths, "folder or .so to search for plugins first (repeatable)");
+    sub->add_option("--plugin-path", plugin_paths, "folder or .so to search for plugins first (one per flag, repeatable)")
+        ->allow_extra_args(false);
     sub->add_option("--log-level", log_level, "trace, debug, info, warn, error, off")
         ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
   };
