@@ -45,6 +45,8 @@ stages:
   near_raw_cut:  {type: complete.nearest, inputs: {rgb: camera.rgb, depth: raw_cut.depth},  params: {report_ms: false}}
   rec_rgb:      {type: core.recorder, inputs: {in: camera.rgb},      params: {file: rgb.aprec}}
   rec_truth:    {type: core.recorder, inputs: {in: camera.depth},    params: {file: truth.aprec}}
+  # Per-pixel material of the truth (augplan::Material), for train.py --textureless-weight.
+  rec_material: {type: core.recorder, inputs: {in: camera.material}, params: {file: material.aprec}}
   rec_gradient: {type: core.recorder, inputs: {in: gradient.depth},  params: {file: gradient.aprec}}
   rec_uniform:  {type: core.recorder, inputs: {in: uniform.depth},   params: {file: uniform.aprec}}
   rec_raw:      {type: core.recorder, inputs: {in: raw.depth},       params: {file: raw.aprec}}

@@ -29,6 +29,13 @@ if "$PY" tools/train/train.py --data "$DATA" --smoke --steps 5 --far-penalty 0 >
   echo "FAIL: --far-penalty 0 was accepted"; exit 1
 fi
 grep -q "expected > 0" "$DATA/far0.log" || { cat "$DATA/far0.log"; exit 1; }
+# The textureless weight: the frames carry the material stream; a few steps with it; 0 is refused.
+"$PY" -c "import numpy as np,sys; m=np.load(sys.argv[1])['material']; assert m.shape == np.load(sys.argv[1])['truth'].shape and (m == 2).any(), m.shape" "$DATA/train/gen_apartment_1000.npz"
+"$PY" tools/train/train.py --data "$DATA" --smoke --steps 20 --batch 4 --crop 64 96 --textureless-weight 3 > "$DATA/tl.log"
+if "$PY" tools/train/train.py --data "$DATA" --smoke --steps 5 --textureless-weight 0 > "$DATA/tl0.log" 2>&1; then
+  echo "FAIL: --textureless-weight 0 was accepted"; exit 1
+fi
+grep -q "expected > 0" "$DATA/tl0.log" || { cat "$DATA/tl0.log"; exit 1; }
 # Checkpoint and resume: 10 steps, then 5 more from the checkpoint.
 "$PY" tools/train/train.py --data "$DATA" --steps 10 --batch 2 --crop 64 96 --threads 1 \
   --checkpoint "$DATA/ck.pt" --out "$DATA/model" > "$DATA/run1.log"

@@ -1,15 +1,15 @@
 """Reader for augplan .aprec recordings (plugins/core/recording_format.hpp, framework codec).
 
 Layout: b"AUGPREC1", u64 type-name length, type name; then records of i64 tick, u64 payload
-length, payload. Image payloads (RgbImage / DepthImage) start with f64 stamp, then the image as
+length, payload. Image payloads (RgbImage / DepthImage / LabelImage) start with f64 stamp, then the image as
 i32 width, i32 height, i32 channels and the row-major pixels (uint8 for RgbImage, float32 for
-DepthImage), little-endian.
+DepthImage, uint16 for LabelImage), little-endian.
 """
 import struct
 
 import numpy as np
 
-_DTYPE = {"RgbImage": np.uint8, "DepthImage": np.float32}
+_DTYPE = {"RgbImage": np.uint8, "DepthImage": np.float32, "LabelImage": np.uint16}
 
 
 def read_images(path):

@@ -103,6 +103,11 @@ def run_world(binary, layout, seed, views, out_npz, tmp, threads):
         if len(ims) != len(rgb):
             raise RuntimeError(f"{tmp}/{s}.aprec has {len(ims)} frames, rgb has {len(rgb)}")
         arrays[s] = np.stack([to_mm(im) for _, im in ims])
+    if not layout.startswith("real:"):  # the material of each truth pixel (augplan::Material, 0-4)
+        _, ims = read_images(os.path.join(tmp, "material.aprec"))
+        if len(ims) != len(rgb):
+            raise RuntimeError(f"{tmp}/material.aprec has {len(ims)} frames, rgb has {len(rgb)}")
+        arrays["material"] = np.stack([im.astype(np.uint8) for _, im in ims])
     np.savez_compressed(out_npz, **arrays)
     shutil.rmtree(tmp)
 

@@ -53,6 +53,13 @@ NEAR_WEIGHT_RANGE = 3.0
 # optimum at the 1/(1+W) quantile; with the symmetric Laplace NLL beside it, between that and the
 # median.
 FAR_PENALTY_RANGE = 3.0
+# --textureless-weight W: pixels of textureless paint (augplan::Material 2, make_dataset.py's
+# `material` stream) that have no input sample count W times in the loss. Why: the gradient
+# sparsifier finds no edges on a uniform wall, so the network must extrapolate across it, and that
+# is where it is most often too far (docs/depth-completion.md, "textureless") and where the online
+# study's augmented collisions sit (docs/results.md). A weight per pixel does not move that pixel's
+# optimum of b.
+TEXTURELESS = 2
 # Where tensors live: the CPU (always works), or a CUDA GPU when one is lent (--device). Set once in
 # main(); the data stays in numpy on the host, each batch is copied over.
 DEVICE = torch.device("cpu")
@@ -63,6 +70,13 @@ def load_split(folder, inputs=INPUTS):
     if not files:
         raise SystemExit(f"no .npz files in {folder} (run tools/train/make_dataset.py)")
     keys = ["rgb", "truth"] + [k for s in inputs for k in (s, s + "_nearest")]
+    # Optional streams, loaded only when every file has one (frames made before make_dataset.py
+    # recorded the material have none; --textureless-weight then refuses to run).
+    def has(f, k):
+        with np.load(f) as z:
+            return k + ".npy" in z.zip.namelist()
+    optional = [k for k in ("material",) if all(has(f, k) for f in files)]
+    keys += optional
     # Shapes and dtypes from the arrays' .npy headers: nothing is decompressed twice.
     counts, shapes, dtypes = [], {}, {}
     for f in files:
@@ -162,7 +176,8 @@ def sample_batch(data, rng, batch, crop_h, crop_w, real=None, real_fraction=0.0,
     (else synthetic), its input stream drawn by INPUTS / REAL_INPUTS; with colour_shift its colour
     crop is offset by up to COLOUR_SHIFT_PX, with colour_dropout its colour is dropped.
     Returns the model's inputs (colour, sparse, prior: at 1/downscale of the crop), the truth, the
-    colour-kept flags and the full-resolution prior the residual is added to."""
+    colour-kept flags, the full-resolution prior the residual is added to and the mask of
+    textureless pixels without input (all False where the frames have no material stream)."""
     f = downscale
     hs, ws = crop_h // f, crop_w // f
     bgr = np.empty((batch, hs, ws, 3), np.float32)
@@ -170,6 +185,7 @@ def sample_batch(data, rng, batch, crop_h, crop_w, real=None, real_fraction=0.0,
     pr = np.empty_like(sp)
     gt = np.empty((batch, crop_h, crop_w), np.float32)
     pr_full = np.empty_like(gt)
+    hidden_tl = np.zeros(gt.shape, bool)
     kept = np.ones(batch, bool)
     streams = {False: (data, list(INPUTS), np.array(list(INPUTS.values()))),
                True: (real, list(REAL_INPUTS), np.array(list(REAL_INPUTS.values())))}
@@ -188,16 +204,18 @@ def sample_batch(data, rng, batch, crop_h, crop_w, real=None, real_fraction=0.0,
             cx = int(np.clip(x0 + rng.integers(-COLOUR_SHIFT_PX, COLOUR_SHIFT_PX + 1), 0, W - crop_w))
         colour = d["rgb"][fr, cy:cy + crop_h, cx:cx + crop_w]
         b, t, pf = photometric(colour, rng), d["truth"][win], d[src + "_nearest"][win]
+        h = (d["material"][win] == TEXTURELESS) & (d[src][win] == 0) if "material" in d else np.zeros(t.shape, bool)
         if f > 1:
             b = ds.area_mean(b[None], f)[0]
             s, p = d[src + "_small"][small], d[src + "_small_nearest"][small]
         else:
             s, p = d[src][win], pf
         if rng.random() < 0.5:  # horizontal flip (the nearest fill commutes with it)
-            b, s, p, t, pf = b[:, ::-1], s[:, ::-1], p[:, ::-1], t[:, ::-1], pf[:, ::-1]
+            b, s, p, t, pf, h = b[:, ::-1], s[:, ::-1], p[:, ::-1], t[:, ::-1], pf[:, ::-1], h[:, ::-1]
         bgr[i], sp[i], pr[i], gt[i], pr_full[i] = b, s * 1e-3, p * 1e-3, t * 1e-3, pf * 1e-3
+        hidden_tl[i] = h
         kept[i] = not (colour_dropout > 0 and rng.random() < colour_dropout)
-    return bgr, sp, pr, gt, kept, pr_full
+    return bgr, sp, pr, gt, kept, pr_full, hidden_tl
 
 
 def upsampled(t, f):
@@ -217,7 +235,9 @@ def forward(model, x, prior_m, downscale=1):
     return with_prior(prior_m, residual, downscale), upsampled(b, downscale)
 
 
-def loss_fn(pred, b, gt_m, weighting="relative", far_penalty=1.0):
+def loss_fn(pred, b, gt_m, weighting="relative", far_penalty=1.0, textureless=None, textureless_weight=1.0):
+    """L1 + Laplace NLL over valid truth; textureless (bool, like gt_m) marks the pixels that
+    count textureless_weight times (TEXTURELESS)."""
     gt = torch.from_numpy(gt_m).to(DEVICE)[:, None]
     valid = (gt > 0) & (gt <= TRUTH_MAX)
     signed = (pred - gt)[valid]
@@ -225,6 +245,9 @@ def loss_fn(pred, b, gt_m, weighting="relative", far_penalty=1.0):
     bb = b[valid]
     z = gt[valid]
     w = (NEAR_WEIGHT_RANGE / z.clamp(min=NEAR_WEIGHT_RANGE)) if weighting == "relative" else torch.ones_like(z)
+    if textureless is not None and textureless_weight != 1.0:
+        tl = torch.from_numpy(np.ascontiguousarray(textureless)).to(DEVICE)[:, None][valid]
+        w = w * (1.0 + (textureless_weight - 1.0) * tl.float())
     w = w / w.mean()
     l1_terms = e
     if far_penalty != 1.0:
@@ -268,6 +291,7 @@ def evaluate(model, data, max_frames=96, freeze_bn=False, colour=True, downscale
     se_prior = ae_prior = rel_prior = 0.0
     se_near = cnt_near = se_prior_near = 0.0
     bias_hidden = cnt_hidden = far_hidden = 0.0  # unobserved pixels with truth <= FAR_PENALTY_RANGE
+    bias_tl = cnt_tl = far_tl = 0.0  # the textureless ones among them (frames with a material stream)
     n = len(data["truth"])
     frames = np.unique(np.linspace(0, n - 1, min(max_frames, n)).round().astype(int))  # spread over all worlds
     with torch.no_grad():
@@ -294,12 +318,17 @@ def evaluate(model, data, max_frames=96, freeze_bn=False, colour=True, downscale
             hidden = (gt > 0) & (gt <= FAR_PENALTY_RANGE) & (sp <= 0)
             d = (pred - gt)[hidden]
             bias_hidden += float(d.sum()); cnt_hidden += d.size; far_hidden += float((d > 0.1).sum())
+            if "material" in data:
+                d = (pred - gt)[hidden & (data["material"][sl] == TEXTURELESS)]
+                bias_tl += float(d.sum()); cnt_tl += d.size; far_tl += float((d > 0.1).sum())
     train_mode(model, freeze_bn)
     return {"rmse": (se / cnt) ** 0.5, "mae": ae / cnt, "rel": rel / cnt,
             "near_rmse": (se_near / cnt_near) ** 0.5,
             # near (<= 3 m) pixels without input: mean signed error and share placed > 10 cm too far
             "hidden_near_bias": bias_hidden / max(cnt_hidden, 1),
             "hidden_near_too_far": far_hidden / max(cnt_hidden, 1),
+            **({"hidden_near_textureless_bias": bias_tl / max(cnt_tl, 1),
+                "hidden_near_textureless_too_far": far_tl / max(cnt_tl, 1)} if "material" in data else {}),
             "nearest_rmse": (se_prior / cnt) ** 0.5, "nearest_mae": ae_prior / cnt,
             "nearest_rel": rel_prior / cnt, "nearest_near_rmse": (se_prior_near / cnt_near) ** 0.5}
 
@@ -315,7 +344,7 @@ def draft_card(args, steps):
         return None
     description = ("description: >-\n"
                    f"  DRAFT written by train.py: fine-tuned from {os.path.basename(args.init_onnx)} for {steps} steps\n"
-                   f"  (lr {args.lr}, far penalty {args.far_penalty}, downscale {args.downscale}, seed {args.seed},\n"
+                   f"  (lr {args.lr}, far penalty {args.far_penalty}, textureless weight {args.textureless_weight}, downscale {args.downscale}, seed {args.seed},\n"
                    f"  data {args.data}).\n"
                    "  Replace with the data, steps and choice of this model.\n")
     text = replace_block(open(src).read(), "model: augplan_completion.onnx\n", key="model")
@@ -365,6 +394,9 @@ def main():
                     help="per-pixel loss weight: min(1, 3 m / z) (default) or 1 (the first model)")
     ap.add_argument("--far-penalty", type=float, default=1.0,
                     help="L1 weight of an over-estimate at truth <= 3 m (1 = symmetric; see FAR_PENALTY_RANGE)")
+    ap.add_argument("--textureless-weight", type=float, default=1.0,
+                    help="loss weight of textureless pixels without input (1 = none; needs the data's material "
+                         "stream; see TEXTURELESS)")
     ap.add_argument("--smoke", action="store_true", help="CI check: assert the loss decreases, export nothing")
     ap.add_argument("--checkpoint", default=None,
                     help="file the training state is saved to every 500 steps (atomically) and at the end")
@@ -393,6 +425,8 @@ def main():
     args = ap.parse_args()
     if not args.far_penalty > 0:
         raise SystemExit(f"--far-penalty {args.far_penalty}: expected > 0 (1 = symmetric)")
+    if not args.textureless_weight > 0:
+        raise SystemExit(f"--textureless-weight {args.textureless_weight}: expected > 0 (1 = unweighted)")
     if any(c % (16 * args.downscale) for c in args.crop):
         raise SystemExit(f"--crop {args.crop[0]} {args.crop[1]}: expected multiples of {16 * args.downscale} "
                          f"(16 at the model's input, --downscale {args.downscale})")
@@ -406,6 +440,9 @@ def main():
 
     train_dir = os.path.join(args.data, "train")
     data, files = load_split(train_dir if os.path.isdir(train_dir) else args.data)
+    if args.textureless_weight != 1.0 and "material" not in data:
+        raise SystemExit(f"--textureless-weight {args.textureless_weight}: the frames of {args.data} have no material "
+                         "stream (make them again with tools/train/make_dataset.py)")
     val_dir = os.path.join(args.data, "val")
     val = load_split(val_dir)[0] if os.path.isdir(val_dir) and not args.smoke else None
     real = real_monitor = None
@@ -491,10 +528,10 @@ def main():
             lr_stage = want
             for g in opt.param_groups:
                 g["lr"] = args.lr * 0.3 ** lr_stage
-        bgr, sp, pr, gt, kept, pr_full = fixed if args.smoke else sample_batch(data, rng, args.batch, *args.crop, **mix)
+        bgr, sp, pr, gt, kept, pr_full, hidden_tl = fixed if args.smoke else sample_batch(data, rng, args.batch, *args.crop, **mix)
         x = make_input(bgr, sp, pr, kept)
         pred, b = forward(model, x, pr_full, args.downscale)
-        loss, l1 = loss_fn(pred, b, gt, args.weighting, args.far_penalty)
+        loss, l1 = loss_fn(pred, b, gt, args.weighting, args.far_penalty, hidden_tl, args.textureless_weight)
         opt.zero_grad()
         loss.backward()
         opt.step()
@@ -524,7 +561,7 @@ def main():
     summary = {"device": str(DEVICE), "steps": step, "seconds": round(elapsed, 1), "samples": step * args.batch,
                "frames": int(len(data["truth"])), "worlds": len(files), "batch": args.batch,
                "crop": args.crop, "lr": args.lr, "threads": args.threads, "weighting": args.weighting,
-               "far_penalty": args.far_penalty, "downscale": args.downscale,
+               "far_penalty": args.far_penalty, "textureless_weight": args.textureless_weight, "downscale": args.downscale,
                "parameters": count_params(model), "init_onnx": args.init_onnx, "freeze_bn": freeze_bn,
                "real": args.real and {"frames": int(len(real["truth"])), "fraction": args.real_fraction},
                "colour_dropout": args.colour_dropout, "colour_shift": args.colour_shift,
