@@ -98,16 +98,16 @@ def run_world(binary, layout, seed, views, out_npz, tmp, threads):
     arrays = {}
     _, rgb = read_images(os.path.join(tmp, "rgb.aprec"))
     arrays["rgb"] = np.stack([im for _, im in rgb])  # B, G, R uint8
-    for s in (REAL_STREAMS if layout.startswith("real:") else STREAMS):
+    # Depth streams in mm; a simulated world also gives each truth pixel's material
+    # (augplan::Material, 0-4, as uint8).
+    packed = [(s, to_mm) for s in (REAL_STREAMS if layout.startswith("real:") else STREAMS)]
+    if not layout.startswith("real:"):
+        packed.append(("material", lambda im: im.astype(np.uint8)))
+    for s, pack in packed:
         _, ims = read_images(os.path.join(tmp, s + ".aprec"))
         if len(ims) != len(rgb):
             raise RuntimeError(f"{tmp}/{s}.aprec has {len(ims)} frames, rgb has {len(rgb)}")
-        arrays[s] = np.stack([to_mm(im) for _, im in ims])
-    if not layout.startswith("real:"):  # the material of each truth pixel (augplan::Material, 0-4)
-        _, ims = read_images(os.path.join(tmp, "material.aprec"))
-        if len(ims) != len(rgb):
-            raise RuntimeError(f"{tmp}/material.aprec has {len(ims)} frames, rgb has {len(rgb)}")
-        arrays["material"] = np.stack([im.astype(np.uint8) for _, im in ims])
+        arrays[s] = np.stack([pack(im) for _, im in ims])
     np.savez_compressed(out_npz, **arrays)
     shutil.rmtree(tmp)
 

@@ -70,24 +70,22 @@ def load_split(folder, inputs=INPUTS):
     if not files:
         raise SystemExit(f"no .npz files in {folder} (run tools/train/make_dataset.py)")
     keys = ["rgb", "truth"] + [k for s in inputs for k in (s, s + "_nearest")]
-    # Optional streams, loaded only when every file has one (frames made before make_dataset.py
+    # Optional streams are loaded only when every file has one (frames made before make_dataset.py
     # recorded the material have none; --textureless-weight then refuses to run).
-    def has(f, k):
-        with np.load(f) as z:
-            return k + ".npy" in z.zip.namelist()
-    optional = [k for k in ("material",) if all(has(f, k) for f in files)]
-    keys += optional
+    optional = ["material"]
     # Shapes and dtypes from the arrays' .npy headers: nothing is decompressed twice.
     counts, shapes, dtypes = [], {}, {}
     for f in files:
         with np.load(f) as z:
-            for k in keys:
+            optional = [k for k in optional if k + ".npy" in z.zip.namelist()]
+            for k in keys + optional:
                 with z.zip.open(k + ".npy") as member:
                     major, _ = np.lib.format.read_magic(member)
                     read = np.lib.format.read_array_header_1_0 if major == 1 else np.lib.format.read_array_header_2_0
                     shape, _, dtype = read(member)
                 shapes[k], dtypes[k] = shape[1:], dtype
             counts.append(shape[0])
+    keys += optional
     # Preallocated, filled file by file: the set is several GB, a list + concatenate would double it.
     out = {k: np.empty((sum(counts),) + shapes[k], dtypes[k]) for k in keys}
     at = 0
