@@ -188,6 +188,70 @@ TEST_CASE("network: near_surface_px grows near surfaces into far ones at depth e
   for (int v = 0; v < 48; v += 8) REQUIRE(grown.depth.at(36, v) == 4.0f);
 }
 
+TEST_CASE("network: flip_average averages the model's output with its output on the mirrored frame", "[complete][network]") {
+  // A model that is not mirror-symmetric: depth = the prior one column to the right (zero past
+  // the border), b = a tenth of its normalised value. On a ramp rising 0.1 m per column the plain run is one
+  // column ahead; the mirrored run, flipped back, is one column behind; their mean is the ramp.
+  const auto shifted_model = [](int w, int h, const std::string& name) {
+    onnx::Model m;
+    m.input_shape = {1, 6, h, w};
+    for (const auto& [out, gain] : {std::pair<std::string, float>{"depth", 1.0f}, {"b", 0.1f}}) {
+      std::vector<float> k(6 * 3, 0.0f);
+      k[5 * 3 + 2] = gain;  // channel prior_nearest, kernel column +1
+      m.initializers.push_back({out + "_w", {1, 6, 1, 3}, k});
+      m.initializers.push_back({out + "_b", {1}, {0.0f}});
+      m.nodes.push_back({"Conv", {m.input, out + "_w", out + "_b"}, {out}, {{"kernel_shape", {1, 3}}, {"pads", {0, 1, 0, 1}}}});
+      m.outputs.push_back({out, {1, 1, h, w}});
+    }
+    const fs::path p = tmp_dir() / (name + ".onnx");
+    m.write(p.string());
+    write(default_card_path(p),
+          card_text(w, h, "  depth: {name: depth, mode: absolute}\n  laplace_scale: {name: b}\n", "  multiple_of: 8\n"));
+    return p;
+  };
+  test::Frame f = small_frame(40, 24);
+  for (int y = 0; y < 24; ++y)
+    for (int x = 0; x < 40; ++x) f.depth.at(x, y) = 1.0f + 0.1f * x;
+  complete::RunOptions opt;
+  opt.keep_measured = false;
+  SECTION("full size") {
+    NetworkCompleter net(load_model_card(default_card_path(shifted_model(40, 24, "shifted"))));
+    const NetworkOutput plain = net.run(&f.bgr, f.depth, opt);
+    opt.flip_average = true;
+    const NetworkOutput both = net.run(&f.bgr, f.depth, opt);
+    REQUIRE(both.scale);
+    for (int y = 0; y < 24; ++y) {
+      for (int x = 1; x < 39; ++x) {
+        CAPTURE(x, y);
+        REQUIRE(plain.depth.at(x, y) == Approx(1.1 + 0.1 * x).margin(1e-5));
+        REQUIRE(both.depth.at(x, y) == Approx(1.0 + 0.1 * x).margin(1e-5));
+        REQUIRE(both.scale->at(x, y) == Approx(0.01 + 0.001 * x).margin(1e-6));  // b from prior / z_max
+      }
+      REQUIRE(both.depth.at(0, y) == Approx(0.55).margin(1e-5));  // (1.1 + the zero past the border) / 2
+    }
+  }
+  SECTION("downscale 2: the mirrored rows are padded anew") {
+    // 20x12 data cells padded to 24x16 (2 columns each side): each cell keeps its nearer
+    // (left) column, 1 + 0.2 X; bilinear x2 gives 1 + 0.1 x - 0.05 away from the edge cells.
+    NetworkCompleter net(load_model_card(default_card_path(shifted_model(40, 24, "shifted_ds"))));
+    opt.downscale = 2;
+    opt.flip_average = true;
+    const NetworkOutput both = net.run(&f.bgr, f.depth, opt);
+    for (int y = 0; y < 24; ++y) {
+      for (int x = 3; x < 37; ++x) {
+        CAPTURE(x, y);
+        REQUIRE(both.depth.at(x, y) == Approx(0.95 + 0.1 * x).margin(1e-5));
+      }
+      // The first cell: its right neighbour (1.2 m) and, in the mirrored run, the padding past
+      // the mirrored row's end, which repeats the first cell (1 m): 1.1 m. Padding left as it
+      // was before the mirror would repeat the last cell (4.8 m): 3 m.
+      REQUIRE(both.depth.at(0, y) == Approx(1.1).margin(1e-5));
+      // The last cell: its own value (the padding repeats it, 4.8 m) and its left neighbour's.
+      REQUIRE(both.depth.at(39, y) == Approx(4.7).margin(1e-5));
+    }
+  }
+}
+
 TEST_CASE("network: residual output adds to the prior, colour channels are normalised as the card says", "[complete][network]") {
   const test::Frame f = small_frame(32, 32);
   const Image<float> nn = nearest_fill(f.depth).depth;

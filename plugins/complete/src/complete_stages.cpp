@@ -121,6 +121,9 @@ const ParamSet<NetworkParams>& network_params() {
       .bind("near_surface_px", &P::run, &RunOptions::near_surface_px).range(0, 20).in("px")
       .describe("r > 0: predicted pixels take the nearest depth within r pixels (measured ones included), so a "
                 "near surface grows r pixels into the far one at depth edges; 0 = off")
+      .bind("flip_average", &P::run, &RunOptions::flip_average)
+      .describe("run the model on the frame and on its mirror image and average the two outputs (depth and b; "
+                "test-time augmentation for a model trained with flips); twice the model's time")
       .include(&P::report, report_params());
   return set;
 }

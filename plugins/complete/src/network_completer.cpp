@@ -302,13 +302,44 @@ NetworkOutput NetworkCompleter::run(const Image<std::uint8_t>* bgr_in, const Ima
   } catch (const cv::Exception& e) {
     throw ModelError("model '" + card_.model_path.string() + "' failed on a frame: " + cv_reason(e));
   }
-  for (std::size_t i = 0; i < outs.size(); ++i)
-    if (outs[i].dims != 4 || outs[i].size[2] != hm || outs[i].size[3] != wm)
-      throw ModelError("model '" + card_.model_path.string() + "': output '" + impl_->out_names[i] + "' has shape " +
-                       shape_str(outs[i]) + " for a " + std::to_string(wm) + "x" + std::to_string(hm) + " input");
+  const auto check_shapes = [&](const std::vector<cv::Mat>& o) {
+    for (std::size_t i = 0; i < o.size(); ++i)
+      if (o[i].dims != 4 || o[i].size[2] != hm || o[i].size[3] != wm)
+        throw ModelError("model '" + card_.model_path.string() + "': output '" + impl_->out_names[i] + "' has shape " +
+                         shape_str(o[i]) + " for a " + std::to_string(wm) + "x" + std::to_string(hm) + " input");
+  };
+  check_shapes(outs);
 
   const auto zmax = static_cast<float>(card_.z_max);
   const cv::Rect data_area(ox, oy, w, h);
+  if (opt.flip_average) {
+    // OpenCV may reuse its output buffers on the next forward pass: keep our own copies.
+    for (cv::Mat& o : outs) o = o.clone();
+    // Mirror every row's data in place; the padding columns repeat the new edge values, and the
+    // padding rows are copies of data rows, so they are mirrored by the same loop.
+    for (std::size_t c = 0; c < card_.channels.size(); ++c)
+      for (int y = 0; y < hm; ++y) {
+        float* row = blob + c * plane + static_cast<std::size_t>(y) * wm;
+        std::reverse(row + ox, row + ox + w);
+        std::fill(row, row + ox, row[ox]);
+        std::fill(row + ox + w, row + wm, row[ox + w - 1]);
+      }
+    std::vector<cv::Mat> mirrored;
+    try {
+      const QuietOpenCv quiet;
+      impl_->net.setInput(impl_->blob, card_.input_name);
+      impl_->net.forward(mirrored, impl_->out_names);
+    } catch (const cv::Exception& e) {
+      throw ModelError("model '" + card_.model_path.string() + "' failed on a mirrored frame: " + cv_reason(e));
+    }
+    check_shapes(mirrored);
+    for (std::size_t i = 0; i < outs.size(); ++i) {
+      cv::Mat mine = cv::Mat(hm, wm, CV_32F, outs[i].ptr<float>())(data_area);
+      cv::Mat back;
+      cv::flip(cv::Mat(hm, wm, CV_32F, mirrored[i].ptr<float>())(data_area), back, 1);
+      cv::addWeighted(mine, 0.5, back, 0.5, 0.0, mine);
+    }
+  }
   const cv::Mat d = cv::Mat(hm, wm, CV_32F, outs[0].ptr<float>())(data_area);
   cv::Mat depth(h, w, CV_32F);
   if (f > 1) {

@@ -89,7 +89,12 @@ int main(int argc, char** argv) {
   try {
     complete::NetworkCompleter net(complete::load_model_card(card.empty() ? complete::default_card_path(model) : fs::path(card), model));
     net.run(frames[0].bgr, frames[0].sparse, true);  // warm-up
-    row("complete.network", median_ms(reps, frames, [&](const Frame& f) { net.run(f.bgr, f.sparse, true); }));
+    const double plain = median_ms(reps, frames, [&](const Frame& f) { net.run(f.bgr, f.sparse, true); });
+    row("complete.network", plain);
+    complete::RunOptions flip;
+    flip.flip_average = true;
+    const double mirrored = median_ms(reps, frames, [&](const Frame& f) { net.run(&f.bgr, f.sparse, flip); });
+    std::printf("%-20s %14.3f  (%.2fx complete.network)\n", "  flip_average", mirrored, mirrored / plain);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "complete.network: %s\n", e.what());
     return 1;

@@ -53,6 +53,11 @@ struct RunOptions {
   /// scale of its own prediction's error, which keep_measured replaced. The map then weighs
   /// them fully and gives them no uncertainty offset.
   bool measured_min_scale = false;
+  /// true: the model runs twice, on the input and on its mirror image (left-right), and the two
+  /// outputs (the mirrored one flipped back) are averaged, depth and b alike, before anything
+  /// above is applied: test-time augmentation for a model trained with horizontal flips, at
+  /// twice the cost. The mirror is exact (padding is re-made on the mirrored rows).
+  bool flip_average = false;
 };
 
 class NetworkCompleter {
