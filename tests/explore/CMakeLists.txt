@@ -1,7 +1,7 @@
 # plan.local_explorer: goal selection and the re-planning loop on analytic maps, and the closed
 # loop world -> camera -> map -> planner -> MAV through the built plugins.
 augplan_add_test(test_explore LABEL explore
-  SOURCES test_goal_selection.cpp test_local_explorer.cpp test_escape.cpp test_cautious_map.cpp
+  SOURCES test_goal_selection.cpp test_local_explorer.cpp test_evasive_stop.cpp test_escape.cpp test_cautious_map.cpp
   LIBS augplan_explore_lib)
 augplan_add_test(test_explore_closed_loop LABEL explore SOURCES test_closed_loop.cpp)
 add_dependencies(test_explore_closed_loop augplan_explore augplan_sim augplan_motion augplan_maps)

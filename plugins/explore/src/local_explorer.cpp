@@ -6,6 +6,8 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <optional>
 #include <stdexcept>
 
 namespace augplan::explore {
@@ -184,11 +186,17 @@ ReplanResult LocalExplorer::replan(const MapQuery& map, double time, const Vehic
     out.heading = heading_for(out, state, time, guide);
     return out;
   }
-  // Fallback 2: brake to rest. A stop already being flown is not sent again.
+  // Fallback 2: brake to rest. A stop already being flown is not sent again - unless, with
+  // evasive_stop, what is left of it is unsafe in this map: then it is made again from here.
   out.outcome = ReplanOutcome::Stopped;
   out.heading = heading_for(out, state, time, guide);
-  if (current_ && current_->status == PlanStatus::NoPath) return out;
-  auto stop = std::make_shared<Trajectory>(stop_trajectory(state, options_.loco.a_max, time));
+  if (current_ && current_->status == PlanStatus::NoPath &&
+      (!options_.evasive_stop ||
+       remaining_collision_free(map, *current_, time - current_->t_start, radius, options_.check_dt)))
+    return out;
+  auto stop = std::make_shared<Trajectory>(
+      options_.evasive_stop ? evasive_stop_trajectory(map, state, options_.loco.a_max, time, radius, options_.check_dt)
+                            : stop_trajectory(state, options_.loco.a_max, time));
   stop->goal_id = goal_id;
   current_ = stop;
   out.trajectory = std::move(stop);
@@ -236,10 +244,10 @@ bool remaining_collision_free(const MapQuery& map, const Trajectory& trajectory,
   }
 }
 
-Trajectory stop_trajectory(const VehicleState& s, double a_max, double t_start) {
-  const double T = std::max(0.25, 1.5 * s.velocity.norm() / a_max);
-  // Quintic with p, v, a at both ends and rest at p0 + v0 T / 2. For a0 = 0 this is
-  // v(t) = v0 (1 - 3 u^2 + 2 u^3), u = t / T, whose peak deceleration is 1.5 |v0| / T = a_max.
+namespace {
+
+// The quintic from (p, v, a) at 0 to rest at `rest` at T.
+PolynomialSegment quintic_to_rest(const VehicleState& s, const Eigen::Vector3d& rest, double T) {
   Eigen::Matrix<double, 6, 6> A = Eigen::Matrix<double, 6, 6>::Zero();
   A(0, 0) = 1;
   A(1, 1) = 1;
@@ -253,16 +261,62 @@ Trajectory stop_trajectory(const VehicleState& s, double a_max, double t_start) 
   b.row(0) = s.position.transpose();
   b.row(1) = s.velocity.transpose();
   b.row(2) = s.acceleration.transpose();
-  b.row(3) = (s.position + 0.5 * T * s.velocity).transpose();
-  const Eigen::Matrix<double, 6, 3> c = A.partialPivLu().solve(b);
+  b.row(3) = rest.transpose();
+  PolynomialSegment seg;
+  seg.duration = T;
+  seg.coefficients = A.partialPivLu().solve(b).transpose();
+  return seg;
+}
 
+double stop_duration(const VehicleState& s, double a_max) { return std::max(0.25, 1.5 * s.velocity.norm() / a_max); }
+
+// The smallest map distance along the trajectory after its start (every dt, and at its end);
+// unknown space counts as 0.
+double smallest_distance_after_start(const MapQuery& map, const Trajectory& traj, double dt) {
+  double smallest = std::numeric_limits<double>::infinity();
+  const double T = traj.duration();
+  for (double t = dt;; t += dt) {
+    const double tc = std::min(t, T);
+    const auto d = map.distance(traj.evaluate(tc, 0));
+    smallest = std::min(smallest, d ? d->distance : 0.0);
+    if (tc >= T) return smallest;
+  }
+}
+
+}  // namespace
+
+Trajectory evasive_stop_trajectory(const MapQuery& map, const VehicleState& s, double a_max, double t_start,
+                                   double radius, double dt) {
+  Trajectory traj = stop_trajectory(s, a_max, t_start);
+  double best = smallest_distance_after_start(map, traj, dt);
+  if (best > radius) return traj;
+  const double T = stop_duration(s, a_max);
+  const Eigen::Vector3d straight_rest = s.position + 0.5 * T * s.velocity;
+  const double max_offset = a_max * T * T / 5.774;
+  Trajectory swerve = traj;
+  swerve.detail = "no safe trajectory: stopping, swerving";
+  std::optional<PolynomialSegment> chosen;
+  for (int step = 1; step <= 3; ++step)
+    for (int k = 0; k < 8; ++k) {
+      const double angle = k * kPi / 4;
+      const Eigen::Vector3d offset = step * max_offset / 3 * Eigen::Vector3d(std::cos(angle), std::sin(angle), 0.0);
+      swerve.segments = {quintic_to_rest(s, straight_rest + offset, T)};
+      const double d = smallest_distance_after_start(map, swerve, dt);
+      if (d > best) best = d, chosen = swerve.segments.front();
+    }
+  if (!chosen) return traj;
+  swerve.segments = {*chosen};
+  return swerve;
+}
+
+Trajectory stop_trajectory(const VehicleState& s, double a_max, double t_start) {
+  const double T = stop_duration(s, a_max);
+  // Quintic with p, v, a at both ends and rest at p0 + v0 T / 2. For a0 = 0 this is
+  // v(t) = v0 (1 - 3 u^2 + 2 u^3), u = t / T, whose peak deceleration is 1.5 |v0| / T = a_max.
   Trajectory traj;
   traj.stamp = t_start;
   traj.t_start = t_start;
-  PolynomialSegment seg;
-  seg.duration = T;
-  seg.coefficients = c.transpose();
-  traj.segments = {seg};
+  traj.segments = {quintic_to_rest(s, s.position + 0.5 * T * s.velocity, T)};
   traj.status = PlanStatus::NoPath;
   traj.detail = "no safe trajectory: stopping";
   return traj;

@@ -46,6 +46,13 @@ struct ExplorerOptions {
   /// vehicle slows down near surfaces it is unsure of, so more frames see them before it passes
   /// and a surface that the map moves nearer is met at a lower speed. 0 = off (loco's v_max).
   double uncertain_v_max = 0.0;
+  /// true: when the vehicle must brake (nothing safe to plan or keep) and the straight stop
+  /// (stop_trajectory) comes within the radius in this map, the stop swerves: its rest point
+  /// moves sideways, horizontally, to where the map leaves the most room along the way
+  /// (evasive_stop_trajectory); and a stop being flown is made again from the current state
+  /// once the map says what is left of it is unsafe (a surface seen late). false: the straight
+  /// stop, flown to rest whatever the map shows next.
+  bool evasive_stop = false;
   /// Optimistic cost-to-go guidance (cost_to_go.hpp); its radius is loco.collision_radius.
   bool use_guidance = true;
   CostToGoOptions guidance;
@@ -138,5 +145,17 @@ bool remaining_collision_free(const MapQuery& map, const Trajectory& trajectory,
 /// acceleration; duration 1.5 |v| / a_max, at least 0.25 s, so that the peak deceleration is
 /// a_max when the vehicle is not accelerating). Status NoPath, `detail` says why.
 Trajectory stop_trajectory(const VehicleState& state, double a_max, double t_start);
+
+/// The stop of stop_trajectory (same duration T, same deceleration along the direction of
+/// travel) when it keeps a map distance above `radius` after its start, sampled every `dt`;
+/// else the one of 24 swerving stops - rest point moved by 1/3, 2/3 or all of
+/// a_max T^2 / 5.774 (so that the sideways peak acceleration is at most a_max: a rest-to-rest
+/// quintic over T peaks at 5.774 offset / T^2) in one of 8 horizontal directions 45 deg apart -
+/// whose smallest map distance after the start is the largest, if it is larger than the
+/// straight stop's (unknown space counts as distance 0). Deterministic: ties go to the
+/// straight stop, then to the smaller offset, then to the first direction counter-clockwise
+/// from +x. Status NoPath.
+Trajectory evasive_stop_trajectory(const MapQuery& map, const VehicleState& state, double a_max, double t_start,
+                                   double radius, double dt);
 
 }  // namespace augplan::explore
