@@ -72,7 +72,7 @@ TEST_CASE("evasive stop: swerves away from a wall the straight stop comes too cl
   CHECK(again.segments[0].coefficients == e.segments[0].coefficients);
 }
 
-TEST_CASE("evasive stop: a wall ahead is met by a shorter stop; nothing better keeps the straight one", "[explore]") {
+TEST_CASE("evasive stop: a wall ahead is met by a shorter stop, and where nothing is better the straight one stays", "[explore]") {
   const AnalyticMap ahead(box(-5, -5, 0, 1.0, 5, 3), {});
   const VehicleState s = moving({0, 0, 1.5}, {1, 0, 0});
   const Trajectory straight = stop_trajectory(s, 1.0, 0.0);
