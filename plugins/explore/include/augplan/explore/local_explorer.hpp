@@ -48,7 +48,8 @@ struct ExplorerOptions {
   double uncertain_v_max = 0.0;
   /// true: when the vehicle must brake (nothing safe to plan or keep) and the straight stop
   /// (stop_trajectory) comes within the radius in this map, the stop swerves: its rest point
-  /// moves sideways, horizontally, to where the map leaves the most room along the way
+  /// moves horizontally (sideways, or back for a harder stop) to where the map leaves the most
+  /// room along the way
   /// (evasive_stop_trajectory); and a stop being flown is made again from the current state
   /// once the map says what is left of it is unsafe (a surface seen late). false: the straight
   /// stop, flown to rest whatever the map shows next.
