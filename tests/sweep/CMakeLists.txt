@@ -17,3 +17,7 @@ if(TARGET augplan_collect)
   add_test(NAME sweep_slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh ${CMAKE_BINARY_DIR})
   set_tests_properties(sweep_slurm PROPERTIES LABELS sweep SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
+# tools/sweep/pair_runs.py (a candidate's trials against a baseline from other sweep folders):
+# pairing, filters, merging and the exact McNemar p against hand-computed values.
+add_test(NAME sweep_pair_runs COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_pair_runs.py)
+set_tests_properties(sweep_pair_runs PROPERTIES LABELS sweep TIMEOUT 60)
