@@ -294,21 +294,23 @@ NetworkOutput NetworkCompleter::run(const Image<std::uint8_t>* bgr_in, const Ima
       for (int y = oy + h; y < hm; ++y) std::copy(dst + (oy + h - 1) * wm, dst + (oy + h) * wm, dst + y * wm);
     }
   }
-  std::vector<cv::Mat> outs;
-  try {
-    const QuietOpenCv quiet;
-    impl_->net.setInput(impl_->blob, card_.input_name);
-    impl_->net.forward(outs, impl_->out_names);
-  } catch (const cv::Exception& e) {
-    throw ModelError("model '" + card_.model_path.string() + "' failed on a frame: " + cv_reason(e));
-  }
-  const auto check_shapes = [&](const std::vector<cv::Mat>& o) {
+  // One forward pass on the blob as it is now, its outputs checked against the padded size.
+  const auto forward = [&](const char* frame) {
+    std::vector<cv::Mat> o;
+    try {
+      const QuietOpenCv quiet;
+      impl_->net.setInput(impl_->blob, card_.input_name);
+      impl_->net.forward(o, impl_->out_names);
+    } catch (const cv::Exception& e) {
+      throw ModelError("model '" + card_.model_path.string() + "' failed on " + frame + ": " + cv_reason(e));
+    }
     for (std::size_t i = 0; i < o.size(); ++i)
       if (o[i].dims != 4 || o[i].size[2] != hm || o[i].size[3] != wm)
         throw ModelError("model '" + card_.model_path.string() + "': output '" + impl_->out_names[i] + "' has shape " +
                          shape_str(o[i]) + " for a " + std::to_string(wm) + "x" + std::to_string(hm) + " input");
+    return o;
   };
-  check_shapes(outs);
+  std::vector<cv::Mat> outs = forward("a frame");
 
   const auto zmax = static_cast<float>(card_.z_max);
   const cv::Rect data_area(ox, oy, w, h);
@@ -324,15 +326,7 @@ NetworkOutput NetworkCompleter::run(const Image<std::uint8_t>* bgr_in, const Ima
         std::fill(row, row + ox, row[ox]);
         std::fill(row + ox + w, row + wm, row[ox + w - 1]);
       }
-    std::vector<cv::Mat> mirrored;
-    try {
-      const QuietOpenCv quiet;
-      impl_->net.setInput(impl_->blob, card_.input_name);
-      impl_->net.forward(mirrored, impl_->out_names);
-    } catch (const cv::Exception& e) {
-      throw ModelError("model '" + card_.model_path.string() + "' failed on a mirrored frame: " + cv_reason(e));
-    }
-    check_shapes(mirrored);
+    std::vector<cv::Mat> mirrored = forward("a mirrored frame");
     for (std::size_t i = 0; i < outs.size(); ++i) {
       cv::Mat mine = cv::Mat(hm, wm, CV_32F, outs[i].ptr<float>())(data_area);
       cv::Mat back;
