@@ -91,17 +91,13 @@ def main():
     args = ap.parse_args()
 
     cand_keys, cand_rows = load(args.candidate, args.stage)
-    base_keys, base = set(), {}
-    merged = []
-    for spec in args.baseline:
-        keys, rows = load(spec, args.stage)
-        merged.append((keys, rows))
-        base_keys.update(keys)
-    keys = [k for k in cand_keys if k in base_keys and all(k in ks for ks, _ in merged)]
+    merged = [load(spec, args.stage) for spec in args.baseline]
+    keys = [k for k in cand_keys if all(k in ks for ks, _ in merged)]
     if not keys:
         fail("the candidate and the baseline share no swept vars.* key to pair on")
     ident = lambda r: tuple(r[k] for k in keys) + (r["trial"],)
     cand = {ident(r): r for r in cand_rows}
+    base = {}
     for _, rows in merged:
         base.update({ident(r): r for r in rows})
     common = [k for k in cand if k in base]

@@ -268,8 +268,6 @@ PolynomialSegment quintic_to_rest(const VehicleState& s, const Eigen::Vector3d& 
   return seg;
 }
 
-double stop_duration(const VehicleState& s, double a_max) { return std::max(0.25, 1.5 * s.velocity.norm() / a_max); }
-
 // The smallest map distance along the trajectory after its start (every dt, and at its end);
 // unknown space counts as 0.
 double smallest_distance_after_start(const MapQuery& map, const Trajectory& traj, double dt) {
@@ -290,7 +288,7 @@ Trajectory evasive_stop_trajectory(const MapQuery& map, const VehicleState& s, d
   Trajectory traj = stop_trajectory(s, a_max, t_start);
   double best = smallest_distance_after_start(map, traj, dt);
   if (best > radius) return traj;
-  const double T = stop_duration(s, a_max);
+  const double T = traj.duration();  // the straight stop's: the swerves brake as long
   const Eigen::Vector3d straight_rest = s.position + 0.5 * T * s.velocity;
   const double max_offset = a_max * T * T / 5.774;
   Trajectory swerve = traj;
@@ -310,7 +308,7 @@ Trajectory evasive_stop_trajectory(const MapQuery& map, const VehicleState& s, d
 }
 
 Trajectory stop_trajectory(const VehicleState& s, double a_max, double t_start) {
-  const double T = stop_duration(s, a_max);
+  const double T = std::max(0.25, 1.5 * s.velocity.norm() / a_max);
   // Quintic with p, v, a at both ends and rest at p0 + v0 T / 2. For a0 = 0 this is
   // v(t) = v0 (1 - 3 u^2 + 2 u^3), u = t / T, whose peak deceleration is 1.5 |v0| / T = a_max.
   Trajectory traj;
